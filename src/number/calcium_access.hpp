@@ -1,0 +1,109 @@
+// Private to src/number: the one header that includes Calcium, and the door from Number's opaque
+// storage to its ca_t. Nothing outside src/number includes this file.
+#pragma once
+
+#include <cstddef>
+
+#include <flint/flint.h>
+
+// Calcium 0.4's inline functions assign flint_malloc's void* to typed pointers, which is C but
+// not C++. While its headers are read, the allocators return a value that converts to any pointer
+// type, so the headers compile as C++ under both g++ and clang without -fpermissive.
+namespace qc::number::detail {
+struct AnyPointer {
+  void* p;
+  template <typename T>
+  operator T*() const {  // NOLINT(google-explicit-constructor): the point is the implicit conversion
+    return static_cast<T*>(p);
+  }
+};
+inline AnyPointer flint_malloc_any(std::size_t n) { return {flint_malloc(n)}; }
+inline AnyPointer flint_realloc_any(void* p, std::size_t n) { return {flint_realloc(p, n)}; }
+inline AnyPointer flint_calloc_any(std::size_t n, std::size_t size) { return {flint_calloc(n, size)}; }
+}  // namespace qc::number::detail
+#define flint_malloc ::qc::number::detail::flint_malloc_any
+#define flint_realloc ::qc::number::detail::flint_realloc_any
+#define flint_calloc ::qc::number::detail::flint_calloc_any
+#include <calcium/ca.h>
+#include <calcium/fexpr.h>
+#include <calcium/fexpr_builtin.h>
+#include <calcium/qqbar.h>
+#undef flint_malloc
+#undef flint_realloc
+#undef flint_calloc
+#include <antic/nf.h>
+#include <antic/nf_elem.h>
+#include <flint/fmpq.h>
+
+#include "number/number.hpp"
+
+namespace qc::number {
+
+class Inspector {
+ public:
+  static ca_struct* ca(Number& x) { return static_cast<ca_struct*>(x.ca()); }
+  static const ca_struct* ca(const Number& x) { return static_cast<const ca_struct*>(x.ca()); }
+  static ca_ctx_struct* ctx(const Number& x) { return static_cast<ca_ctx_struct*>(x.context().raw()); }
+  static double approx(const Number& x) { return x.approx_; }
+  // A fresh exact Number (value 0) in ctx, ready for a ca_* call to write into.
+  static Number blank(Context& ctx) {
+    Number n;
+    n.init_exact(ctx);
+    return n;
+  }
+  static void checked(const Number& x) { x.check_size(); }
+};
+
+inline ca_ctx_struct* raw(Context& ctx) { return static_cast<ca_ctx_struct*>(ctx.raw()); }
+
+// RAII holders for the FLINT and Calcium scratch values used in number/*.cpp.
+struct Fmpq {
+  fmpq_t v;
+  Fmpq() { fmpq_init(v); }
+  ~Fmpq() { fmpq_clear(v); }
+  Fmpq(const Fmpq&) = delete;
+  Fmpq& operator=(const Fmpq&) = delete;
+};
+struct Fmpz {
+  fmpz_t v;
+  Fmpz() { fmpz_init(v); }
+  ~Fmpz() { fmpz_clear(v); }
+  Fmpz(const Fmpz&) = delete;
+  Fmpz& operator=(const Fmpz&) = delete;
+};
+struct Qqbar {
+  qqbar_t v;
+  Qqbar() { qqbar_init(v); }
+  ~Qqbar() { qqbar_clear(v); }
+  Qqbar(const Qqbar&) = delete;
+  Qqbar& operator=(const Qqbar&) = delete;
+};
+struct Fexpr {
+  fexpr_t v;
+  Fexpr() { fexpr_init(v); }
+  ~Fexpr() { fexpr_clear(v); }
+  Fexpr(const Fexpr&) = delete;
+  Fexpr& operator=(const Fexpr&) = delete;
+};
+struct Acb {
+  acb_t v;
+  Acb() { acb_init(v); }
+  ~Acb() { acb_clear(v); }
+  Acb(const Acb&) = delete;
+  Acb& operator=(const Acb&) = delete;
+};
+struct Arb {
+  arb_t v;
+  Arb() { arb_init(v); }
+  ~Arb() { arb_clear(v); }
+  Arb(const Arb&) = delete;
+  Arb& operator=(const Arb&) = delete;
+};
+
+std::string fmpz_to_string(const fmpz_t z);
+// Decimal text of an arb ball's midpoint with `digits` significant digits, in our style.
+std::string arb_decimal(const arb_t x, int digits);
+// Our style for a double: "%.{digits}g" with "e+" written "e" and no leading '+'.
+std::string double_decimal(double x, int digits);
+
+}  // namespace qc::number

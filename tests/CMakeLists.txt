@@ -1,0 +1,17 @@
+# Catch2 v2 unit tests, one executable per stage, plus golden and CLI tests.
+include(Catch)
+add_library(quatcalc_catch_main STATIC catch_main.cpp)
+target_link_libraries(quatcalc_catch_main PUBLIC Catch2::Catch2)
+
+function(quatcalc_unit_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE quatcalc_catch_main ${ARG_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 120)
+endfunction()
+
+foreach(part number algebra syntax eval print cli repl golden man fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,2 @@
+quatcalc_unit_test(test_algebra SOURCES test_algebra.cpp test_algebra_properties.cpp
+                   LIBS quatcalc_algebra quatcalc_print)

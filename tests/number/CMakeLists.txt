@@ -1,0 +1,2 @@
+quatcalc_unit_test(test_number SOURCES test_number.cpp test_number_functions.cpp test_number_print.cpp
+                   LIBS quatcalc_number quatcalc_print)
