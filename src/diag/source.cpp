@@ -1,0 +1,56 @@
+// Line table and byte-to-location mapping for a Source. Columns count code points by counting the
+// bytes that are not UTF-8 continuation bytes (10xxxxxx); the lexer has already rejected input that
+// is not UTF-8, and on such input this still gives a column near the offending byte.
+#include "diag/source.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace qc::diag {
+namespace {
+
+constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+
+int count_code_points(std::string_view bytes) {
+  return static_cast<int>(std::count_if(bytes.begin(), bytes.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
+}
+
+}  // namespace
+
+Source::Source(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
+  if (text_.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    throw std::length_error("source text '" + name_ + "' is larger than 4 GiB");
+  }
+  const auto size = static_cast<std::uint32_t>(text_.size());
+  line_starts_.push_back(text_.starts_with(byte_order_mark) ? byte_order_mark.size() : 0);
+  for (std::uint32_t i = 0; i < size; ++i) {
+    if (text_[i] == '\n' && i + 1 < size) line_starts_.push_back(i + 1);
+  }
+}
+
+Location Source::locate(std::uint32_t byte) const {
+  byte = std::min(byte, static_cast<std::uint32_t>(text_.size()));
+  const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), byte);
+  if (after == line_starts_.begin()) return {1, 1};  // inside the byte order mark
+  const int line = static_cast<int>(after - line_starts_.begin());
+  const std::string_view content = line_text(line);
+  const std::uint32_t start = line_starts_[line - 1];
+  const std::uint32_t stop = std::min(byte, start + static_cast<std::uint32_t>(content.size()));
+  return {line, 1 + count_code_points(content.substr(0, stop - start))};
+}
+
+std::string_view Source::line_text(int line) const {
+  if (line < 1 || line > line_count()) return {};
+  const std::size_t begin = line_starts_[line - 1];
+  const std::size_t end = line < line_count() ? line_starts_[line] : text_.size();
+  std::string_view content(text_.data() + begin, end - begin);
+  if (content.ends_with('\n')) content.remove_suffix(1);
+  if (content.ends_with('\r')) content.remove_suffix(1);
+  return content;
+}
+
+}  // namespace qc::diag

@@ -1,0 +1,50 @@
+// A named source text and the positions in it. Spans are byte ranges because the lexer works on
+// bytes; a Location is what a person reads: a line, and a column that counts code points, so the
+// 'x' of "π × x" is at column 5 although it is the seventh byte.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace qc::diag {
+
+// Byte range [begin, end) into Source::text().
+struct Span {
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  bool operator==(const Span&) const = default;
+};
+
+// 1-based; a tab counts as one column.
+struct Location {
+  int line;
+  int column;
+  bool operator==(const Location&) const = default;
+};
+
+class Source {
+ public:
+  // Throws std::length_error for a text a 32-bit Span cannot address.
+  Source(std::string name, std::string text);
+
+  const std::string& name() const { return name_; }
+  const std::string& text() const { return text_; }
+
+  // A byte at or past the end of a line (its "\r\n", or the end of the text) is one column past the
+  // line's last character; the end of a text that ends with a newline is on that newline's line.
+  // A leading UTF-8 byte order mark is not part of line 1.
+  Location locate(std::uint32_t byte) const;
+  // Without the newline and without a trailing '\r'; empty for a line that does not exist.
+  std::string_view line_text(int line) const;
+  int line_count() const { return static_cast<int>(line_starts_.size()); }
+
+ private:
+  std::string name_;
+  std::string text_;
+  // Byte offset where each line begins; a final newline does not begin another line.
+  std::vector<std::uint32_t> line_starts_;
+};
+
+}  // namespace qc::diag

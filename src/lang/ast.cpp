@@ -1,0 +1,28 @@
+// Names of the AST's operators, shared by the dump and anyone who reports an operator by kind.
+#include "lang/ast.hpp"
+
+namespace qc::lang {
+
+std::string_view name(UnaryOp op) {
+  switch (op) {
+    case UnaryOp::neg: return "neg";
+    case UnaryOp::plus: return "plus";
+    case UnaryOp::sqrt: return "sqrt";
+    case UnaryOp::degree: return "deg";
+  }
+  return "?";
+}
+
+std::string_view name(BinaryOp op) {
+  switch (op) {
+    case BinaryOp::add: return "+";
+    case BinaryOp::sub: return "-";
+    case BinaryOp::mul: return "*";
+    case BinaryOp::div: return "/";
+    case BinaryOp::pow: return "^";
+    case BinaryOp::cross: return "×";
+  }
+  return "?";
+}
+
+}  // namespace qc::lang

@@ -1,0 +1,111 @@
+// The syntax tree the parser builds and the evaluator walks. Nodes own their children through
+// unique_ptr and carry the span of their whole text (a parenthesised expression's span includes
+// the parentheses), so a runtime error can point at the exact subexpression. Number literals stay
+// text: the parser never makes numbers, the evaluator does.
+//
+// Depth is bounded by the parser (max_nesting and max_height in lang/parser.hpp), so recursive
+// walks over a tree from parse() cannot exhaust the stack.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "diag/diagnostic.hpp"
+#include "diag/source.hpp"
+
+namespace qc::lang {
+
+enum class UnaryOp { neg, plus, sqrt /* prefix √x */, degree /* postfix x° */ };
+enum class BinaryOp { add, sub, mul /* '*', '·' and implicit */, div, pow, cross /* '×' */ };
+
+// The names the AST dump uses: "neg" "plus" "sqrt" "deg", and "+" "-" "*" "/" "^" "×".
+std::string_view name(UnaryOp op);
+std::string_view name(BinaryOp op);
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+struct NumberLit {
+  std::string text;  // exactly as written: "3.25", ".5", "1e-3"
+};
+
+struct Name {
+  std::string name;  // pi, π, i, j, k, eps, ε, deg, ans and user names alike
+};
+
+struct Unary {
+  UnaryOp op;
+  ExprPtr operand;
+};
+
+struct Binary {
+  BinaryOp op;
+  ExprPtr lhs;
+  ExprPtr rhs;
+  bool implicit = false;  // implicit multiplication, as in 2i
+};
+
+struct Call {
+  std::string callee;
+  diag::Span callee_span;
+  std::vector<ExprPtr> args;
+};
+
+// (a, b, ...): two or more items; (x) is just x.
+struct Tuple {
+  std::vector<ExprPtr> items;
+};
+
+// [a, b, ...]: one or more items, nested brackets allowed.
+struct Bracket {
+  std::vector<ExprPtr> items;
+};
+
+struct Expr {
+  using Node = std::variant<NumberLit, Name, Unary, Binary, Call, Tuple, Bracket>;
+  diag::Span span;
+  Node node;
+};
+
+struct ExprStmt {
+  ExprPtr expr;
+};
+
+// x = expr
+struct Assign {
+  std::string name;
+  diag::Span name_span;
+  ExprPtr value;
+};
+
+// f(x, y) = expr
+struct FunctionDef {
+  std::string name;
+  diag::Span name_span;
+  std::vector<std::string> params;
+  std::vector<diag::Span> param_spans;
+  ExprPtr body;
+};
+
+// ":digits 20" is name "digits" and args {"20"}; the parser does not check the name.
+struct Command {
+  std::string name;
+  diag::Span name_span;
+  std::vector<std::string> args;
+  std::vector<diag::Span> arg_spans;
+};
+
+// A statement that failed to parse, kept in its place so later statements still run in order.
+struct Invalid {
+  diag::Diagnostic diagnostic;
+};
+
+struct Stmt {
+  diag::Span span;
+  std::variant<ExprStmt, Assign, FunctionDef, Command, Invalid> node;
+};
+
+}  // namespace qc::lang

@@ -1,0 +1,91 @@
+// Writes the S-expression form of the AST into one string; recursion depth is the tree's height,
+// which the parser bounds.
+#include "lang/dump.hpp"
+
+namespace qc::lang {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+// clang 14 does not deduce aggregate template arguments (C++20 P1816) yet.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+void write(std::string& out, const Expr& expr);
+
+void write_list(std::string& out, std::string_view head, const std::vector<ExprPtr>& items) {
+  out += '(';
+  out += head;
+  for (const ExprPtr& item : items) {
+    out += ' ';
+    write(out, *item);
+  }
+  out += ')';
+}
+
+void write(std::string& out, const Expr& expr) {
+  std::visit(Overloaded{
+                 [&](const NumberLit& n) { out += n.text; },
+                 [&](const Name& n) { out += n.name; },
+                 [&](const Unary& u) {
+                   out += '(';
+                   out += name(u.op);
+                   out += ' ';
+                   write(out, *u.operand);
+                   out += ')';
+                 },
+                 [&](const Binary& b) {
+                   out += '(';
+                   out += name(b.op);
+                   out += ' ';
+                   write(out, *b.lhs);
+                   out += ' ';
+                   write(out, *b.rhs);
+                   out += ')';
+                 },
+                 [&](const Call& c) { write_list(out, "call " + c.callee, c.args); },
+                 [&](const Tuple& t) { write_list(out, "tuple", t.items); },
+                 [&](const Bracket& b) { write_list(out, "bracket", b.items); },
+             },
+             expr.node);
+}
+
+std::string quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace
+
+std::string dump(const Expr& expr) {
+  std::string out;
+  write(out, expr);
+  return out;
+}
+
+std::string dump(const Stmt& stmt) {
+  return std::visit(Overloaded{
+                        [](const ExprStmt& s) { return dump(*s.expr); },
+                        [](const Assign& s) { return "(= " + s.name + ' ' + dump(*s.value) + ')'; },
+                        [](const FunctionDef& s) {
+                          std::string params;
+                          for (const std::string& p : s.params) params += (params.empty() ? "" : " ") + p;
+                          return "(def " + s.name + " (" + params + ") " + dump(*s.body) + ')';
+                        },
+                        [](const Command& s) {
+                          std::string out = "(:" + s.name;
+                          for (const std::string& a : s.args) out += ' ' + a;
+                          return out + ')';
+                        },
+                        [](const Invalid& s) { return "(error " + quoted(s.diagnostic.message) + ')'; },
+                    },
+                    stmt.node);
+}
+
+}  // namespace qc::lang

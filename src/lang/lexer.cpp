@@ -1,0 +1,371 @@
+// Lexer for the grammar's lexical section (grammar/quatcalc.ebnf); each function below opens with
+// the rule it implements, and a test checks that those rules and the file's agree.
+//
+// A :command's arguments are raw words (":load my-file.qc"), which expression tokens cannot
+// describe, so the lexer recognises a command line itself: a ':' that starts a statement. To know
+// where a statement starts it follows bracket depth the way the parser does: a newline separates
+// statements only outside brackets, and ';' always ends one.
+#include "lang/lexer.hpp"
+
+#include <deque>
+#include <memory>
+
+#include <array>
+#include <cstdio>
+
+namespace qc::lang {
+namespace {
+
+// Length in bytes of the valid UTF-8 sequence at `at`, or 0. Overlong forms, surrogates and code
+// points past U+10FFFF are invalid (RFC 3629, section 4).
+struct CodePoint {
+  char32_t value;
+  std::uint32_t length;
+};
+
+CodePoint decode(std::string_view text, std::size_t at) {
+  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
+  const unsigned lead = byte(at);
+  if (lead < 0x80) return {lead, 1};
+  std::uint32_t length = 0;
+  char32_t value = 0;
+  unsigned low = 0x80;
+  unsigned high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2, value = lead & 0x1F;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3, value = lead & 0x0F;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4, value = lead & 0x07;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return {0, 0};
+  }
+  for (std::uint32_t i = 1; i < length; ++i) {
+    const unsigned next = byte(at + i);
+    if (next < low || next > high) return {0, 0};
+    low = 0x80, high = 0xBF;
+    value = (value << 6) | (next & 0x3F);
+  }
+  return {value, length};
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_word_character(char c) { return is_letter(c) || is_digit(c) || c == '_'; }
+
+// Characters that would look like nothing, or like a space, inside quotes; they are shown by code
+// point instead.
+bool is_invisible(char32_t c) {
+  return c < 0x20 || (c >= 0x7F && c <= 0xA0) || c == 0xAD || (c >= 0x0300 && c <= 0x036F) ||
+         c == 0x1680 || c == 0x180E || (c >= 0x2000 && c <= 0x200F) || (c >= 0x2028 && c <= 0x202F) ||
+         (c >= 0x205F && c <= 0x206F) || c == 0x3000 || (c >= 0xFE00 && c <= 0xFE0F) || c == 0xFEFF ||
+         (c >= 0xFFF9 && c <= 0xFFFB) || (c >= 0xE000 && c <= 0xF8FF) || c >= 0xE0000;
+}
+
+std::string code_point_name(char32_t c) {
+  std::array<char, 16> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "U+%04X", static_cast<unsigned>(c));
+  return buffer.data();
+}
+
+struct Spelling {
+  std::string_view text;
+  TokenKind kind;
+};
+
+constexpr std::array<Spelling, 17> operators{{
+    {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"*", TokenKind::star},
+    {"·", TokenKind::middle_dot},   {"/", TokenKind::slash},         {"×", TokenKind::cross},
+    {"^", TokenKind::caret},        {"°", TokenKind::degree},        {"√", TokenKind::sqrt},
+    {"=", TokenKind::equals},       {",", TokenKind::comma},         {";", TokenKind::semicolon},
+    {":", TokenKind::colon},        {"(", TokenKind::left_paren},    {")", TokenKind::right_paren},
+    {"[", TokenKind::left_bracket}, {"]", TokenKind::right_bracket},
+}};
+
+constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+
+class Lexer {
+ public:
+  explicit Lexer(const diag::Source& source) : text_(source.text()) {}
+
+  // Lexes up to and including the next token (a command line may give several) onto tokens();
+  // false once end_of_input has been appended.
+  bool step() {
+    if (done_) return false;
+    if (!started_) {
+      started_ = true;
+      if (text_.starts_with(byte_order_mark)) pos_ = byte_order_mark.size();
+      line_length();
+    }
+    blank();
+    if (pos_ < text_.size()) {
+      token();
+    } else {
+      emit(TokenKind::end_of_input, pos_);
+      done_ = true;
+    }
+    return true;
+  }
+
+  std::deque<Token>& tokens() { return tokens_; }
+
+ private:
+  void token() {
+    // grammar: token ::= newline | number | identifier | command_line | operator
+    const char c = text_[pos_];
+    if (c == '\n' || rest().starts_with("\r\n")) return newline();
+    if (is_digit(c) || (c == '.' && is_digit(at(pos_ + 1)))) return number();
+    if (identifier_length() > 0) return identifier();
+    if (c == ':' && statement_start_) return command_line();
+    if (operator_token()) return;
+    if (bad_byte()) return;
+    unexpected_character();
+  }
+
+  void newline() {
+    // grammar: newline ::= [ CR ] LF
+    const std::size_t begin = pos_;
+    pos_ += text_[pos_] == '\r' ? 2 : 1;
+    emit(TokenKind::newline, begin);
+    line_length();
+  }
+
+  void number() {
+    // grammar: number ::= digit { digit } [ '.' { digit } ] [ exponent ] | '.' digit { digit } [ exponent ]
+    const std::size_t begin = pos_;
+    skip_digits();
+    if (at(pos_) == '.') {
+      ++pos_;
+      skip_digits();
+    }
+    pos_ += exponent(pos_);
+    if (at(pos_) == '.') {
+      // A second point ("1.2.3", "1e5.2") is a typo, not a number followed by something else.
+      while (pos_ < text_.size() && (is_word_character(text_[pos_]) || text_[pos_] == '.')) ++pos_;
+      return error(begin, "malformed number '" + std::string(text_.substr(begin, pos_ - begin)) + "'");
+    }
+    emit(TokenKind::number, begin);
+  }
+
+  std::size_t exponent(std::size_t begin) const {
+    // grammar: exponent ::= ( 'e' | 'E' ) [ '+' | '-' ] digit { digit }
+    // Only a complete exponent is taken, so "2eps" and "2e" are the number 2 and a name.
+    if (at(begin) != 'e' && at(begin) != 'E') return 0;
+    std::size_t end = begin + 1;
+    if (at(end) == '+' || at(end) == '-') ++end;
+    if (!is_digit(at(end))) return 0;
+    while (is_digit(at(end))) ++end;
+    return end - begin;
+  }
+
+  void identifier() {
+    // grammar: identifier ::= ( letter | '_' ) { letter | digit | '_' } | 'π' | 'ε'
+    const std::size_t begin = pos_;
+    pos_ += identifier_length();
+    emit(TokenKind::identifier, begin);
+  }
+
+  std::size_t identifier_length() const {
+    if (rest().starts_with("π") || rest().starts_with("ε")) return 2;
+    if (!is_letter(at(pos_)) && at(pos_) != '_') return 0;
+    std::size_t end = pos_ + 1;
+    while (end < text_.size() && is_word_character(text_[end])) ++end;
+    return end - pos_;
+  }
+
+  bool operator_token() {
+    // grammar: operator ::= '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
+    for (const Spelling& spelling : operators) {
+      if (rest().starts_with(spelling.text)) {
+        const std::size_t begin = pos_;
+        pos_ += spelling.text.size();
+        emit(spelling.kind, begin);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void command_line() {
+    // grammar: command_line ::= ':' blank [ identifier ] { blank word }
+    const std::size_t begin = pos_++;
+    emit(TokenKind::colon, begin);
+    blank();
+    if (identifier_length() > 0) identifier();
+    for (;;) {
+      blank();
+      if (pos_ >= text_.size() || text_[pos_] == '\n' || text_[pos_] == ';' || rest().starts_with("\r\n")) return;
+      word();
+    }
+  }
+
+  void word() {
+    // grammar: word ::= word_character { word_character }
+    const std::size_t begin = pos_;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ';' || c == '#' || c == '\0') break;
+      const CodePoint next = decode(text_, pos_);
+      if (next.length == 0) break;
+      pos_ += next.length;
+    }
+    if (pos_ > begin) {
+      emit(TokenKind::word, begin);
+    } else if (!bad_byte()) {
+      unexpected_character();  // a '\r' that does not end the line
+    }
+  }
+
+  void blank() {
+    // grammar: blank ::= { ' ' | TAB | comment }
+    while (pos_ < text_.size()) {
+      if (text_[pos_] == ' ' || text_[pos_] == '\t') {
+        ++pos_;
+      } else if (text_[pos_] == '#') {
+        comment();
+      } else {
+        return;
+      }
+    }
+  }
+
+  void comment() {
+    // grammar: comment ::= '#' { character - LF }
+    // The "\r" of a "\r\n" is left to the newline token, and a comment is checked like the rest of
+    // the input: its line is echoed in diagnostics.
+    ++pos_;
+    while (pos_ < text_.size() && text_[pos_] != '\n' && !rest().starts_with("\r\n")) {
+      if (!bad_byte()) pos_ += decode(text_, pos_).length;
+    }
+  }
+
+  // Called at the start of every line. A line this long is generated data or a mistake, and every
+  // diagnostic on it would echo it whole, so it is rejected whole, with an empty span at its start.
+  void line_length() {
+    std::size_t end = text_.find('\n', pos_);
+    if (end == std::string_view::npos) end = text_.size();
+    std::size_t length = end - pos_;
+    if (length > 0 && text_[end - 1] == '\r') --length;
+    if (length <= max_line_bytes) return;
+    error(pos_, "line too long (" + std::to_string(length) + " bytes; the limit is " +
+                    std::to_string(max_line_bytes) + ")");
+    pos_ = end;
+  }
+
+  bool bad_byte() {
+    const std::size_t begin = pos_;
+    if (text_[pos_] == '\0') {
+      ++pos_;
+      error(begin, "NUL byte in input");
+      return true;
+    }
+    if (decode(text_, pos_).length > 0) return false;
+    std::array<char, 8> hex{};
+    std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text_[pos_])));
+    ++pos_;
+    error(begin, std::string("invalid UTF-8 byte ") + hex.data());
+    return true;
+  }
+
+  void unexpected_character() {
+    const std::size_t begin = pos_;
+    const CodePoint c = decode(text_, pos_);
+    pos_ += c.length;
+    std::string message = "unexpected character ";
+    if (is_invisible(c.value)) {
+      message += code_point_name(c.value);
+    } else {
+      // (appended piece by piece: g++ 12 warns falsely on "literal" + std::string temporaries)
+      message += '\'';
+      message.append(text_.substr(begin, c.length));
+      message += '\'';
+      // Non-ASCII look-alikes ('−' U+2212 for '-') can only be told apart by their code point.
+      if (c.value >= 0x80) {
+        message += " (";
+        message += code_point_name(c.value);
+        message += ')';
+      }
+    }
+    error(begin, std::move(message));
+  }
+
+  // The token [begin, pos_).
+  void emit(TokenKind kind, std::size_t begin, std::string message = {}) {
+    const diag::Span span{static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(pos_)};
+    tokens_.push_back({kind, span, text_.substr(begin, pos_ - begin), std::move(message)});
+    track_statement_start(kind);
+  }
+
+  void error(std::size_t begin, std::string message) { emit(TokenKind::error, begin, std::move(message)); }
+
+  void track_statement_start(TokenKind kind) {
+    switch (kind) {
+      case TokenKind::left_paren:
+      case TokenKind::left_bracket: ++depth_; break;
+      case TokenKind::right_paren:
+      case TokenKind::right_bracket:
+        if (depth_ > 0) --depth_;
+        break;
+      case TokenKind::semicolon: depth_ = 0; break;
+      default: break;
+    }
+    statement_start_ = kind == TokenKind::semicolon || (kind == TokenKind::newline && depth_ == 0);
+  }
+
+  void skip_digits() {
+    while (is_digit(at(pos_))) ++pos_;
+  }
+  char at(std::size_t i) const { return i < text_.size() ? text_[i] : '\0'; }
+  std::string_view rest() const { return text_.substr(pos_); }
+
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  // A deque: appending keeps references to earlier tokens valid while the parser holds them.
+  std::deque<Token> tokens_;
+  bool started_ = false;
+  bool done_ = false;
+  int depth_ = 0;
+  bool statement_start_ = true;
+};
+
+}  // namespace
+
+struct TokenStream::Impl {
+  explicit Impl(const diag::Source& source) : lexer(source) {}
+  Lexer lexer;
+  std::size_t base = 0;  // the index of lexer.tokens().front()
+};
+
+TokenStream::TokenStream(const diag::Source& source) : impl_(std::make_unique<Impl>(source)) {}
+TokenStream::~TokenStream() = default;
+
+const Token& TokenStream::at(std::size_t i) {
+  std::deque<Token>& tokens = impl_->lexer.tokens();
+  while (i - impl_->base >= tokens.size()) {
+    if (!impl_->lexer.step()) return tokens.back();  // past the end: end_of_input again
+  }
+  return tokens[i - impl_->base];
+}
+
+void TokenStream::discard_before(std::size_t i) {
+  std::deque<Token>& tokens = impl_->lexer.tokens();
+  while (impl_->base < i && !tokens.empty()) {
+    tokens.pop_front();
+    ++impl_->base;
+  }
+}
+
+std::vector<Token> lex(const diag::Source& source) {
+  TokenStream stream(source);
+  std::vector<Token> out;
+  for (std::size_t i = 0;; ++i) {
+    out.push_back(stream.at(i));
+    if (out.back().kind == TokenKind::end_of_input) return out;
+  }
+}
+
+}  // namespace qc::lang

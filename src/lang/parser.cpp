@@ -1,0 +1,501 @@
+// Recursive descent over the lexer's tokens, one function per rule of grammar/quatcalc.ebnf, each
+// opening with its rule (a test checks the two agree). Operator precedence is the chain of rules
+// from `sum` down to `primary`.
+//
+// An error is thrown from where it is found up to the statement being parsed, which becomes an
+// Invalid statement; parsing resumes after the next ';' or the next newline outside brackets
+// (Crafting Interpreters' synchronisation), so each statement gets at most one diagnostic.
+// Newlines inside brackets are skipped as whitespace by peek(), which is why the parser, not the
+// lexer, decides whether a newline ends a statement.
+#include "lang/parser.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "lang/lexer.hpp"
+
+namespace qc::lang {
+namespace {
+
+struct SyntaxError {
+  diag::Diagnostic diagnostic;
+  bool incomplete;  // found the end of input inside an open bracket
+};
+
+// An expression under construction and its height, which the parser bounds (max_height).
+struct Parsed {
+  ExprPtr expr;
+  int height;
+};
+
+bool is_opener(TokenKind kind) { return kind == TokenKind::left_paren || kind == TokenKind::left_bracket; }
+bool is_closer(TokenKind kind) { return kind == TokenKind::right_paren || kind == TokenKind::right_bracket; }
+
+// Tokens that must be followed by an operand; a missing one is reported as "after 'op'".
+bool wants_operand(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::plus:
+    case TokenKind::minus:
+    case TokenKind::star:
+    case TokenKind::middle_dot:
+    case TokenKind::slash:
+    case TokenKind::cross:
+    case TokenKind::caret:
+    case TokenKind::sqrt:
+    case TokenKind::equals:
+    case TokenKind::comma: return true;
+    default: return false;
+  }
+}
+
+std::optional<BinaryOp> multiplicative(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::star:
+    case TokenKind::middle_dot: return BinaryOp::mul;
+    case TokenKind::slash: return BinaryOp::div;
+    case TokenKind::cross: return BinaryOp::cross;
+    default: return std::nullopt;
+  }
+}
+
+// How a token is named in a message: by what the user wrote, never by its kind.
+std::string describe(const Token& token) {
+  switch (token.kind) {
+    case TokenKind::number: return "number '" + std::string(token.text) + "'";
+    case TokenKind::identifier: return "name '" + std::string(token.text) + "'";
+    case TokenKind::newline: return "end of line";
+    case TokenKind::end_of_input: return "end of input";
+    default: return "'" + std::string(token.text) + "'";
+  }
+}
+
+diag::Span join(diag::Span first, diag::Span last) { return {first.begin, last.end}; }
+
+class Parser {
+ public:
+  explicit Parser(const diag::Source& source) : source_(source), tokens_(source) {}
+
+  // Hands each statement to `each` as soon as it is parsed, so that a script runs while it is
+  // read and its statements' trees are freed as it goes; stops early when `each` returns false.
+  // Returns whether the input ended inside an open bracket.
+  bool program(const std::function<bool(Stmt&)>& each) {
+    // grammar: program ::= [ statement ] { separator [ statement ] }
+    bool incomplete = false;
+    while (tokens_.at(pos_).kind != TokenKind::end_of_input) {
+      if (separator()) continue;
+      Stmt stmt = statement_or_invalid(incomplete);
+      tokens_.discard_before(pos_);
+      if (!each(stmt)) break;
+    }
+    return incomplete;
+  }
+
+ private:
+  // Counts one level of nesting for as long as it lives.
+  class Nesting {
+   public:
+    Nesting(Parser& parser, const Token& at) : parser_(parser) {
+      if (parser_.nesting_ == max_nesting) {
+        parser_.fail(at.span, "expression nested too deeply (limit " + std::to_string(max_nesting) + ")");
+      }
+      ++parser_.nesting_;
+    }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    ~Nesting() { --parser_.nesting_; }
+
+   private:
+    Parser& parser_;
+  };
+
+  bool separator() {
+    // grammar: separator ::= ';' | newline
+    const TokenKind kind = tokens_.at(pos_).kind;
+    if (kind != TokenKind::semicolon && kind != TokenKind::newline) return false;
+    ++pos_;
+    return true;
+  }
+
+  Stmt statement_or_invalid(bool& incomplete) {
+    const std::size_t first = pos_;
+    depth_ = 0;
+    previous_ = nullptr;
+    try {
+      Stmt stmt = statement();
+      end_of_statement();
+      return stmt;
+    } catch (SyntaxError& error) {
+      incomplete = error.incomplete;
+      synchronize();
+      std::uint32_t end = error.diagnostic.span.end;
+      if (previous_ != nullptr) end = std::max(end, previous_->span.end);
+      return {{tokens_.at(first).span.begin, end}, Invalid{std::move(error.diagnostic)}};
+    }
+  }
+
+  Stmt statement() {
+    // grammar: statement ::= command | function_def | assignment | expression
+    // The lexer has made a ':' at the start of a statement a command's, with words after it.
+    const Token& first = peek();
+    if (first.kind == TokenKind::colon) return command();
+    if (first.kind == TokenKind::identifier) {
+      if (function_def_ahead()) return function_def();
+      if (tokens_.at(pos_ + 1).kind == TokenKind::equals) return assignment();
+    }
+    Parsed expr = expression();
+    const diag::Span span = expr.expr->span;
+    return {span, ExprStmt{std::move(expr.expr)}};
+  }
+
+  Stmt command() {
+    // grammar: command ::= ':' identifier { word }
+    const Token& colon = advance();
+    const Token& name = peek();
+    if (name.kind != TokenKind::identifier) expected("a command name after ':'", name);
+    advance();
+    Command command{std::string(name.text), name.span, {}, {}};
+    while (peek().kind == TokenKind::word) {
+      const Token& word = advance();
+      command.args.emplace_back(word.text);
+      command.arg_spans.push_back(word.span);
+    }
+    return {join(colon.span, previous_->span), std::move(command)};
+  }
+
+  // Whether the statement is a name, '(', parameter names, ')' and '=': f(x) alone is a call, so
+  // the choice needs this look past the parameters before anything is parsed.
+  bool function_def_ahead() {
+    std::size_t i = pos_ + 1;
+    const auto next = [&] {
+      ++i;
+      while (tokens_.at(i).kind == TokenKind::newline) ++i;  // inside the parentheses
+    };
+    if (tokens_.at(i).kind != TokenKind::left_paren) return false;
+    next();
+    if (tokens_.at(i).kind == TokenKind::identifier) {
+      for (;;) {
+        next();
+        if (tokens_.at(i).kind != TokenKind::comma) break;
+        next();
+        if (tokens_.at(i).kind != TokenKind::identifier) return false;
+      }
+    }
+    return tokens_.at(i).kind == TokenKind::right_paren && tokens_.at(i + 1).kind == TokenKind::equals;
+  }
+
+  Stmt function_def() {
+    // grammar: function_def ::= identifier '(' [ identifier { ',' identifier } ] ')' '=' expression
+    // function_def_ahead() has checked the tokens up to '='.
+    const Token& name = advance();
+    advance();
+    FunctionDef def{std::string(name.text), name.span, {}, {}, nullptr};
+    while (peek().kind != TokenKind::right_paren) {
+      const Token& param = advance();
+      if (std::find(def.params.begin(), def.params.end(), param.text) != def.params.end()) {
+        fail(param.span, "duplicate parameter '" + std::string(param.text) + "'");
+      }
+      def.params.emplace_back(param.text);
+      def.param_spans.push_back(param.span);
+      if (peek().kind == TokenKind::comma) advance();
+    }
+    advance();
+    advance();
+    def.body = expression().expr;
+    const diag::Span span = join(name.span, def.body->span);
+    return {span, std::move(def)};
+  }
+
+  Stmt assignment() {
+    // grammar: assignment ::= identifier '=' expression
+    const Token& name = advance();
+    advance();
+    ExprPtr value = expression().expr;
+    const diag::Span span = join(name.span, value->span);
+    return {span, Assign{std::string(name.text), name.span, std::move(value)}};
+  }
+
+  void end_of_statement() {
+    const Token& next = peek();
+    switch (next.kind) {
+      case TokenKind::semicolon:
+      case TokenKind::newline:
+      case TokenKind::end_of_input: return;
+      case TokenKind::right_paren:
+      case TokenKind::right_bracket: fail(next.span, "unexpected '" + std::string(next.text) + "'");
+      case TokenKind::equals:
+        fail(next.span, "unexpected '=': only a name or a function head f(x, ...) can be assigned");
+      default: expected("an operator or end of statement", next);
+    }
+  }
+
+  // Skips the rest of a failed statement, up to ';', a newline outside brackets or the end.
+  void synchronize() {
+    for (;; ++pos_) {
+      const Token& token = tokens_.at(pos_);
+      if (token.kind == TokenKind::end_of_input || token.kind == TokenKind::semicolon) return;
+      if (token.kind == TokenKind::newline) {
+        if (depth_ == 0) return;
+        continue;
+      }
+      if (is_opener(token.kind)) {
+        ++depth_;
+      } else if (is_closer(token.kind) && depth_ > 0) {
+        --depth_;
+      }
+      previous_ = &token;
+    }
+  }
+
+  Parsed expression() {
+    // grammar: expression ::= sum
+    return sum();
+  }
+
+  Parsed sum() {
+    // grammar: sum ::= term { ( '+' | '-' ) term }
+    Parsed lhs = term();
+    for (;;) {
+      const Token& op = peek();
+      if (op.kind != TokenKind::plus && op.kind != TokenKind::minus) return lhs;
+      advance();
+      Parsed rhs = term();
+      lhs = binary(op.kind == TokenKind::plus ? BinaryOp::add : BinaryOp::sub, std::move(lhs), std::move(rhs), op);
+    }
+  }
+
+  Parsed term() {
+    // grammar: term ::= unary { ( '*' | '·' | '/' | '×' ) unary | implicit_factor }
+    Parsed lhs = unary();
+    for (;;) {
+      const Token& next = peek();
+      if (const std::optional<BinaryOp> op = multiplicative(next.kind)) {
+        advance();
+        Parsed rhs = unary();
+        lhs = binary(*op, std::move(lhs), std::move(rhs), next);
+      } else if (implicit_factor_ahead()) {
+        Parsed rhs = implicit_factor();
+        lhs = binary(BinaryOp::mul, std::move(lhs), std::move(rhs), next, true);
+      } else {
+        return lhs;
+      }
+    }
+  }
+
+  // Implicit multiplication ("2i", "3√2", "1/2 j") needs a number literal just before, on the same
+  // line, and a name, '√' or '(' just after. Anything else side by side ("x y", "2 3", "(1)(2)") is
+  // an error, so a missing operator is never silently read as a product.
+  bool implicit_factor_ahead() {
+    const TokenKind next = peek().kind;
+    return tokens_.at(pos_ - 1).kind == TokenKind::number &&
+           (next == TokenKind::identifier || next == TokenKind::sqrt || next == TokenKind::left_paren);
+  }
+
+  Parsed implicit_factor() {
+    // grammar: implicit_factor ::= power
+    return power();
+  }
+
+  Parsed unary() {
+    // grammar: unary ::= ( '-' | '+' ) unary | power
+    const Token& op = peek();
+    if (op.kind != TokenKind::minus && op.kind != TokenKind::plus) return power();
+    advance();
+    const Nesting nesting(*this, op);
+    Parsed operand = unary();
+    const diag::Span span = join(op.span, operand.expr->span);
+    const UnaryOp kind = op.kind == TokenKind::minus ? UnaryOp::neg : UnaryOp::plus;
+    return make(span, Unary{kind, std::move(operand.expr)}, operand.height, op);
+  }
+
+  Parsed power() {
+    // grammar: power ::= postfix [ '^' unary ]
+    Parsed base = postfix();
+    const Token& op = peek();
+    if (op.kind != TokenKind::caret) return base;
+    advance();
+    const Nesting nesting(*this, op);
+    Parsed exponent = unary();
+    return binary(BinaryOp::pow, std::move(base), std::move(exponent), op);
+  }
+
+  Parsed postfix() {
+    // grammar: postfix ::= prefix { '°' }
+    Parsed operand = prefix();
+    while (peek().kind == TokenKind::degree) {
+      const Token& op = advance();
+      const diag::Span span = join(operand.expr->span, op.span);
+      operand = make(span, Unary{UnaryOp::degree, std::move(operand.expr)}, operand.height, op);
+    }
+    return operand;
+  }
+
+  Parsed prefix() {
+    // grammar: prefix ::= '√' prefix | primary
+    const Token& op = peek();
+    if (op.kind != TokenKind::sqrt) return primary();
+    advance();
+    const Nesting nesting(*this, op);
+    Parsed operand = prefix();
+    const diag::Span span = join(op.span, operand.expr->span);
+    return make(span, Unary{UnaryOp::sqrt, std::move(operand.expr)}, operand.height, op);
+  }
+
+  Parsed primary() {
+    // grammar: primary ::= number | call | identifier | group | bracket
+    const Token& token = peek();
+    switch (token.kind) {
+      case TokenKind::number: advance(); return make(token.span, NumberLit{std::string(token.text)}, 0, token);
+      case TokenKind::identifier:
+        if (tokens_.at(pos_ + 1).kind == TokenKind::left_paren) return call();
+        advance();
+        return make(token.span, Name{std::string(token.text)}, 0, token);
+      case TokenKind::left_paren: return group();
+      case TokenKind::left_bracket: return bracket();
+      default: missing_operand(token);
+    }
+  }
+
+  Parsed call() {
+    // grammar: call ::= identifier '(' [ expression { ',' expression } ] ')'
+    const Token& callee = advance();
+    const Token& open = advance();
+    const Nesting nesting(*this, open);
+    Call call{std::string(callee.text), callee.span, {}};
+    int height = 0;
+    const Token& close = peek().kind == TokenKind::right_paren ? advance() : items(open, call.args, height);
+    return make(join(callee.span, close.span), std::move(call), height, close);
+  }
+
+  Parsed group() {
+    // grammar: group ::= '(' expression { ',' expression } ')'
+    // One item is that expression in parentheses, taking their span; two or more make a tuple.
+    const Token& open = advance();
+    const Nesting nesting(*this, open);
+    std::vector<ExprPtr> list;
+    int height = 0;
+    const Token& close = items(open, list, height);
+    const diag::Span span = join(open.span, close.span);
+    if (list.size() == 1) {
+      list.front()->span = span;
+      return {std::move(list.front()), height};
+    }
+    return make(span, Tuple{std::move(list)}, height, close);
+  }
+
+  Parsed bracket() {
+    // grammar: bracket ::= '[' expression { ',' expression } ']'
+    const Token& open = advance();
+    const Nesting nesting(*this, open);
+    std::vector<ExprPtr> list;
+    int height = 0;
+    const Token& close = items(open, list, height);
+    return make(join(open.span, close.span), Bracket{std::move(list)}, height, close);
+  }
+
+  // expression { ',' expression } up to the closer of `open`, which it consumes and returns;
+  // `height` becomes the tallest item's.
+  const Token& items(const Token& open, std::vector<ExprPtr>& list, int& height) {
+    const bool paren = open.kind == TokenKind::left_paren;
+    for (;;) {
+      Parsed item = expression();
+      height = std::max(height, item.height);
+      list.push_back(std::move(item.expr));
+      const Token& next = peek();
+      if (next.kind == TokenKind::comma) {
+        advance();
+      } else if (next.kind == (paren ? TokenKind::right_paren : TokenKind::right_bracket)) {
+        return advance();
+      } else {
+        const diag::Location at = source_.locate(open.span.begin);
+        expected(std::string(paren ? "')'" : "']'") + " to close '" + std::string(open.text) + "' at " +
+                     std::to_string(at.line) + ':' + std::to_string(at.column),
+                 next);
+      }
+    }
+  }
+
+  [[noreturn]] void missing_operand(const Token& found) {
+    if (previous_ != nullptr && wants_operand(previous_->kind)) {
+      const bool signed_root = previous_->kind == TokenKind::sqrt &&
+                               (found.kind == TokenKind::minus || found.kind == TokenKind::plus);
+      expected("an expression after '" + std::string(previous_->text) + "'", found,
+               signed_root ? " (put a signed operand in parentheses: √(-x))" : "");
+    }
+    if (is_closer(found.kind) && depth_ == 0) fail(found.span, "unexpected '" + std::string(found.text) + "'");
+    expected("an expression", found);
+  }
+
+  // A node over children whose tallest has `child_height`; `at` is the token blamed if it is too tall.
+  Parsed make(diag::Span span, Expr::Node node, int child_height, const Token& at) {
+    if (child_height >= max_height) {
+      fail(at.span, "expression too complex (more than " + std::to_string(max_height) + " nested operations)");
+    }
+    return {std::make_unique<Expr>(Expr{span, std::move(node)}), child_height + 1};
+  }
+
+  Parsed binary(BinaryOp op, Parsed lhs, Parsed rhs, const Token& at, bool implicit = false) {
+    const diag::Span span = join(lhs.expr->span, rhs.expr->span);
+    const int height = std::max(lhs.height, rhs.height);
+    return make(span, Binary{op, std::move(lhs.expr), std::move(rhs.expr), implicit}, height, at);
+  }
+
+  // The current token; inside brackets a newline is whitespace and is stepped over. An error token
+  // becomes the statement's diagnostic here, so every lexer error is reported where it stands.
+  const Token& peek() {
+    while (depth_ > 0 && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
+    const Token& token = tokens_.at(pos_);
+    if (token.kind == TokenKind::error) fail(token.span, token.message);
+    return token;
+  }
+
+  const Token& advance() {
+    const Token& token = peek();
+    if (is_opener(token.kind)) {
+      ++depth_;
+    } else if (is_closer(token.kind) && depth_ > 0) {
+      --depth_;
+    }
+    previous_ = &token;
+    if (token.kind != TokenKind::end_of_input) ++pos_;
+    return token;
+  }
+
+  // "expected WHAT, found TOKEN"; at a line end or the end of input the span is empty, there.
+  [[noreturn]] void expected(const std::string& what, const Token& found, std::string_view hint = {}) {
+    const bool at_end = found.kind == TokenKind::newline || found.kind == TokenKind::end_of_input;
+    const diag::Span span = at_end ? diag::Span{found.span.begin, found.span.begin} : found.span;
+    throw SyntaxError{{diag::Severity::error, span, "expected " + what + ", found " + describe(found) + std::string(hint)},
+                      found.kind == TokenKind::end_of_input && depth_ > 0};
+  }
+
+  [[noreturn]] void fail(diag::Span span, std::string message) {
+    throw SyntaxError{{diag::Severity::error, span, std::move(message)}, false};
+  }
+
+  const diag::Source& source_;
+  TokenStream tokens_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;                    // brackets open in the current statement
+  int nesting_ = 0;                  // see max_nesting
+  const Token* previous_ = nullptr;  // the last token the current statement consumed
+};
+
+}  // namespace
+
+ParseResult parse(const diag::Source& source) {
+  ParseResult result;
+  result.incomplete = Parser(source).program([&](Stmt& stmt) {
+    result.statements.push_back(std::move(stmt));
+    return true;
+  });
+  return result;
+}
+
+bool parse_each(const diag::Source& source, const std::function<bool(Stmt&)>& each) {
+  return Parser(source).program(each);
+}
+
+}  // namespace qc::lang

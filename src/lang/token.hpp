@@ -1,0 +1,45 @@
+// The tokens the lexer hands to the parser. A token is a kind and a span; its text is a view of the
+// source bytes, so a number literal reaches the parser (and the AST) exactly as it was written.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "diag/source.hpp"
+
+namespace qc::lang {
+
+enum class TokenKind {
+  number,
+  identifier,
+  word,  // one whitespace-separated argument of a :command
+  plus,
+  minus,
+  star,
+  middle_dot,
+  slash,
+  cross,
+  caret,
+  degree,
+  sqrt,
+  equals,
+  comma,
+  semicolon,
+  colon,
+  left_paren,
+  right_paren,
+  left_bracket,
+  right_bracket,
+  newline,
+  end_of_input,
+  error,  // input the lexer rejects; the parser turns it into the statement's diagnostic
+};
+
+struct Token {
+  TokenKind kind;
+  diag::Span span;
+  std::string_view text;  // the bytes of span; a view into the Source, which must outlive the token
+  std::string message;    // error tokens only, e.g. "NUL byte in input"
+};
+
+}  // namespace qc::lang
