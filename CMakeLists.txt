@@ -38,6 +38,4 @@ endif()
 add_subdirectory(bench)
 
 include(GNUInstallDirs)
-if(TARGET quatcalc)
-  install(TARGETS quatcalc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
+install(TARGETS quatcalc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,3 +1,5 @@
-# Benchmarks: built with the project, run by hand, never asserted in tests.
+# Benchmarks: built with the project, run by hand (bench/run), never asserted in tests.
 add_executable(bench_core bench_core.cpp)
 target_link_libraries(bench_core PRIVATE quatcalc_algebra quatcalc_print)
+
+add_executable(bench_measure measure.cpp)

@@ -3,6 +3,12 @@ include(Catch)
 add_library(quatcalc_catch_main STATIC catch_main.cpp)
 target_link_libraries(quatcalc_catch_main PUBLIC Catch2::Catch2)
 
+# Runs the real binary as a child process (CLI, golden and REPL tests).
+add_library(quatcalc_test_support STATIC support/subprocess.cpp)
+target_include_directories(quatcalc_test_support PUBLIC support)
+target_compile_definitions(quatcalc_test_support PUBLIC QUATCALC_BINARY="$<TARGET_FILE:quatcalc>"
+                           QUATCALC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 function(quatcalc_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

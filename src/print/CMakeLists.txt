@@ -1,4 +1,5 @@
-# Printers: numbers (and, as the language lands, values) to unicode, ascii and LaTeX text. They
-# format and never evaluate.
-add_library(quatcalc_print STATIC scalar.cpp)
+# Printers: numbers and values to unicode, ascii, LaTeX and JSON text. They format and never
+# evaluate. The scalar printer needs only number::Form; the value printer needs lang's values.
+add_library(quatcalc_print STATIC scalar.cpp value.cpp stream_output.cpp)
 target_include_directories(quatcalc_print PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quatcalc_print PUBLIC quatcalc_eval)

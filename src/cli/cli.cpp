@@ -1,0 +1,172 @@
+// Option parsing and dispatch. Usage errors (CLI11's own codes are 100–127) all exit 2; --
+// ends the options, so a file named like an option can still be run.
+#include "cli/cli.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "print/stream_output.hpp"
+#include "lang/dump.hpp"
+#include "lang/eval/interpreter.hpp"
+#include "lang/parser.hpp"
+#include "repl/repl.hpp"
+
+namespace qc::cli {
+
+namespace {
+
+constexpr int k_exit_usage = 2;
+
+struct Options {
+  std::vector<std::string> expressions;
+  std::vector<std::string> files;
+  std::string format = "unicode";
+  std::string notation = "pair";
+  int digits = 15;
+  bool approx = false;
+  bool rationalize = false;
+  bool dump_ast = false;
+  bool interactive = false;
+};
+
+// Colour only on a terminal, and never when NO_COLOR is set to anything but the empty string
+// (no-color.org).
+bool color_wanted(int fd) {
+  const char* no_color = std::getenv("NO_COLOR");
+  return isatty(fd) != 0 && (no_color == nullptr || *no_color == '\0');
+}
+
+bool read_file(const std::string& path, std::string& text) {
+  if (path == "-") {
+    std::ostringstream s;
+    s << std::cin.rdbuf();
+    text = s.str();
+    return true;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return !in.bad();
+}
+
+// --dump-ast: the parse tree of every statement, one S-expression a line.
+int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
+  lang::ParseResult parsed = lang::parse(*source);
+  int errors = 0;
+  for (const auto& stmt : parsed.statements) {
+    if (const auto* bad = std::get_if<lang::Invalid>(&stmt.node)) {
+      std::fputs(diag::render(*source, bad->diagnostic, color).c_str(), stderr);
+      ++errors;
+    } else {
+      std::puts(lang::dump(stmt).c_str());
+    }
+  }
+  return errors;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"quatcalc — an exact calculator for quaternions and dual quaternions", "quatcalc"};
+  app.set_version_flag("--version", std::string("quatcalc 0.1.0 (") + number::engine_version() + ")");
+  app.add_option("-e,--expression", opt.expressions, "evaluate STMTS (repeatable; run before FILEs)")
+      ->type_name("STMTS")
+      ->allow_extra_args(false);
+  app.add_option("FILE", opt.files, "script files to run in order, after the -e strings (- is stdin)")
+      ->option_text("...");
+  app.add_option("--format", opt.format, "output format")
+      ->check(CLI::IsMember({"unicode", "ascii", "latex", "json"}))
+      ->option_text("unicode|ascii|latex|json");
+  app.add_flag("--approx", opt.approx, "compute in double precision instead of exactly");
+  app.add_option("--digits", opt.digits, "significant digits of decimals (default 15)")
+      ->check(CLI::Range(1, 1000))
+      ->option_text("N (1 to 1000)");
+  app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
+      ->check(CLI::IsMember({"pair", "sum"}))
+      ->option_text("pair|sum");
+  app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
+  app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
+  app.add_flag("--interactive", opt.interactive, "run the REPL loop on standard input even if it is not a terminal")
+      ->group("");
+  app.footer(
+      "With neither -e nor FILE, a terminal starts the interactive REPL and any other standard input is "
+      "read as a script.\n"
+      "Exit status: 0 if every statement succeeded, 1 if any failed, 2 for a usage error (an unreadable FILE\n"
+      "included); an interactive session exits 0.\n"
+      "Example: quatcalc -e 'q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])'   prints (1/2, 1/√2, 1/2)\n"
+      "See quatcalc(1) and, inside quatcalc, :help.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "quatcalc: " << e.what() << "\nTry 'quatcalc --help'.\n";
+    return k_exit_usage;
+  }
+
+  lang::Session session;
+  session.settings.approximate = opt.approx;
+  session.settings.digits = opt.digits;
+  session.settings.rationalize = opt.rationalize;
+  session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
+  session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii
+                            : opt.format == "latex" ? lang::OutputFormat::latex
+                            : opt.format == "json"  ? lang::OutputFormat::json
+                                                    : lang::OutputFormat::unicode;
+  bool color = color_wanted(STDERR_FILENO);
+  print::StreamOutput out(session, stdout, stderr, color);
+
+  int errors = 0;
+  auto execute = [&](std::string name, std::string text) {
+    auto source = std::make_shared<const diag::Source>(std::move(name), std::move(text));
+    if (opt.dump_ast) {
+      errors += dump(source, color);
+      return;
+    }
+    errors += lang::run(session, source, out).errors;
+  };
+
+  bool stdin_terminal = isatty(STDIN_FILENO) != 0;
+  if (opt.expressions.empty() && opt.files.empty()) {
+    if (stdin_terminal || opt.interactive) {
+      repl::Options ro;
+      ro.history = false;
+      ro.line_editing = stdin_terminal && !opt.interactive;
+      ro.color = color_wanted(STDOUT_FILENO);
+      return repl::run(session, ro);
+    }
+    std::string text;
+    read_file("-", text);
+    execute("<stdin>", std::move(text));
+    return errors > 0 ? 1 : 0;
+  }
+  for (auto& e : opt.expressions) {
+    if (session.quit_requested) break;
+    execute("-e", e);
+  }
+  for (auto& f : opt.files) {
+    if (session.quit_requested) break;
+    std::string text;
+    if (!read_file(f, text)) {
+      std::cerr << "quatcalc: cannot read '" << f << "'\n";
+      return k_exit_usage;
+    }
+    execute(f == "-" ? "<stdin>" : f, std::move(text));
+  }
+  return errors > 0 ? 1 : 0;
+}
+
+}  // namespace qc::cli

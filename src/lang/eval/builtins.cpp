@@ -1,0 +1,291 @@
+// The built-in functions and constants. Each entry states its signature, its definition in the
+// document's notation and an example with its printed result; tests/eval runs every example, so
+// :help never shows an example that does not hold.
+#include "lang/eval/builtins.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "lang/eval/session.hpp"
+
+namespace qc::lang {
+
+namespace {
+
+using number::NumberError;
+
+const Number& scalar_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) != Kind::scalar)
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a scalar, got " + a_kind(args[i]));
+  return std::get<Number>(args[i]);
+}
+
+const Vector3& vector_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) != Kind::vector)
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a vector, got " + a_kind(args[i]));
+  return std::get<Vector3>(args[i]);
+}
+
+// A scalar function lifted from number::*.
+template <Number (*F)(const Number&)>
+Value scalar_fn(std::span<const Value> args, Session&, std::string_view name) {
+  return F(scalar_arg(args, 0, name, "the argument"));
+}
+
+#define QC_SCALAR(fn)                                                                         \
+  [](std::span<const Value> a, Session& s) -> Value { return scalar_fn<number::fn>(a, s, #fn); }
+
+Value conj_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  switch (kind_of(x)) {
+    case Kind::scalar: return x;
+    case Kind::vector: return Vector3(-std::get<Vector3>(x));
+    case Kind::quaternion: return std::get<Quaternion>(x).conj();
+    case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
+  }
+  return x;
+}
+
+Value qconj_fn(std::span<const Value> args, Session& s) {
+  if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).conj_quaternion();
+  return conj_fn(args, s);
+}
+
+Value dconj_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).conj_dual();
+  return args[0];  // no dual part to negate
+}
+
+Value inv_fn(std::span<const Value> args, Session&) {
+  return divide(Value(Number::integer(context_of(args[0]), 1)), args[0]);
+}
+
+Value norm_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  switch (kind_of(x)) {
+    case Kind::scalar: return abs(std::get<Number>(x));
+    case Kind::vector: {
+      const Vector3& v = std::get<Vector3>(x);
+      return sqrt(algebra::dot(v, v));
+    }
+    case Kind::quaternion: return std::get<Quaternion>(x).norm();
+    case Kind::dual_quaternion: {
+      // the dual number ‖q‖ + ε ⟨q, qε⟩/‖q‖, as the dual quaternion (‖q‖, 0, ⟨q, qε⟩/‖q‖, 0)
+      const DualQuaternion& d = std::get<DualQuaternion>(x);
+      Number n = d.real().norm();
+      if (n.is_zero()) throw NumberError("norm: the real part is zero, so the dual norm is undefined");
+      auto r = d.real().components(), e = d.dual().components();
+      Number inner = r[0] * e[0] + r[1] * e[1] + r[2] * e[2] + r[3] * e[3];
+      return DualQuaternion(Quaternion::real(n), Quaternion::real(inner / n));
+    }
+  }
+  return x;
+}
+
+Value norm2_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  switch (kind_of(x)) {
+    case Kind::scalar: return std::get<Number>(x) * std::get<Number>(x);
+    case Kind::vector: return algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x));
+    case Kind::quaternion: return std::get<Quaternion>(x).norm2();
+    case Kind::dual_quaternion: break;
+  }
+  throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
+}
+
+Value unit_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  switch (kind_of(x)) {
+    case Kind::scalar: {
+      const Number& s = std::get<Number>(x);
+      if (s.is_zero()) throw NumberError("unit: 0 has no direction");
+      return Number::integer(s.context(), s.sign());
+    }
+    case Kind::vector: {
+      const Vector3& v = std::get<Vector3>(x);
+      Number n = sqrt(algebra::dot(v, v));
+      if (n.is_zero()) throw NumberError("unit: the zero vector has no direction");
+      return Vector3(v / n);
+    }
+    case Kind::quaternion: return std::get<Quaternion>(x).normalized();
+    case Kind::dual_quaternion: {
+      const DualQuaternion& d = std::get<DualQuaternion>(x);
+      Number n = d.real().norm();
+      if (n.is_zero()) throw NumberError("unit: the real part is zero");
+      return d / n;
+    }
+  }
+  return x;
+}
+
+Value dot_fn(std::span<const Value> args, Session&) {
+  const Value &a = args[0], &b = args[1];
+  if (kind_of(a) == Kind::vector && kind_of(b) == Kind::vector)
+    return algebra::dot(std::get<Vector3>(a), std::get<Vector3>(b));
+  if (kind_of(a) == Kind::dual_quaternion || kind_of(b) == Kind::dual_quaternion)
+    throw TypeError("dot takes two vectors or two quaternions, got " + a_kind(a) + " and " + a_kind(b));
+  auto p = to_quaternion(a).components(), q = to_quaternion(b).components();
+  return p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
+}
+
+Value cross_fn(std::span<const Value> args, Session&) { return cross_product(args[0], args[1]); }
+
+Value rot_fn(std::span<const Value> args, Session&) {
+  return algebra::axis_angle(vector_arg(args, 0, "rot", "the axis"), scalar_arg(args, 1, "rot", "the angle"));
+}
+
+Value trans_fn(std::span<const Value> args, Session&) {
+  return DualQuaternion::translation(vector_arg(args, 0, "trans", "the translation"));
+}
+
+Value point_fn(std::span<const Value> args, Session&) {
+  return DualQuaternion::point(vector_arg(args, 0, "point", "the point"));
+}
+
+Value r_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) != Kind::quaternion && kind_of(args[0]) != Kind::scalar)
+    throw TypeError("R: the rotation must be a quaternion, got " + a_kind(args[0]));
+  Quaternion q = to_quaternion(args[0]);
+  switch (kind_of(args[1])) {
+    case Kind::vector: return algebra::rotate(q, std::get<Vector3>(args[1]));
+    case Kind::quaternion: return algebra::rotate(q, std::get<Quaternion>(args[1]));
+    default: break;
+  }
+  throw TypeError("R: x must be a vector or a quaternion, got " + a_kind(args[1]));
+}
+
+Value f_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) == Kind::vector)
+    throw TypeError("F: the transform must be a dual quaternion or a quaternion, got a vector");
+  DualQuaternion q = to_dual_quaternion(args[0]);
+  const Value& x = args[1];
+  if (kind_of(x) == Kind::vector) return algebra::transform(q, DualQuaternion::point(std::get<Vector3>(x)));
+  if (kind_of(x) == Kind::dual_quaternion) return algebra::transform(q, std::get<DualQuaternion>(x));
+  throw TypeError("F: x must be a vector (a point) or a dual quaternion, got " + a_kind(x));
+}
+
+Value re_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  if (kind_of(x) == Kind::dual_quaternion)
+    throw TypeError("re takes a scalar, vector or quaternion, got a dual quaternion (real() gives its quaternion part)");
+  return to_quaternion(x).scalar();
+}
+
+Value vec_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  if (kind_of(x) == Kind::dual_quaternion)
+    throw TypeError("vec takes a scalar, vector or quaternion, got a dual quaternion (real() gives its quaternion part)");
+  return to_quaternion(x).vector();
+}
+
+Value real_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).real();
+  return x;
+}
+
+Value dual_fn(std::span<const Value> args, Session&) {
+  const Value& x = args[0];
+  if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).dual();
+  return Number::integer(context_of(x), 0);
+}
+
+Value atan2_fn(std::span<const Value> args, Session&) {
+  return number::atan2(scalar_arg(args, 0, "atan2", "y"), scalar_arg(args, 1, "atan2", "x"));
+}
+
+Value approx_fn(std::span<const Value> args, Session&) { return to_approximate(args[0]); }
+
+const Builtin k_builtins[] = {
+    {"conj", 1, 1, "conj(x)", "conjugate; for a dual quaternion the document's combined conjugate",
+     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
+    {"qconj", 1, 1, "qconj(x)", "quaternion conjugate of both parts of a dual quaternion",
+     "(q, qε) ↦ (q̄, q̄ε)", "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
+    {"dconj", 1, 1, "dconj(x)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
+     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
+    {"inv", 1, 1, "inv(x)", "inverse; of a dual quaternion too (its real part must not be 0)",
+     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
+    {"norm", 1, 1, "norm(x)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖",
+     "‖q‖ = √(a² + ⟨v, v⟩)", "norm((1, (1, 1, 1)))", "2", norm_fn},
+    {"norm2", 1, 1, "norm2(x)", "squared norm ‖x‖² (stays rational for rational input)",
+     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
+    {"unit", 1, 1, "unit(x)", "x divided by its norm (a dual quaternion by its real part's norm)",
+     "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
+    {"dot", 2, 2, "dot(a, b)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
+     "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
+    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors (also written a × b)", "v × u",
+     "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
+    {"rot", 2, 2, "rot(axis, θ)", "the unit quaternion rotating by θ about axis (normalised)",
+     "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
+    {"trans", 1, 1, "trans(T)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)",
+     "trans([0, 2, 4])", "(1, 0, 0, (0, 1, 2))", trans_fn},
+    {"point", 1, 1, "point(x)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
+     "(1, 0, 0, (3, 1, 0))", point_fn},
+    {"R", 2, 2, "R(q, x)", "rotation of x (a vector or a quaternion) by q; returns x's kind",
+     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn},
+    {"F", 2, 2, "F(q̌, x)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
+     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
+    {"re", 1, 1, "re(q)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1", re_fn},
+    {"vec", 1, 1, "vec(q)", "the vector part v of q = (a, v)", "vec((a, v)) = v", "vec((1, (2, 3, 4)))",
+     "(2, 3, 4)", vec_fn},
+    {"real", 1, 1, "real(q̌)", "the real (quaternion) part q of q̌ = q + ε qε", "real(q + ε qε) = q",
+     "real((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4))", real_fn},
+    {"dual", 1, 1, "dual(q̌)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
+     "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
+    {"sqrt", 1, 1, "sqrt(x)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2",
+     QC_SCALAR(sqrt)},
+    {"sin", 1, 1, "sin(x)", "sine; exact at rational multiples of π", "sin x", "sin(π/6)", "1/2", QC_SCALAR(sin)},
+    {"cos", 1, 1, "cos(x)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2",
+     QC_SCALAR(cos)},
+    {"tan", 1, 1, "tan(x)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3",
+     QC_SCALAR(tan)},
+    {"asin", 1, 1, "asin(x)", "inverse sine, in [−π/2, π/2]", "asin x", "asin(1/2)", "π/6", QC_SCALAR(asin)},
+    {"acos", 1, 1, "acos(x)", "inverse cosine, in [0, π]", "acos x", "acos(-1/2)", "2π/3", QC_SCALAR(acos)},
+    {"atan", 1, 1, "atan(x)", "inverse tangent, in (−π/2, π/2)", "atan x", "atan(1)", "π/4", QC_SCALAR(atan)},
+    {"atan2", 2, 2, "atan2(y, x)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)",
+     "3π/4", atan2_fn},
+    {"approx", 1, 1, "approx(x)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
+     "≈0.333333333333333", approx_fn},
+};
+
+Value make_pi(Session& s) { return Number::pi(s.context); }
+Value make_deg(Session& s) { return Number::pi(s.context) / Number::integer(s.context, 180); }
+Value unit_quaternion(Session& s, int axis) {
+  Vector3 v = algebra::zero_vector(s.context);
+  v(axis) = Number::integer(s.context, 1);
+  return Quaternion::pure(std::move(v));
+}
+Value make_eps(Session& s) {
+  Quaternion zero = Quaternion::real(Number::integer(s.context, 0));
+  return DualQuaternion(zero, Quaternion::one(s.context));
+}
+
+const Constant k_constants[] = {
+    {"pi", "π, exact", make_pi},
+    {"π", "π, exact", make_pi},
+    {"i", "the quaternion unit i = (0, (1, 0, 0))", [](Session& s) { return unit_quaternion(s, 0); }},
+    {"j", "the quaternion unit j = (0, (0, 1, 0))", [](Session& s) { return unit_quaternion(s, 1); }},
+    {"k", "the quaternion unit k = (0, (0, 0, 1))", [](Session& s) { return unit_quaternion(s, 2); }},
+    {"eps", "the dual unit ε, ε² = 0", make_eps},
+    {"ε", "the dual unit ε, ε² = 0", make_eps},
+    {"deg", "one degree, π/180 (90deg = 90° = π/2)", make_deg},
+};
+
+}  // namespace
+
+std::span<const Builtin> builtins() { return k_builtins; }
+std::span<const Constant> constants() { return k_constants; }
+
+const Builtin* find_builtin(std::string_view name) {
+  for (const auto& b : k_builtins)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+const Constant* find_constant(std::string_view name) {
+  for (const auto& c : k_constants)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+}  // namespace qc::lang

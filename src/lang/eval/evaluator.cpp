@@ -1,0 +1,262 @@
+// Expression evaluation: literals become exact numbers here (the parser keeps them as text),
+// names resolve to parameters, variables, then constants; tuples take their meaning from the
+// kinds of their items.
+#include "lang/eval/evaluator.hpp"
+
+#include <algorithm>
+
+#include "lang/eval/builtins.hpp"
+
+namespace qc::lang {
+
+namespace {
+
+constexpr int k_max_call_depth = 100;
+
+const char* k_tuple_forms =
+    "a tuple is (a, v) with a scalar and a vector, (x, y, z), (w, x, y, z), (a, v, aε, vε), "
+    "(q, qε) with two quaternions, or eight scalars";
+
+// Optimal-string-alignment distance: insertions, deletions, substitutions and swaps of two
+// neighbours each cost 1, so "cso" is one step from "cos".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string suggest(const Session& session, const std::string& name, bool functions) {
+  std::vector<std::string> candidates;
+  if (functions) {
+    for (const auto& b : builtins()) candidates.emplace_back(b.name);
+    for (const auto& [n, f] : session.functions) candidates.push_back(n);
+  } else {
+    for (const auto& c : constants()) candidates.emplace_back(c.name);
+    for (const auto& [n, v] : session.variables) candidates.push_back(n);
+    candidates.emplace_back("ans");
+  }
+  std::string best;
+  std::size_t best_distance = name.size() <= 3 ? 1 : 2;
+  for (const auto& c : candidates) {
+    std::size_t d = edit_distance(name, c);
+    if (d <= best_distance && (best.empty() || d < best_distance)) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+Evaluator::Evaluator(Session& session, std::shared_ptr<const diag::Source> source)
+    : session_(session), source_(std::move(source)) {}
+
+void Evaluator::fail(diag::Span span, std::string message) const { throw EvalError{source_, span, std::move(message)}; }
+
+Value Evaluator::evaluate(const Expr& expr) { return eval(expr); }
+
+Value Evaluator::eval(const Expr& expr) {
+  if (session_.interrupt != nullptr && session_.interrupt->load())
+    throw EvalError{source_, expr.span, "interrupted", true};
+  try {
+    return std::visit(
+        [&](const auto& node) -> Value {
+          using T = std::decay_t<decltype(node)>;
+          if constexpr (std::is_same_v<T, NumberLit>) {
+            if (session_.settings.approximate) return Number::parse_double(session_.context, node.text);
+            return Number::parse_decimal(session_.context, node.text);
+          } else if constexpr (std::is_same_v<T, Name>) {
+            return eval_name(expr, node);
+          } else if constexpr (std::is_same_v<T, Unary>) {
+            return eval_unary(expr, node);
+          } else if constexpr (std::is_same_v<T, Binary>) {
+            return eval_binary(expr, node);
+          } else if constexpr (std::is_same_v<T, Call>) {
+            return eval_call(expr, node);
+          } else if constexpr (std::is_same_v<T, Tuple>) {
+            return eval_tuple(expr, node);
+          } else {
+            return eval_bracket(expr, node);
+          }
+        },
+        expr.node);
+  } catch (const number::NumberError& e) {
+    fail(expr.span, e.what());
+  } catch (const TypeError& e) {
+    fail(expr.span, e.what());
+  }
+}
+
+Value Evaluator::eval_name(const Expr& expr, const Name& name) {
+  if (params_ != nullptr)
+    if (auto p = params_->find(name.name); p != params_->end()) return p->second;
+  if (auto v = session_.variables.find(name.name); v != session_.variables.end()) return v->second;
+  if (name.name == "ans") {
+    if (!session_.ans) fail(expr.span, "'ans' has no value yet: no expression has been evaluated");
+    return *session_.ans;
+  }
+  if (const Constant* c = find_constant(name.name)) {
+    Value v = c->make(session_);
+    return session_.settings.approximate ? to_approximate(v) : v;
+  }
+  if (find_builtin(name.name) != nullptr || session_.functions.count(name.name) != 0)
+    fail(expr.span, "'" + name.name + "' is a function; call it as " + name.name + "(…)");
+  std::string hint = suggest(session_, name.name, false);
+  fail(expr.span, "unknown name '" + name.name + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+}
+
+Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
+  Value x = eval(*unary.operand);
+  switch (unary.op) {
+    case UnaryOp::neg: return negate(x);
+    case UnaryOp::plus: return x;
+    case UnaryOp::sqrt:
+      if (kind_of(x) != Kind::scalar) fail(expr.span, "√ takes a scalar, got " + a_kind(x));
+      return sqrt(std::get<Number>(x));
+    case UnaryOp::degree: {
+      if (kind_of(x) != Kind::scalar) fail(expr.span, "° takes a scalar angle, got " + a_kind(x));
+      Number deg = Number::pi(session_.context) / Number::integer(session_.context, 180);
+      return std::get<Number>(x) * (session_.settings.approximate ? deg.to_approximate() : deg);
+    }
+  }
+  return x;
+}
+
+Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
+  Value a = eval(*binary.lhs);
+  Value b = eval(*binary.rhs);
+  try {
+    switch (binary.op) {
+      case BinaryOp::add: return add(a, b);
+      case BinaryOp::sub: return subtract(a, b);
+      case BinaryOp::mul: return multiply(a, b);
+      case BinaryOp::div: return divide(a, b);
+      case BinaryOp::pow: return power(a, b);
+      case BinaryOp::cross: return cross_product(a, b);
+    }
+  } catch (const number::NumberError& e) {
+    // a failed division or inverse is the divisor's fault
+    fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
+  }
+  return a;
+}
+
+Value Evaluator::eval_call(const Expr& expr, const Call& call) {
+  if (auto f = session_.functions.find(call.callee); f != session_.functions.end()) {
+    const UserFunction& fn = f->second;
+    if (call.args.size() != fn.params.size())
+      fail(expr.span, call.callee + " takes " + std::to_string(fn.params.size()) + " argument" +
+                          (fn.params.size() == 1 ? "" : "s") + ", got " + std::to_string(call.args.size()));
+    if (call_depth_ >= k_max_call_depth)
+      fail(expr.span, "calls nested too deeply (limit " + std::to_string(k_max_call_depth) + ")");
+    std::map<std::string, Value> frame;
+    for (std::size_t i = 0; i < call.args.size(); ++i) frame.emplace(fn.params[i], eval(*call.args[i]));
+    // keep the function alive while its body runs, even if the body redefines it
+    UserFunction keep = fn;
+    Evaluator inner(session_, keep.source);
+    inner.params_ = &frame;
+    inner.call_depth_ = call_depth_ + 1;
+    try {
+      return inner.eval(*keep.body);
+    } catch (EvalError& e) {
+      // Ctrl-C is reported where the user's call is, without the chain of calls it stopped in.
+      if (e.interrupted) throw EvalError{source_, expr.span, e.message, true};
+      if (e.source == source_) throw;
+      // the error is inside the body: say so where the call is
+      fail(expr.span, "in " + call.callee + ": " + e.message);
+    }
+  }
+  const Builtin* b = find_builtin(call.callee);
+  if (b == nullptr) {
+    if (session_.variables.count(call.callee) != 0 || find_constant(call.callee) != nullptr)
+      fail(call.callee_span, "'" + call.callee + "' is not a function");
+    std::string hint = suggest(session_, call.callee, true);
+    fail(call.callee_span,
+         "unknown function '" + call.callee + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+  }
+  int n = static_cast<int>(call.args.size());
+  if (n < b->min_args || n > b->max_args)
+    fail(expr.span, std::string(b->name) + " takes " + std::to_string(b->min_args) + " argument" +
+                        (b->min_args == 1 ? "" : "s") + ": " + std::string(b->signature) + "; got " +
+                        std::to_string(n));
+  std::vector<Value> args;
+  args.reserve(call.args.size());
+  for (const auto& a : call.args) args.push_back(eval(*a));
+  return b->call(args, session_);
+}
+
+Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
+  std::vector<Value> items;
+  for (const auto& item : tuple.items) items.push_back(eval(*item));
+  auto all = [&](Kind k) {
+    return std::all_of(items.begin(), items.end(), [&](const Value& v) { return kind_of(v) == k; });
+  };
+  auto describe = [&] {
+    std::string s = "(";
+    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + std::string(kind_name(kind_of(items[i])));
+    return s + ")";
+  };
+  auto scalar = [&](std::size_t i) { return std::get<Number>(items[i]); };
+  // a vector slot of (a, v, aε, vε) also takes the document's 0 for the zero vector
+  auto vector_slot = [&](std::size_t i, Vector3& out) {
+    if (kind_of(items[i]) == Kind::vector) {
+      out = std::get<Vector3>(items[i]);
+      return true;
+    }
+    if (kind_of(items[i]) == Kind::scalar && scalar(i).is_zero()) {
+      out = algebra::zero_vector(session_.context);
+      return true;
+    }
+    return false;
+  };
+  switch (items.size()) {
+    case 2:
+      if (kind_of(items[0]) == Kind::scalar && kind_of(items[1]) == Kind::vector)
+        return Quaternion(scalar(0), std::get<Vector3>(items[1]));
+      if ((kind_of(items[0]) == Kind::quaternion || kind_of(items[1]) == Kind::quaternion) &&
+          kind_of(items[0]) != Kind::dual_quaternion && kind_of(items[1]) != Kind::dual_quaternion &&
+          kind_of(items[0]) != Kind::vector && kind_of(items[1]) != Kind::vector)
+        return DualQuaternion(to_quaternion(items[0]), to_quaternion(items[1]));
+      break;
+    case 3:
+      if (all(Kind::scalar)) return algebra::make_vector(scalar(0), scalar(1), scalar(2));
+      break;
+    case 4: {
+      if (all(Kind::scalar)) return Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3));
+      Vector3 v, v_eps;
+      if (kind_of(items[0]) == Kind::scalar && kind_of(items[2]) == Kind::scalar && vector_slot(1, v) &&
+          vector_slot(3, v_eps))
+        return DualQuaternion::from_parts(scalar(0), v, scalar(2), v_eps);
+      break;
+    }
+    case 8:
+      if (all(Kind::scalar))
+        return DualQuaternion(Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3)),
+                              Quaternion::from_components(scalar(4), scalar(5), scalar(6), scalar(7)));
+      break;
+    default: break;
+  }
+  fail(expr.span, "a tuple of " + describe() + " has no meaning: " + k_tuple_forms);
+}
+
+Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
+  std::vector<Value> items;
+  for (const auto& item : bracket.items) items.push_back(eval(*item));
+  if (items.size() == 3 &&
+      std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; }))
+    return algebra::make_vector(std::get<Number>(items[0]), std::get<Number>(items[1]), std::get<Number>(items[2]));
+  fail(expr.span, "a vector [x, y, z] takes three scalars, got " + std::to_string(items.size()) + " item" +
+                      (items.size() == 1 ? "" : "s") +
+                      (items.size() == 3 ? " that are not all scalars" : ""));
+}
+
+}  // namespace qc::lang

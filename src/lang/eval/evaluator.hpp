@@ -1,0 +1,48 @@
+// The evaluator: walks an expression's AST and returns its Value. It never formats; an error
+// throws EvalError carrying the span of the node that failed (and the source that span is in,
+// which for a user function's body is the text that defined it).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "diag/source.hpp"
+#include "lang/ast.hpp"
+#include "lang/eval/session.hpp"
+
+namespace qc::lang {
+
+struct EvalError {
+  std::shared_ptr<const diag::Source> source;
+  diag::Span span;
+  std::string message;
+  bool interrupted = false;  // stopped by Ctrl-C, not by the input
+};
+
+class Evaluator {
+ public:
+  Evaluator(Session& session, std::shared_ptr<const diag::Source> source);
+  Value evaluate(const Expr& expr);
+
+ private:
+  Value eval(const Expr& expr);
+  Value eval_name(const Expr& expr, const Name& name);
+  Value eval_unary(const Expr& expr, const Unary& unary);
+  Value eval_binary(const Expr& expr, const Binary& binary);
+  Value eval_call(const Expr& expr, const Call& call);
+  Value eval_tuple(const Expr& expr, const Tuple& tuple);
+  Value eval_bracket(const Expr& expr, const Bracket& bracket);
+  [[noreturn]] void fail(diag::Span span, std::string message) const;
+
+  Session& session_;
+  std::shared_ptr<const diag::Source> source_;
+  // the parameters of the user function whose body this evaluator runs (a body sees only its
+  // own parameters and the session's variables)
+  const std::map<std::string, Value>* params_ = nullptr;
+  int call_depth_ = 0;
+};
+
+// Names close to `name` among variables, functions, built-ins and constants, for "did you mean".
+std::string suggest(const Session& session, const std::string& name, bool functions);
+
+}  // namespace qc::lang

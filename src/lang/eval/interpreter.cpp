@@ -1,0 +1,124 @@
+// Statement execution: expression statements print, assignments and definitions bind, commands
+// change settings; every failure becomes one diagnostic for its statement and the run goes on.
+#include "lang/eval/interpreter.hpp"
+
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
+#include "lang/eval/evaluator.hpp"
+#include "lang/parser.hpp"
+
+namespace qc::lang {
+
+namespace {
+
+class Runner {
+ public:
+  Runner(Session& session, std::shared_ptr<const diag::Source> source, Output& out)
+      : session_(session), source_(std::move(source)), out_(out) {}
+
+  int errors = 0;
+
+  void statement(Stmt& stmt) {
+    session_.context.numeric_decisions = 0;
+    try {
+      std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
+    } catch (const EvalError& e) {
+      report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
+    }
+    if (session_.context.numeric_decisions > 0) {
+      report(*source_, diag::Severity::warning, stmt.span,
+             "Calcium could not decide whether a value is zero; quatcalc took it as zero because it is "
+             "below 2^-512 in magnitude");
+      session_.context.numeric_decisions = 0;
+    }
+  }
+
+ private:
+  void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
+    out_.diagnostic(source, diag::Diagnostic{severity, span, std::move(message)});
+    if (severity == diag::Severity::error) ++errors;
+  }
+
+  void run(Stmt&, ExprStmt& s) {
+    Value v = Evaluator(session_, source_).evaluate(*s.expr);
+    session_.ans = v;
+    out_.value(v);
+  }
+
+  // A name the language owns cannot be rebound: constants, ans, built-in functions.
+  void check_bindable(const std::string& name, diag::Span span, const char* what) {
+    if (find_constant(name) != nullptr || name == "ans")
+      throw EvalError{source_, span, "cannot use the constant '" + name + "' as " + what};
+    if (find_builtin(name) != nullptr)
+      throw EvalError{source_, span, "cannot use the built-in function '" + name + "' as " + what};
+  }
+
+  void run(Stmt&, Assign& s) {
+    check_bindable(s.name, s.name_span, "a variable");
+    Value v = Evaluator(session_, source_).evaluate(*s.value);
+    session_.functions.erase(s.name);
+    session_.variables.insert_or_assign(s.name, std::move(v));
+  }
+
+  void run(Stmt&, FunctionDef& s) {
+    check_bindable(s.name, s.name_span, "a function name");
+    for (std::size_t i = 0; i < s.params.size(); ++i) {
+      check_bindable(s.params[i], s.param_spans[i], "a parameter");
+      for (std::size_t j = 0; j < i; ++j)
+        if (s.params[j] == s.params[i])
+          throw EvalError{source_, s.param_spans[i], "parameter '" + s.params[i] + "' appears twice"};
+    }
+    session_.variables.erase(s.name);
+    session_.functions.insert_or_assign(
+        s.name, UserFunction{s.params, std::shared_ptr<const Expr>(std::move(s.body)), source_});
+  }
+
+  void run(Stmt&, Command& s) {
+    const CommandSpec* c = find_command(s.name);
+    if (c == nullptr) {
+      std::string known;
+      for (const auto& spec : commands()) known += (known.empty() ? ":" : ", :") + std::string(spec.name);
+      throw EvalError{source_, s.name_span, "unknown command ':" + s.name + "'; the commands are " + known};
+    }
+    try {
+      c->run(session_, s.args, out_);
+    } catch (const CommandError& e) {
+      diag::Span span = e.arg >= 0 && static_cast<std::size_t>(e.arg) < s.arg_spans.size() ? s.arg_spans[e.arg]
+                                                                                            : s.name_span;
+      throw EvalError{source_, span, e.what()};
+    }
+  }
+
+  void run(Stmt&, Invalid& s) {
+    out_.diagnostic(*source_, s.diagnostic);
+    ++errors;
+  }
+
+  Session& session_;
+  std::shared_ptr<const diag::Source> source_;
+  Output& out_;
+};
+
+}  // namespace
+
+RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out, bool stop_if_incomplete) {
+  Runner runner(session, source, out);
+  auto each = [&](Stmt& stmt) {
+    if (session.quit_requested) return false;
+    runner.statement(stmt);
+    // Ctrl-C stops the whole entry, not only the statement it interrupted.
+    return session.interrupt == nullptr || !session.interrupt->load();
+  };
+  if (stop_if_incomplete) {
+    // An entry still inside an open bracket runs nothing yet: the REPL reads another line.
+    ParseResult parsed = parse(*source);
+    if (parsed.incomplete) return RunResult{0, true};
+    for (Stmt& stmt : parsed.statements)
+      if (!each(stmt)) break;
+  } else {
+    parse_each(*source, each);
+  }
+  return RunResult{runner.errors, false};
+}
+
+}  // namespace qc::lang

@@ -1,0 +1,47 @@
+// The state of one quatcalc session: the number context, the settings the :commands change,
+// the variables and user functions. Passed by reference; nothing of it is global.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diag/source.hpp"
+#include "lang/ast.hpp"
+#include "lang/eval/value.hpp"
+
+namespace qc::lang {
+
+enum class Notation { pair, sum };
+enum class OutputFormat { unicode, ascii, latex, json };
+
+struct Settings {
+  bool approximate = false;  // :mode approx — literals and results as doubles
+  int digits = 15;           // significant digits of a decimal
+  Notation notation = Notation::pair;
+  OutputFormat format = OutputFormat::unicode;
+  bool rationalize = false;  // √2/2 rather than the document's 1/√2
+};
+
+struct UserFunction {
+  std::vector<std::string> params;
+  std::shared_ptr<const Expr> body;
+  std::shared_ptr<const diag::Source> source;  // the text the body's spans point into
+};
+
+class Session {
+ public:
+  number::Context context;
+  Settings settings;
+  std::map<std::string, Value> variables;
+  std::map<std::string, UserFunction> functions;
+  std::optional<Value> ans;
+  // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
+  std::atomic<bool>* interrupt = nullptr;
+  bool quit_requested = false;
+};
+
+}  // namespace qc::lang

@@ -1,0 +1,195 @@
+// Operators over Value: every binary operator first brings its operands to a common kind by the
+// promotion rules, then applies the algebra of that kind.
+#include "lang/eval/value.hpp"
+
+#include <algorithm>
+
+namespace qc::lang {
+
+using number::NumberError;
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::scalar: return "scalar";
+    case Kind::vector: return "vector";
+    case Kind::quaternion: return "quaternion";
+    case Kind::dual_quaternion: return "dual quaternion";
+  }
+  return "value";
+}
+
+std::string a_kind(Kind k) { return std::string("a ") + kind_name(k); }
+
+number::Context& context_of(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> number::Context& {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) return x.context();
+        else if constexpr (std::is_same_v<T, Vector3>) return x(0).context();
+        else return x.context();
+      },
+      v);
+}
+
+Quaternion to_quaternion(const Value& v) {
+  switch (kind_of(v)) {
+    case Kind::scalar: return Quaternion::real(std::get<Number>(v));
+    case Kind::vector: return Quaternion::pure(std::get<Vector3>(v));
+    case Kind::quaternion: return std::get<Quaternion>(v);
+    case Kind::dual_quaternion: break;
+  }
+  throw TypeError("a dual quaternion is not a quaternion");
+}
+
+DualQuaternion to_dual_quaternion(const Value& v) {
+  if (kind_of(v) == Kind::dual_quaternion) return std::get<DualQuaternion>(v);
+  Quaternion q = to_quaternion(v);
+  Quaternion zero = Quaternion::real(q.scalar().zero());
+  return DualQuaternion(std::move(q), std::move(zero));
+}
+
+bool is_exact(const Value& v) {
+  return std::visit(
+      [](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Vector3>) return algebra::is_exact(x);
+        else return x.is_exact();
+      },
+      v);
+}
+
+namespace {
+
+Vector3 approx(const Vector3& v) {
+  return algebra::make_vector(v(0).to_approximate(), v(1).to_approximate(), v(2).to_approximate());
+}
+Quaternion approx(const Quaternion& q) { return Quaternion(q.scalar().to_approximate(), approx(q.vector())); }
+DualQuaternion approx(const DualQuaternion& d) { return DualQuaternion(approx(d.real()), approx(d.dual())); }
+
+// The kind two operands meet at: the larger of the two, and at least a quaternion when a
+// vector meets anything but a vector.
+Kind common_kind(const Value& a, const Value& b) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  Kind k = std::max(ka, kb);
+  if (k == Kind::vector && ka != kb) return Kind::quaternion;  // scalar with vector
+  return k;
+}
+
+template <typename QuatOp, typename DualOp>
+Value promoted(const Value& a, const Value& b, QuatOp quat_op, DualOp dual_op) {
+  if (common_kind(a, b) == Kind::dual_quaternion) return dual_op(to_dual_quaternion(a), to_dual_quaternion(b));
+  return quat_op(to_quaternion(a), to_quaternion(b));
+}
+
+}  // namespace
+
+Value to_approximate(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> Value {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) return x.to_approximate();
+        else return approx(x);
+      },
+      v);
+}
+
+bool equal(const Value& a, const Value& b) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) == std::get<Number>(b);
+  if (ka == Kind::vector && kb == Kind::vector) return algebra::equal(std::get<Vector3>(a), std::get<Vector3>(b));
+  if (common_kind(a, b) == Kind::dual_quaternion) return to_dual_quaternion(a) == to_dual_quaternion(b);
+  return to_quaternion(a) == to_quaternion(b);
+}
+
+Value add(const Value& a, const Value& b) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) + std::get<Number>(b);
+  if (ka == Kind::vector && kb == Kind::vector) return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  return promoted(a, b, [](const Quaternion& p, const Quaternion& q) -> Value { return p + q; },
+                  [](const DualQuaternion& p, const DualQuaternion& q) -> Value { return p + q; });
+}
+
+Value negate(const Value& a) {
+  return std::visit([](const auto& x) -> Value { return -x; }, a);
+}
+
+Value subtract(const Value& a, const Value& b) { return add(a, negate(b)); }
+
+namespace {
+
+Value scale(const Number& s, const Value& x) {
+  return std::visit(
+      [&](const auto& v) -> Value {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, Vector3>) return Vector3(v * s);
+        else return s * v;
+      },
+      x);
+}
+
+Value inverse(const Value& b) {
+  switch (kind_of(b)) {
+    case Kind::scalar: {
+      const Number& s = std::get<Number>(b);
+      return s.one() / s;
+    }
+    case Kind::vector:
+    case Kind::quaternion: return to_quaternion(b).inverse();
+    case Kind::dual_quaternion: return std::get<DualQuaternion>(b).inverse();
+  }
+  return b;
+}
+
+}  // namespace
+
+Value multiply(const Value& a, const Value& b) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  if (ka == Kind::scalar) return scale(std::get<Number>(a), b);
+  if (kb == Kind::scalar) return scale(std::get<Number>(b), a);
+  return promoted(a, b, [](const Quaternion& p, const Quaternion& q) -> Value { return p * q; },
+                  [](const DualQuaternion& p, const DualQuaternion& q) -> Value { return p * q; });
+}
+
+Value divide(const Value& a, const Value& b) {
+  if (kind_of(b) == Kind::scalar) {
+    const Number& s = std::get<Number>(b);
+    if (s.is_zero()) throw NumberError("division by zero");
+    return scale(s.one() / s, a);
+  }
+  return multiply(a, inverse(b));
+}
+
+Value power(const Value& a, const Value& b) {
+  if (kind_of(b) != Kind::scalar)
+    throw TypeError("the exponent of ^ must be a scalar, not " + a_kind(b));
+  const Number& e = std::get<Number>(b);
+  if (kind_of(a) == Kind::scalar) return pow(std::get<Number>(a), e);
+  long n;
+  if (!e.to_long(n))
+    throw TypeError("a power of " + a_kind(a) + " needs an integer exponent");
+  number::Context& ctx = context_of(a);
+  if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
+    throw NumberError("exponent " + std::to_string(n) + " is past the limit of " +
+                      std::to_string(ctx.limits.max_exponent));
+  Value base = kind_of(a) == Kind::vector ? Value(to_quaternion(a)) : a;
+  if (n < 0) base = inverse(base);
+  // square and multiply
+  Value result = kind_of(base) == Kind::dual_quaternion
+                     ? Value(DualQuaternion::rotation(Quaternion::one(ctx)))
+                     : Value(Quaternion::one(ctx));
+  unsigned long m = n < 0 ? 0UL - static_cast<unsigned long>(n) : static_cast<unsigned long>(n);
+  while (m != 0) {
+    if (m & 1) result = multiply(result, base);
+    m >>= 1;
+    if (m != 0) base = multiply(base, base);
+  }
+  return result;
+}
+
+Value cross_product(const Value& a, const Value& b) {
+  if (kind_of(a) != Kind::vector || kind_of(b) != Kind::vector)
+    throw TypeError("× needs two vectors, got " + a_kind(a) + " and " + a_kind(b));
+  return algebra::cross(std::get<Vector3>(a), std::get<Vector3>(b));
+}
+
+}  // namespace qc::lang

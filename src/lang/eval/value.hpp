@@ -1,0 +1,55 @@
+// The values a quatcalc expression can have: a closed variant, so that a kind forgotten in an
+// operator or a printer is a compile error (std::visit), and the promotion rules of the language
+// in one place.
+//
+// Promotion, as the language reference states it: a scalar is a real quaternion (s, 0); a vector
+// is the pure quaternion (0, v) as soon as it meets a quaternion; a quaternion is a dual quaternion
+// with zero dual part (q, 0) as soon as it meets a dual quaternion.
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "algebra/algebra.hpp"
+
+namespace qc::lang {
+
+using algebra::DualQuaternion;
+using algebra::Quaternion;
+using algebra::Vector3;
+using number::Number;
+
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion>;
+
+enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3 };
+
+inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
+// "scalar", "vector", "quaternion", "dual quaternion"
+const char* kind_name(Kind k);
+// With its article, for messages: "a scalar", "a dual quaternion".
+std::string a_kind(Kind k);
+inline std::string a_kind(const Value& v) { return a_kind(kind_of(v)); }
+
+Quaternion to_quaternion(const Value& v);          // scalar, vector or quaternion
+DualQuaternion to_dual_quaternion(const Value& v);  // any kind
+bool is_exact(const Value& v);
+Value to_approximate(const Value& v);
+bool equal(const Value& a, const Value& b);  // after promotion
+number::Context& context_of(const Value& v);
+
+// The language's operators, with its promotion rules; a type error throws TypeError.
+struct TypeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+Value add(const Value& a, const Value& b);
+Value subtract(const Value& a, const Value& b);
+Value multiply(const Value& a, const Value& b);
+// a / b is right division a·b⁻¹ (a scalar divisor divides every component).
+Value divide(const Value& a, const Value& b);
+Value negate(const Value& a);
+// x^y: scalars any real power (number::pow); quaternions and dual quaternions an integer power
+// (negative means the inverse's power).
+Value power(const Value& a, const Value& b);
+Value cross_product(const Value& a, const Value& b);
+
+}  // namespace qc::lang

@@ -1,0 +1,32 @@
+// The Output of script and one-shot mode: values to stdout, diagnostics to stderr rendered with
+// their caret line, or — with --format json — one JSON object per line on stdout for values and
+// errors alike, in the order they happen. Used by the CLI and the REPL alike.
+#pragma once
+
+#include <cstdio>
+
+#include "lang/eval/interpreter.hpp"
+
+namespace qc::print {
+
+class StreamOutput : public lang::Output {
+ public:
+  StreamOutput(lang::Session& session, std::FILE* out, std::FILE* err, bool color)
+      : session_(session), out_(out), err_(err), color_(color) {}
+
+  void value(const lang::Value& v) override;
+  void named_value(const std::string& name, const lang::Value& v) override;
+  void text(std::string_view text) override;
+  void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override;
+
+ private:
+  bool json() const { return session_.settings.format == lang::OutputFormat::json; }
+  void write(std::FILE* f, std::string_view s);
+
+  lang::Session& session_;
+  std::FILE* out_;
+  std::FILE* err_;
+  bool color_;
+};
+
+}  // namespace qc::print

@@ -1,0 +1,242 @@
+// Value printers. The structure (tuples, the 0 zero-vector rule, sum-notation terms) is written
+// once here; the flavour only changes glyphs through format_scalar and the few symbols below.
+#include "print/value.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace qc::print {
+
+namespace {
+
+using lang::DualQuaternion;
+using lang::Kind;
+using lang::Quaternion;
+using lang::Value;
+using lang::Vector3;
+using number::Number;
+
+class ValueWriter {
+ public:
+  explicit ValueWriter(const Style& style) : style_(style) {}
+
+  std::string value(const Value& v) {
+    switch (lang::kind_of(v)) {
+      case Kind::scalar: return scalar(std::get<Number>(v), 0.0);
+      case Kind::vector: {
+        const Vector3& x = std::get<Vector3>(v);
+        return vector(x, magnitude({&x(0), &x(1), &x(2)}));
+      }
+      case Kind::quaternion: return quaternion(std::get<Quaternion>(v));
+      case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
+    }
+    return {};
+  }
+
+ private:
+  // An approximate component below the shown precision of the largest one in its tuple is
+  // rounding noise (q x q⁻¹ in doubles leaves −5.55e-17 where 0 belongs): it prints as 0.
+  double magnitude(std::initializer_list<const Number*> xs) const {
+    double m = 0.0;
+    for (const Number* x : xs)
+      if (!x->is_exact()) m = std::max(m, std::fabs(x->to_double()));
+    return m;
+  }
+
+  bool is_noise(const Number& x, double scale) const {
+    return !x.is_exact() && scale > 0.0 && std::fabs(x.to_double()) < scale * std::pow(10.0, -(style_.digits - 1));
+  }
+
+  bool is_zero(const Number& x, double scale) const { return is_noise(x, scale) || x.is_zero(); }
+
+  number::Form form(const Number& x, double scale) const {
+    if (is_noise(x, scale)) return number::Form::integer("0");
+    return x.form(style_.digits, style_.rationalize);
+  }
+
+  std::string scalar(const Number& x, double scale) const {
+    return format_scalar(form(x, scale), ScalarStyle{style_.flavour, style_.mark_approximate});
+  }
+
+  std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
+  std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
+
+  std::string vector(const Vector3& x, double scale) const {
+    return open() + scalar(x(0), scale) + ", " + scalar(x(1), scale) + ", " + scalar(x(2), scale) + close();
+  }
+
+  std::string quaternion(const Quaternion& q) {
+    const Vector3& v = q.vector();
+    double scale = magnitude({&q.scalar(), &v(0), &v(1), &v(2)});
+    if (style_.notation == Notation::sum) return sum(q, scale);
+    return open() + scalar(q.scalar(), scale) + ", " + vector(v, scale) + close();
+  }
+
+  std::string dual_quaternion(const DualQuaternion& d) {
+    const Vector3 &v = d.real().vector(), &w = d.dual().vector();
+    double scale = magnitude({&d.real().scalar(), &v(0), &v(1), &v(2), &d.dual().scalar(), &w(0), &w(1), &w(2)});
+    if (style_.notation == Notation::sum) {
+      bool real_zero = quaternion_zero(d.real(), scale), dual_zero = quaternion_zero(d.dual(), scale);
+      std::string eps = style_.flavour == Flavour::ascii ? "eps" : style_.flavour == Flavour::latex ? "\\varepsilon" : "ε";
+      std::string mul = style_.flavour == Flavour::latex ? " " : "*";
+      std::string dual_part = eps + mul + open() + sum(d.dual(), scale) + close();
+      if (dual_zero) return sum(d.real(), scale);
+      if (real_zero) return dual_part;
+      return sum(d.real(), scale) + " + " + dual_part;
+    }
+    // A zero vector is written 0, as the document writes the point (1, 0, 0, x) — but not both
+    // at once: (a, 0, aε, 0) would read back as the quaternion (w, x, y, z).
+    bool both_zero = vector_zero(v, scale) && vector_zero(w, scale);
+    auto slot = [&](const Vector3& x, bool first) {
+      return vector_zero(x, scale) && !(both_zero && first) ? std::string("0") : vector(x, scale);
+    };
+    return open() + scalar(d.real().scalar(), scale) + ", " + slot(v, true) + ", " +
+           scalar(d.dual().scalar(), scale) + ", " + slot(w, false) + close();
+  }
+
+  bool vector_zero(const Vector3& x, double scale) const {
+    return is_zero(x(0), scale) && is_zero(x(1), scale) && is_zero(x(2), scale);
+  }
+  bool quaternion_zero(const Quaternion& q, double scale) const {
+    return is_zero(q.scalar(), scale) && vector_zero(q.vector(), scale);
+  }
+
+  // a + x i + y j + z k: zero terms left out, a unit coefficient not written, a negative one
+  // joined with " - "; 0 when every term is zero.
+  std::string sum(const Quaternion& q, double scale) const {
+    static const char* units[] = {"", "i", "j", "k"};
+    auto c = q.components();
+    std::string out;
+    for (int n = 0; n < 4; ++n) {
+      if (is_zero(c[n], scale)) continue;
+      number::Form f = form(c[n], scale);
+      bool negative = f.is_negative();
+      if (negative) f = negated(std::move(f));
+      std::string term;
+      bool unit_coefficient = f.kind == number::Form::Kind::integer && f.text == "1";
+      if (n == 0) {
+        term = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+      } else if (unit_coefficient) {
+        term = units[n];
+      } else {
+        std::string coefficient = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+        // a coefficient that is itself a sum needs parentheses to stay one factor
+        if (f.kind == number::Form::Kind::add) coefficient = open() + coefficient + close();
+        // "1/√2 i" reads back by implicit multiplication after a number; "π i" would not
+        bool ends_in_digit = !coefficient.empty() && std::isdigit(static_cast<unsigned char>(coefficient.back()));
+        const char* times = style_.flavour == Flavour::ascii   ? "*"
+                            : style_.flavour == Flavour::latex ? " "
+                            : ends_in_digit                    ? " "
+                                                               : "·";
+        term = coefficient + times + units[n];
+      }
+      if (out.empty())
+        out = (negative ? "-" : "") + term;
+      else
+        out += (negative ? " - " : " + ") + term;
+    }
+    return out.empty() ? "0" : out;
+  }
+
+  static number::Form negated(number::Form f) {
+    if (f.kind == number::Form::Kind::neg) return std::move(f.args[0]);
+    f.text.erase(0, 1);  // a negative decimal
+    return f;
+  }
+
+  const Style& style_;
+};
+
+// A double with 17 significant digits; an exact value too large for a double is null (JSON
+// has no infinity).
+std::string json_number(const Number& x) {
+  double d = x.to_double();
+  if (!std::isfinite(d)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  return buf;
+}
+
+const char* json_type(Kind k) {
+  switch (k) {
+    case Kind::scalar: return "scalar";
+    case Kind::vector: return "vector";
+    case Kind::quaternion: return "quaternion";
+    case Kind::dual_quaternion: return "dualquat";
+  }
+  return "";
+}
+
+}  // namespace
+
+Style style_for(const lang::Settings& settings) {
+  Style s;
+  switch (settings.format) {
+    case lang::OutputFormat::ascii: s.flavour = Flavour::ascii; break;
+    case lang::OutputFormat::latex: s.flavour = Flavour::latex; break;
+    default: s.flavour = Flavour::unicode; break;
+  }
+  s.notation = settings.notation == lang::Notation::sum ? Notation::sum : Notation::pair;
+  s.digits = settings.digits;
+  s.rationalize = settings.rationalize;
+  s.mark_approximate = !settings.approximate;
+  return s;
+}
+
+std::string format_value(const lang::Value& value, const Style& style) { return ValueWriter(style).value(value); }
+
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (unsigned char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string format_json(const lang::Value& value, const Style& style) {
+  Style text_style = style;
+  text_style.flavour = Flavour::unicode;
+  std::string numbers;
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) {
+          numbers = json_number(x);
+        } else {
+          std::string items;
+          auto add = [&](const Number& n) { items += (items.empty() ? "" : ", ") + json_number(n); };
+          if constexpr (std::is_same_v<T, Vector3>) {
+            for (int i = 0; i < 3; ++i) add(x(i));
+          } else {
+            for (const auto& n : x.components()) add(n);
+          }
+          numbers = "[" + items + "]";
+        }
+      },
+      value);
+  return std::string("{\"type\": \"") + json_type(lang::kind_of(value)) + "\", \"text\": " +
+         json_string(format_value(value, text_style)) + ", \"exact\": " + (lang::is_exact(value) ? "true" : "false") +
+         ", \"value\": " + numbers + "}";
+}
+
+std::string format_json_diagnostic(std::string_view severity, std::string_view message, int line, int column) {
+  return std::string("{").append(json_string(severity)) + ": " + json_string(message) + ", \"line\": " + std::to_string(line) +
+         ", \"column\": " + std::to_string(column) + "}";
+}
+
+}  // namespace qc::print

@@ -1,0 +1,163 @@
+// The command line through the real binary: exit codes, -e and FILE order, stdin mode, JSON,
+// diagnostics with caret lines, usage errors.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "subprocess.hpp"
+
+using qc::test::Completed;
+
+namespace {
+
+Completed quatcalc(const std::vector<std::string>& args, const std::string& input = {}) {
+  return qc::test::run_process(qc::test::quatcalc_path(), args, input, {"NO_COLOR=1"});
+}
+
+std::string example(const std::string& name) { return qc::test::source_dir() + "/examples/" + name; }
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  std::string path = "/tmp/quatcalc-test-" + std::to_string(::getpid()) + "-" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("one-shot -e prints values and exits 0", "[cli]") {
+  auto r = quatcalc({"-e", "q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "(1/2, 1/√2, 1/2)\n");
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("expressions run before files, in one session", "[cli]") {
+  std::string f = temp_file("order.qc", "x + 1\n");
+  auto r = quatcalc({f, "-e", "x = 41", "-e", "x"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "41\n42\n");
+  std::remove(f.c_str());
+}
+
+TEST_CASE("an error reports FILE:LINE:COL, the line and a caret, and later statements run", "[cli]") {
+  std::string f = temp_file("err.qc", "1 + 1\n  2 * (3 +\n\t1)/0\nfoo(2)\n3\n");
+  auto r = quatcalc({f});
+  CHECK(r.status == 1);
+  CHECK(r.out == "2\n3\n");
+  // inside the bracket opened on line 2 the newline is a space: the statement ends on line 3
+  CHECK(r.err == f + ":3:5: error: division by zero\n\t1)/0\n\t   ^\n" + f +
+                     ":4:1: error: unknown function 'foo'\nfoo(2)\n^~~\n");
+  // a bracket left open says where it was opened; the next statement still runs
+  r = quatcalc({"-e", "1; (2 +\n3; 4"});
+  CHECK(r.status == 1);
+  CHECK(r.out == "1\n4\n");
+  CHECK(r.err.find("error: expected ')' to close '(' at 1:4") != std::string::npos);
+  std::remove(f.c_str());
+}
+
+TEST_CASE("the caret counts code points and copies tabs", "[cli]") {
+  auto r = quatcalc({"-e", "\tπ + √2 + foo"});
+  CHECK(r.status == 1);
+  CHECK(r.err == "-e:1:11: error: unknown name 'foo'\n\tπ + √2 + foo\n\t         ^~~\n");
+}
+
+TEST_CASE("stdin that is not a terminal is a script: no prompt, no echo", "[cli]") {
+  auto r = quatcalc({}, "x = 2\nx * i\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "(0, (2, 0, 0))\n");
+  r = quatcalc({"-"}, "1/0\n");
+  CHECK(r.status == 1);
+  CHECK(r.err.rfind("<stdin>:1:3: error: division by zero\n", 0) == 0);
+}
+
+TEST_CASE("exit status 2 for usage errors", "[cli]") {
+  CHECK(quatcalc({"--bogus"}).status == 2);
+  CHECK(quatcalc({"--format", "xml", "-e", "1"}).status == 2);
+  CHECK(quatcalc({"--digits", "0", "-e", "1"}).status == 2);
+  CHECK(quatcalc({"--digits", "abc", "-e", "1"}).status == 2);
+  CHECK(quatcalc({"-e"}).status == 2);
+  auto r = quatcalc({"/nonexistent/file.qc"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot read '/nonexistent/file.qc'\n");
+  // after --, a name that looks like an option is a file
+  r = quatcalc({"--", "--version"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot read '--version'\n");
+}
+
+TEST_CASE("help and version flags", "[cli]") {
+  auto r = quatcalc({"--help"});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("--format") != std::string::npos);
+  CHECK(r.out.find("Exit status: 0 if every statement succeeded") != std::string::npos);
+  CHECK(r.out.find("--dump-ast") == std::string::npos);  // hidden
+  r = quatcalc({"--version"});
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("quatcalc 0.1.0 (Calcium ", 0) == 0);
+}
+
+TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {
+  auto r = quatcalc({"--format", "json", "-e", "1/2; [1, 2, 3]; i; point([3, 1, 0]); cos(1); 1/0"});
+  CHECK(r.status == 1);
+  CHECK(r.out ==
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
+        "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3]}\n"
+        "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0]}\n"
+        "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, 1, 0]}\n"
+        "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977}\n"
+        "{\"error\": \"division by zero\", \"line\": 1, \"column\": 48}\n");
+  CHECK(r.err.empty());
+  r = quatcalc({"--format", "json", "-e", "cos(π/4)"});
+  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757}\n");
+}
+
+TEST_CASE("output options", "[cli]") {
+  CHECK(quatcalc({"--notation", "sum", "-e", "rot([0, 0, 1], π/2)"}).out == "1/√2 + 1/√2 k\n");
+  CHECK(quatcalc({"--format", "ascii", "-e", "rot([0, 0, 1], π/2)"}).out == "(1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
+  CHECK(quatcalc({"--format", "latex", "-e", "cos(π/4)"}).out == "\\frac{1}{\\sqrt{2}}\n");
+  CHECK(quatcalc({"--rationalize", "-e", "cos(π/4)"}).out == "√2/2\n");
+  CHECK(quatcalc({"--approx", "-e", "cos(π/4)"}).out == "0.707106781186548\n");
+  CHECK(quatcalc({"--approx", "--digits", "5", "-e", "1/3"}).out == "0.33333\n");
+  CHECK(quatcalc({"--digits", "30", "-e", "approx(1/3)"}).out == "≈0.33333333333333331\n");
+}
+
+TEST_CASE("the document's examples run as files", "[cli]") {
+  auto r = quatcalc({example("document-example-2.qc")});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("(1, 0, 0, (3, 3, 4))\n") != std::string::npos);
+}
+
+TEST_CASE("the hidden dump-ast flag pins parse trees", "[cli]") {
+  auto r = quatcalc({"--dump-ast", "-e", "-1^2; 2i; 4k; x = 1/√2 i"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "(neg (^ 1 2))\n(* 2 i)\n(* 4 k)\n(= x (* (/ 1 (sqrt 2)) i))\n");
+}
+
+TEST_CASE(":quit stops the script with the status so far", "[cli]") {
+  auto r = quatcalc({"-e", "1; :quit; 2"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "1\n");
+}
+
+TEST_CASE("hostile input fails cleanly", "[cli][robust]") {
+  // NUL byte, invalid UTF-8, a megabyte line, deep nesting: errors, never a crash or a hang
+  auto r = quatcalc({}, std::string("1 +\0 2\n", 7));
+  CHECK(r.status == 1);
+  CHECK(r.err.find("NUL byte") != std::string::npos);
+  r = quatcalc({}, "1 + \xC3\x28\n");
+  CHECK(r.status == 1);
+  CHECK(r.err.find("invalid UTF-8") != std::string::npos);
+  r = quatcalc({}, std::string(1 << 20, '1') + "\n");
+  CHECK(r.status == 1);
+  CHECK(r.err.find("line too long") != std::string::npos);
+  r = quatcalc({}, std::string(40000, '(') + "1" + std::string(40000, ')') + "\n");
+  CHECK(r.status == 1);
+  CHECK(r.err.find("nested too deeply") != std::string::npos);
+  r = quatcalc({"-e", "2^(10^9)"});
+  CHECK(r.status == 1);
+  CHECK(r.err.find("past the limit") != std::string::npos);
+  r = quatcalc({"-e", "x = 3^10000; x^100"});
+  CHECK(r.status == 1);
+  CHECK(r.err.find("too large") != std::string::npos);
+}

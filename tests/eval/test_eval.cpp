@@ -1,0 +1,166 @@
+// The evaluator: literals, names, operators and promotion, tuples, built-ins, statements and
+// their errors, through lang::run with a capturing Output.
+#include <catch2/catch.hpp>
+
+#include "capture.hpp"
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
+
+using qc::test::eval1;
+using qc::test::eval_in;
+
+TEST_CASE("literals are exact", "[eval]") {
+  CHECK(eval1("0.5") == "1/2");
+  CHECK(eval1("0.1 + 0.2") == "3/10");
+  CHECK(eval1(".5") == "1/2");
+  CHECK(eval1("1e-3") == "1/1000");
+  CHECK(eval1("3.25") == "13/4");
+  CHECK(eval1("2^10") == "1024");
+  CHECK(eval1("2^-2") == "1/4");
+  CHECK(eval1("-1^2") == "-1");
+  CHECK(eval1("2^3^2") == "512");
+  CHECK(eval1("√8") == "2√2");
+  CHECK(eval1("sqrt(2)*sqrt(2)") == "2");
+  CHECK(eval1("90deg") == "π/2");
+  CHECK(eval1("90°") == "π/2");
+  CHECK(eval1("cos(60°)") == "1/2");
+  CHECK(eval1("2π") == "2π");
+  CHECK(eval1("3√2") == "3√2");
+}
+
+TEST_CASE("units and implicit multiplication never misparse", "[eval]") {
+  CHECK(eval1("4k") == "(0, (0, 0, 4))");
+  CHECK(eval1("1+2i+3j+4k") == "(1, (2, 3, 4))");
+  CHECK(eval1("2(1+i)") == "(2, (2, 0, 0))");
+  CHECK(eval1("i*j") == "(0, (0, 0, 1))");
+  CHECK(eval1("j*i") == "(0, (0, 0, -1))");
+  CHECK(eval1("i^2") == "(-1, (0, 0, 0))");
+  CHECK(eval1("2ε") == "(0, (0, 0, 0), 2, 0)");
+  CHECK(eval1("ε^2") == "(0, (0, 0, 0), 0, 0)");  // not (0, 0, 0, 0): that reads back as a quaternion
+}
+
+TEST_CASE("promotion follows the language's rules", "[eval]") {
+  // scalar with vector meets at the quaternion
+  CHECK(eval1("1 + [1, 2, 3]") == "(1, (1, 2, 3))");
+  // vector with vector stays a vector under + and scaling
+  CHECK(eval1("[1, 2, 3] + [1, 1, 1]") == "(2, 3, 4)");
+  CHECK(eval1("2 * [1, 2, 3]") == "(2, 4, 6)");
+  CHECK(eval1("[2, 4, 6] / 2") == "(1, 2, 3)");
+  // vector*vector is the product of pure quaternions: (0, v)(0, u) = (−⟨v, u⟩, v × u)
+  CHECK(eval1("[1, 0, 0] * [0, 1, 0]") == "(0, (0, 0, 1))");
+  CHECK(eval1("[1, 2, 3] * [1, 2, 3]") == "(-14, (0, 0, 0))");
+  // quaternion with dual quaternion meets at the dual quaternion
+  CHECK(eval1("i + ε") == "(0, (1, 0, 0), 1, 0)");
+  CHECK(eval1("(1, 0, 0, [1, 2, 3]) * 2") == "(2, 0, 0, (2, 4, 6))");
+  CHECK(eval1("[1, 2, 3] × [4, 5, 6]") == "(-3, 6, -3)");
+}
+
+TEST_CASE("division is right division", "[eval]") {
+  // i / j = i j⁻¹ = i (−j) = −k
+  CHECK(eval1("i / j") == "(0, (0, 0, -1))");
+  // (1 + i)/(1 − i) = (1 + i)(1 + i)/2 = i
+  CHECK(eval1("(1 + i) / (1 - i)") == "(0, (1, 0, 0))");
+  CHECK(eval1("1/0") == "error: division by zero");
+  CHECK(eval1("i / 0") == "error: division by zero");
+  CHECK(eval1("1 / (0, [0, 0, 0])") == "error: the zero quaternion has no inverse");
+}
+
+TEST_CASE("tuples take their meaning from their items", "[eval]") {
+  CHECK(eval1("(1, 2, 3)") == "(1, 2, 3)");
+  CHECK(eval1("(1, [2, 3, 4])") == "(1, (2, 3, 4))");
+  CHECK(eval1("(1, 2, 3, 4)") == "(1, (2, 3, 4))");
+  CHECK(eval1("(1, 0, 0, [3, 1, 0])") == "(1, 0, 0, (3, 1, 0))");
+  CHECK(eval1("(1, [1, 0, 0], 2, [0, 0, 1])") == "(1, (1, 0, 0), 2, (0, 0, 1))");
+  CHECK(eval1("(1 + i, 2j)") == "(1, (1, 0, 0), 0, (0, 2, 0))");
+  CHECK(eval1("(rot([0, 0, 1], π), 0)") == "(0, (0, 0, 1), 0, 0)");
+  CHECK(eval1("(1, 2, 3, 4, 5, 6, 7, 8)") == "(1, (2, 3, 4), 5, (6, 7, 8))");
+  CHECK(eval1("(1, 2)").rfind("error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v)", 0) == 0);
+  CHECK(eval1("(1, 2, 3, 4, 5)").rfind("error: a tuple of (scalar, scalar, scalar, scalar, scalar) has no meaning", 0) == 0);
+  CHECK(eval1("(1, 5, 0, [1, 2, 3])").rfind("error: a tuple of (scalar, scalar, scalar, vector) has no meaning", 0) == 0);
+  CHECK(eval1("[1, 2]") == "error: a vector [x, y, z] takes three scalars, got 2 items");
+  CHECK(eval1("[1, 2, i]") == "error: a vector [x, y, z] takes three scalars, got 3 items that are not all scalars");
+}
+
+TEST_CASE("type errors name both kinds", "[eval]") {
+  CHECK(eval1("[1, 0, 0] × i") == "error: × needs two vectors, got a vector and a quaternion");
+  CHECK(eval1("sin([1, 2, 3])") == "error: sin: the argument must be a scalar, got a vector");
+  CHECK(eval1("rot(1, 2)") == "error: rot: the axis must be a vector, got a scalar");
+  CHECK(eval1("i ^ 0.5") == "error: a power of a quaternion needs an integer exponent");
+  CHECK(eval1("2 ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
+  CHECK(eval1("√i") == "error: √ takes a scalar, got a quaternion");
+}
+
+TEST_CASE("names, calls and their errors", "[eval]") {
+  CHECK(eval1("foo") == "error: unknown name 'foo'");
+  CHECK(eval1("pj") == "error: unknown name 'pj'; did you mean 'pi'?");
+  CHECK(eval1("cso(1)") == "error: unknown function 'cso'; did you mean 'cos'?");
+  CHECK(eval1("rot([0, 0, 1])") == "error: rot takes 2 arguments: rot(axis, θ); got 1");
+  CHECK(eval1("cos") == "error: 'cos' is a function; call it as cos(…)");
+  CHECK(eval1("ans") == "error: 'ans' has no value yet: no expression has been evaluated");
+  CHECK(eval1("rot([0, 0, 0], 1)") == "error: the rotation axis is the zero vector");
+  CHECK(eval1("i = 3") == "error: cannot use the constant 'i' as a variable");
+  CHECK(eval1("cos = 3") == "error: cannot use the built-in function 'cos' as a variable");
+}
+
+TEST_CASE("statements: assignment, ans, functions, recovery", "[eval]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  auto values = eval_in(s, "x = 2\nx*3\nans + 1\n1/0\ny = x^2; y\n", &errors);
+  CHECK(values == std::vector<std::string>{"6", "7", "4"});
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0] == "4:3: error: division by zero");
+  // a failed statement changes nothing
+  values = eval_in(s, "x = 1/0\nx", &errors);
+  CHECK(values == std::vector<std::string>{"2"});
+
+  values = eval_in(s, "q = rot([0, 0, 1], π/2)\nf(p) = q*p*inv(q)\nf([1, 0, 0])\nf(i)\n", &errors);
+  CHECK(errors.empty());
+  CHECK(values == std::vector<std::string>{"(0, (0, 1, 0))", "(0, (0, 1, 0))"});
+  // a function sees its parameter, not a variable of the same name
+  values = eval_in(s, "p = 100\ng(p) = p + 1\ng(1)\n", &errors);
+  CHECK(values == std::vector<std::string>{"2"});
+  // arity and recursion are bounded with messages
+  eval_in(s, "g(1, 2)", &errors);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0] == "1:1: error: g takes 1 argument, got 2");
+  eval_in(s, "h(x) = h(x) + 1\nh(1)\n", &errors);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].find("calls nested too deeply (limit 100)") != std::string::npos);
+}
+
+TEST_CASE("commands change settings and report bad arguments", "[eval]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  auto values = eval_in(s, ":notation sum\n-1/2 + 1/√2 i + 1/2 j\n:notation pair\nk\n", &errors);
+  CHECK(errors.empty());
+  CHECK(values == std::vector<std::string>{"-1/2 + 1/√2 i + 1/2 j", "(0, (0, 0, 1))"});
+  values = eval_in(s, ":mode approx\n1/3\n:digits 5\n2/3\n:mode exact\n1/3\n", &errors);
+  CHECK(values == std::vector<std::string>{"0.333333333333333", "0.66667", "1/3"});
+  eval_in(s, ":digits many\n:mode fast\n:nope\n", &errors);
+  REQUIRE(errors.size() == 3);
+  CHECK(errors[0] == "1:9: error: the number of digits must be a whole number from 1 to 1000");
+  CHECK(errors[1] == "2:7: error: 'fast' is not one of the choices: usage: :mode exact|approx");
+  CHECK(errors[2].rfind("3:2: error: unknown command ':nope'; the commands are :help, :quit", 0) == 0);
+  values = eval_in(s, ":rationalize on\ncos(π/4)\n", &errors);
+  CHECK(values == std::vector<std::string>{"√2/2"});
+}
+
+TEST_CASE("approximate values are marked and rounding noise is not shown", "[eval]") {
+  CHECK(eval1("cos(1)") == "≈0.54030230586814");
+  CHECK(eval1("approx(1/3)") == "≈0.333333333333333");
+  qc::lang::Session s;
+  s.settings.approximate = true;
+  // q x q⁻¹ in doubles leaves ~1e-17 where 0 belongs; it prints as 0
+  auto values = eval_in(s, "R(rot([0, 0, 1], π/2), [1, 0, 0])");
+  CHECK(values == std::vector<std::string>{"(0, 1, 0)"});
+}
+
+TEST_CASE("every built-in's :help example prints its stated result", "[eval][help]") {
+  for (const auto& b : qc::lang::builtins()) {
+    INFO(b.name);
+    CHECK(eval1(std::string(b.example)) == std::string(b.result));
+    CHECK_FALSE(qc::lang::help_text(b.name).empty());
+  }
+  CHECK(qc::lang::help_text("nonsense").empty());
+  CHECK(qc::lang::help_text("").find("Topics") != std::string::npos);
+}

@@ -1,0 +1,5 @@
+:digits 0
+:mode
+:nope
+:format json
+cos(1)
