@@ -227,24 +227,33 @@ Form scale(Form f, const fmpz_t m) {
   }
 }
 
-// √n for an integer n ≥ 0, with square factors taken out: √12 → 2√3.
+// √n for an integer n ≥ 0, with square factors taken out: √12 → 2√3. Only primes of up to
+// 32 bits are looked for (fmpz_factor_smooth), with a perfect-square test of what is left:
+// a full factorisation of an 80-digit radicand could take minutes. So a radicand with a large
+// repeated prime factor may stay unreduced, which is still an equal, correct form.
 Form sqrt_of_integer(const fmpz_t n) {
   Fmpz outside, inside, r;
   fmpz_one(outside.v);
-  fmpz_set(inside.v, n);
-  if (fmpz_is_square(inside.v)) {
-    fmpz_sqrt(r.v, inside.v);
+  if (fmpz_is_square(n)) {
+    fmpz_sqrt(r.v, n);
     return Form::integer(fmpz_to_string(r.v));
   }
   fmpz_factor_t fac;
   fmpz_factor_init(fac);
-  fmpz_factor(fac, n);
+  bool complete = fmpz_factor_smooth(fac, n, 32, 0) != 0;
   fmpz_one(inside.v);
   for (slong i = 0; i < fac->num; ++i) {
-    Fmpz p;
-    fmpz_pow_ui(p.v, fac->p + i, fac->exp[i] / 2);
-    fmpz_mul(outside.v, outside.v, p.v);
-    if (fac->exp[i] % 2) fmpz_mul(inside.v, inside.v, fac->p + i);
+    const fmpz* p = fac->p + i;
+    bool cofactor = !complete && i == fac->num - 1;  // possibly composite
+    if (cofactor && fac->exp[i] == 1 && fmpz_is_square(p)) {
+      fmpz_sqrt(r.v, p);
+      fmpz_mul(outside.v, outside.v, r.v);
+      continue;
+    }
+    Fmpz power;
+    fmpz_pow_ui(power.v, p, fac->exp[i] / 2);
+    fmpz_mul(outside.v, outside.v, power.v);
+    if (fac->exp[i] % 2) fmpz_mul(inside.v, inside.v, p);
   }
   fmpz_factor_clear(fac);
   return surd_term(outside.v, inside.v);
@@ -556,7 +565,7 @@ Form Number::form(int digits, bool rationalize) const {
     }
     if (degree == 2) {
       Fmpz a, b, c, q;
-      qqbar_get_quadratic(a.v, b.v, c.v, q.v, v.v, 1);
+      qqbar_get_quadratic(a.v, b.v, c.v, q.v, v.v, 0);  // no factoring: it could take minutes
       if (fmpz_sgn(c.v) > 0) {
         Fmpq fa, fb;
         fmpq_set_fmpz_frac(fa.v, a.v, q.v);
