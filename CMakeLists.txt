@@ -39,3 +39,4 @@ add_subdirectory(bench)
 
 include(GNUInstallDirs)
 install(TARGETS quatcalc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/quatcalc.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

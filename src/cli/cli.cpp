@@ -31,6 +31,7 @@ struct Options {
   int digits = 15;
   bool approx = false;
   bool rationalize = false;
+  bool no_history = false;
   bool dump_ast = false;
   bool interactive = false;
 };
@@ -94,6 +95,7 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"pair", "sum"}))
       ->option_text("pair|sum");
   app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
+  app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
   app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
   app.add_flag("--interactive", opt.interactive, "run the REPL loop on standard input even if it is not a terminal")
       ->group("");
@@ -143,7 +145,7 @@ int run(int argc, char** argv) {
   if (opt.expressions.empty() && opt.files.empty()) {
     if (stdin_terminal || opt.interactive) {
       repl::Options ro;
-      ro.history = false;
+      ro.history = !opt.no_history && !opt.interactive;
       ro.line_editing = stdin_terminal && !opt.interactive;
       ro.color = color_wanted(STDOUT_FILENO);
       return repl::run(session, ro);

@@ -1,36 +1,98 @@
-// The REPL loop over standard input and output (the layer `--interactive` tests, as `lua -i`).
+// The REPL loop, the same over readline and over a plain stream: an entry grows line by line while
+// the parser reports it incomplete (an open bracket), is recorded in the history once complete,
+// before it runs, and then runs like a script, printing exactly what script mode prints.
 #include "repl/repl.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
-#include <iostream>
-#include <string>
+#include <memory>
+#include <optional>
 
 #include "lang/eval/interpreter.hpp"
+#include "lang/parser.hpp"
 #include "print/stream_output.hpp"
+#include "repl/history.hpp"
+#include "repl/line_reader.hpp"
+#include "repl/signals.hpp"
 
 namespace qc::repl {
 
 namespace {
-constexpr const char* k_prompt = "> ";
-constexpr const char* k_continuation = "... ";
+
+// Points the session's interrupt at the SIGINT flag for as long as the REPL runs.
+class InterruptBinding {
+ public:
+  InterruptBinding(lang::Session& session, std::atomic<bool>& flag) : session_(session), saved_(session.interrupt) {
+    session.interrupt = &flag;
+  }
+  ~InterruptBinding() { session_.interrupt = saved_; }
+  InterruptBinding(const InterruptBinding&) = delete;
+  InterruptBinding& operator=(const InterruptBinding&) = delete;
+
+ private:
+  lang::Session& session_;
+  std::atomic<bool>* saved_;
+};
+
+std::optional<HistoryFile> history_file(const Options& options) {
+  if (!options.history) return std::nullopt;
+  std::optional<std::string> path = options.history_file.empty() ? default_history_path() : options.history_file;
+  if (!path) return std::nullopt;
+  return HistoryFile(*path, options.history_size);
+}
+
+// Runs the session; returns the signal that ends it, or 0.
+int session_loop(lang::Session& session, const Options& options, SignalScope& signals) {
+  print::StreamOutput out(session, stdout, stderr, options.color && isatty(STDERR_FILENO) != 0);
+  History history(history_file(options), options.history_size);
+  std::unique_ptr<LineReader> reader =
+      options.line_editing ? make_readline_reader(signals, session, history, options.history_size, options.color)
+                           : make_plain_reader(signals, options.color);
+  auto run_entry = [&](const std::string& entry, bool stop_if_incomplete) {
+    auto source = std::make_shared<const diag::Source>("<stdin>", entry);
+    if (stop_if_incomplete && lang::parse(*source).incomplete) return false;
+    if (history.record(entry) && !history.entries().empty()) reader->remember(history.entries().back());
+    lang::run(session, source, out, stop_if_incomplete);
+    return true;
+  };
+
+  std::string entry;
+  while (!session.quit_requested) {
+    if (entry.empty()) signals.clear_interrupt();
+    ReadResult line = reader->read(!entry.empty());
+    switch (line.status) {
+      case ReadResult::Status::terminated:
+        return line.signal;
+      case ReadResult::Status::interrupted:
+        entry.clear();
+        continue;
+      case ReadResult::Status::end:
+        // An entry left open is run as it is, so that its error shows.
+        if (!entry.empty()) run_entry(entry, false);
+        std::fputs("\n", stdout);
+        std::fflush(stdout);
+        return 0;
+      case ReadResult::Status::line:
+        break;
+    }
+    entry += line.text;
+    entry += '\n';
+    if (run_entry(entry, true)) entry.clear();
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run(lang::Session& session, const Options& options) {
-  print::StreamOutput out(session, stdout, stderr, options.color);
-  std::string entry;
-  std::string line;
-  while (!session.quit_requested) {
-    std::fputs(entry.empty() ? k_prompt : k_continuation, stdout);
-    std::fflush(stdout);
-    if (!std::getline(std::cin, line)) break;
-    entry += line;
-    entry += '\n';
-    auto source = std::make_shared<const diag::Source>("<stdin>", entry);
-    lang::RunResult r = lang::run(session, source, out, /*stop_if_incomplete=*/true);
-    if (r.incomplete) continue;
-    entry.clear();
+  SignalScope signals;
+  int ended_by = 0;
+  {
+    InterruptBinding binding(session, signals.interrupt_flag());
+    ended_by = session_loop(session, options, signals);
   }
-  if (!session.quit_requested) std::fputs("\n", stdout);
+  if (ended_by != 0) signals.die_of(ended_by);
   return 0;
 }
 

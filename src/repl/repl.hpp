@@ -1,19 +1,27 @@
 // The interactive session: reads entries line by line, continues an entry whose bracket is still
 // open under a secondary prompt, and runs each complete entry against the one Session, so that
-// no error loses a variable.
+// no error loses a variable. On a terminal, lines come from GNU readline (editing, Tab completion,
+// recall of the entries of past sessions); otherwise from a plain stream. Ctrl-C cancels the entry
+// being typed, or stops the one being evaluated; Ctrl-D on an empty line or :quit ends the session.
 #pragma once
+
+#include <cstddef>
+#include <string>
 
 #include "lang/eval/session.hpp"
 
 namespace qc::repl {
 
 struct Options {
-  bool line_editing = true;  // line editing on a terminal (this stage reads a plain stream)
+  bool line_editing = true;  // GNU readline on a terminal; otherwise a plain stream
   bool history = true;       // read and write the history file
-  bool color = false;
+  bool color = false;        // bold prompts (and colored diagnostics if stderr is a terminal)
+  std::string history_file;  // empty: default_history_path() (repl/history.hpp)
+  std::size_t history_size = 1000;  // entries kept in the file and for recall
 };
 
-// Returns the exit status: 0 (errors in a session are reported, not fatal).
+// Returns the exit status: 0 (errors in a session are reported, not fatal). A SIGTERM, SIGHUP or
+// SIGQUIT ends the process by that signal, after the terminal is restored.
 int run(lang::Session& session, const Options& options);
 
 }  // namespace qc::repl

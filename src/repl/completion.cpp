@@ -1,0 +1,106 @@
+// Completion candidates from the registries and the session; readline_reader.cpp hands them to
+// readline.
+#include "repl/completion.hpp"
+
+#include <map>
+
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
+
+namespace qc::repl {
+
+namespace {
+
+bool is_ascii_name(std::string_view name) {
+  if (name.empty()) return false;
+  for (unsigned char c : name)
+    if (c >= 0x80) return false;
+  return true;
+}
+
+bool starts_name(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+
+enum class Kind { value, function, command, topic };
+
+
+void add_names(const lang::Session& session, std::map<std::string, Kind>& names) {
+  for (const auto& b : lang::builtins())
+    if (is_ascii_name(b.name)) names.emplace(b.name, Kind::function);
+  for (const auto& [name, fn] : session.functions) names.emplace(name, Kind::function);
+  for (const auto& c : lang::constants())
+    if (is_ascii_name(c.name)) names.emplace(c.name, Kind::value);
+  for (const auto& [name, value] : session.variables) names.emplace(name, Kind::value);
+  if (session.ans) names.emplace("ans", Kind::value);
+}
+
+}  // namespace
+
+const std::string& word_break_characters() {
+  static const std::string characters = [] {
+    std::string s;
+    for (int c = 1; c < 256; ++c) {
+      bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':';
+      if (!word) s += static_cast<char>(c);
+    }
+    return s;
+  }();
+  return characters;
+}
+
+Completion complete(const lang::Session& session, std::string_view line, std::size_t start, std::size_t end) {
+  Completion result;
+  if (start > end || end > line.size()) return result;
+  std::string_view text = line.substr(start, end - start);
+  std::string_view before = line.substr(0, start);
+  std::size_t first = before.find_first_not_of(" \t");
+
+  std::map<std::string, Kind> names;
+  std::string_view head;  // kept in front of every match
+  std::string_view word = text;
+  if (!text.empty() && text[0] == ':') {
+    // a :command's name
+    if (first != std::string_view::npos) return result;
+    for (const auto& c : lang::commands()) names.emplace(c.name, Kind::command);
+    head = ":";
+    word.remove_prefix(1);
+  } else if (first != std::string_view::npos && before[first] == ':') {
+    // an argument of a :command: only :help's topics are names
+    std::string_view command = before.substr(first + 1);
+    command = command.substr(0, command.find_first_of(" \t"));
+    if (command != "help" || before.find_first_not_of(" \t", first + 1 + command.size()) != std::string_view::npos)
+      return result;
+    for (const auto& b : lang::builtins())
+      if (is_ascii_name(b.name)) names.emplace(b.name, Kind::topic);
+    for (const auto& c : lang::constants())
+      if (is_ascii_name(c.name)) names.emplace(c.name, Kind::topic);
+    for (const auto& c : lang::commands()) names.emplace(c.name, Kind::topic);
+    for (std::string_view t : lang::help_topics()) names.emplace(t, Kind::topic);
+  } else {
+    // A name in an expression, perhaps right after a number (implicit multiplication: 2pi). Readline
+    // breaks a word after the first byte of a non-ASCII character, so the word may begin with the
+    // rest of that character (of √ in "√wi"); that stays too.
+    std::size_t kept = 0;
+    while (kept < text.size() && static_cast<unsigned char>(text[kept]) >= 0x80) ++kept;
+    while (kept < text.size() && ((text[kept] >= '0' && text[kept] <= '9') || text[kept] == '.')) ++kept;
+    head = text.substr(0, kept);
+    word = text.substr(kept);
+    if (!head.empty() && word.empty()) return result;
+    if (!word.empty() && !starts_name(word[0])) return result;
+    add_names(session, names);
+  }
+
+  Kind kind = Kind::value;
+  for (const auto& [name, k] : names) {
+    if (!std::string_view(name).starts_with(word)) continue;
+    result.matches.push_back(std::string(head) + name);
+    kind = k;
+  }
+  if (result.matches.size() == 1) {
+    bool bracket_follows = end < line.size() && line[end] == '(';
+    if (kind == Kind::function && !bracket_follows) result.append = '(';
+    if (kind == Kind::command) result.append = ' ';
+  }
+  return result;
+}
+
+}  // namespace qc::repl

@@ -1,0 +1,37 @@
+// Where the REPL's lines come from: GNU readline on a terminal (editing, recall, Tab), or a plain
+// stream (the layer `--interactive` tests, as `lua -i` is tested). Both wait for input through
+// SignalScope::wait_for_input, so Ctrl-C cancels the line being typed in either.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "lang/eval/session.hpp"
+#include "repl/history.hpp"
+#include "repl/signals.hpp"
+
+namespace qc::repl {
+
+struct ReadResult {
+  enum class Status { line, end, interrupted, terminated };
+  Status status = Status::end;
+  std::string text;  // the line, without its newline
+  int signal = 0;    // for terminated: the signal that ends the session
+};
+
+class LineReader {
+ public:
+  virtual ~LineReader() = default;
+  // Shows the prompt ("> ", or "... " for a continuation) and reads one line.
+  virtual ReadResult read(bool continuation) = 0;
+  // The entry just recorded in the history, for recall (the plain stream has none).
+  virtual void remember(const std::string& /*entry*/) {}
+};
+
+// Prompts are bold with color.
+std::unique_ptr<LineReader> make_plain_reader(SignalScope& signals, bool color);
+// Recall starts with the history's entries; completion reads the session's names.
+std::unique_ptr<LineReader> make_readline_reader(SignalScope& signals, const lang::Session& session,
+                                                 const History& history, std::size_t history_size, bool color);
+
+}  // namespace qc::repl

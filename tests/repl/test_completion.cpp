@@ -1,0 +1,125 @@
+// Tab completion as a function of the line: which names fit the word before the cursor, and what
+// follows a sole match.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "lang/eval/interpreter.hpp"
+#include "repl/completion.hpp"
+
+using qc::repl::complete;
+using qc::repl::Completion;
+using Names = std::vector<std::string>;
+
+namespace {
+
+class Discard : public qc::lang::Output {
+ public:
+  void value(const qc::lang::Value&) override {}
+  void named_value(const std::string&, const qc::lang::Value&) override {}
+  void text(std::string_view) override {}
+  void diagnostic(const qc::diag::Source&, const qc::diag::Diagnostic&) override { ++errors; }
+  int errors = 0;
+};
+
+void run(qc::lang::Session& session, const std::string& text) {
+  Discard out;
+  qc::lang::run(session, std::make_shared<const qc::diag::Source>("<test>", text), out);
+  REQUIRE(out.errors == 0);
+}
+
+// The completions of the word that ends the line and starts at `start`.
+Completion at_end(const qc::lang::Session& session, const std::string& line, std::size_t start) {
+  return complete(session, line, start, line.size());
+}
+
+}  // namespace
+
+TEST_CASE("completion: a built-in function gets '(' when it is the only match", "[repl][completion]") {
+  qc::lang::Session session;
+  Completion c = at_end(session, "un", 0);
+  CHECK(c.matches == Names{"unit"});
+  CHECK(c.append == '(');
+  c = at_end(session, "co", 0);
+  CHECK(c.matches == Names{"conj", "cos"});
+  CHECK(c.append == '\0');
+  c = at_end(session, "norm", 0);  // norm and norm2: nothing is added yet
+  CHECK(c.matches == Names{"norm", "norm2"});
+  CHECK(c.append == '\0');
+  // a bracket already there is not doubled
+  c = complete(session, "un(x)", 0, 2);
+  CHECK(c.matches == Names{"unit"});
+  CHECK(c.append == '\0');
+}
+
+TEST_CASE("completion: constants, variables, user functions and ans", "[repl][completion]") {
+  qc::lang::Session session;
+  run(session, "width = 3\ndouble(x) = 2x\n");
+  // "rot([0,0,1], " ends at a break character, so the word is what follows it
+  Completion c = at_end(session, "rot([0,0,1], wi", 13);
+  CHECK(c.matches == Names{"width"});
+  CHECK(c.append == '\0');
+  c = at_end(session, "dou", 0);
+  CHECK(c.matches == Names{"double"});
+  CHECK(c.append == '(');
+  c = at_end(session, "rot([0,0,1], p", 13);
+  CHECK(c.matches == Names{"pi", "point"});
+  c = at_end(session, "e", 0);
+  CHECK(c.matches == Names{"eps"});
+  CHECK(at_end(session, "an", 0).matches.empty());  // no value yet
+  run(session, "1 + 1\n");
+  CHECK(at_end(session, "an", 0).matches == Names{"ans"});
+}
+
+TEST_CASE("completion: after a number or √, the name that follows", "[repl][completion]") {
+  qc::lang::Session session;
+  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point"});
+  CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg"});
+  CHECK(at_end(session, "12", 0).matches.empty());
+  // readline starts the word after the first byte of √: its other two stay in front
+  CHECK(at_end(session, "√de", 1).matches == Names{"\x88\x9a" "deg"});
+  CHECK(at_end(session, "√3de", 1).matches == Names{"\x88\x9a" "3deg"});
+  CHECK(at_end(session, "√de", 3).matches == Names{"deg"});
+  CHECK(at_end(session, "2.", 0).matches.empty());
+}
+
+TEST_CASE("completion: only ASCII names, and every name when the word is empty", "[repl][completion]") {
+  qc::lang::Session session;
+  Completion c = at_end(session, "", 0);
+  CHECK(c.matches.size() > 30);
+  for (const auto& m : c.matches) {
+    INFO(m);
+    for (unsigned char ch : m) CHECK(ch < 0x80);
+  }
+  CHECK(std::find(c.matches.begin(), c.matches.end(), "rot") != c.matches.end());
+  CHECK(std::find(c.matches.begin(), c.matches.end(), "pi") != c.matches.end());
+  CHECK(at_end(session, "zzz", 0).matches.empty());
+}
+
+TEST_CASE("completion: :commands after a leading ':', and :help's topics", "[repl][completion]") {
+  qc::lang::Session session;
+  Completion c = at_end(session, ":he", 0);
+  CHECK(c.matches == Names{":help"});
+  CHECK(c.append == ' ');
+  c = at_end(session, "  :qu", 2);
+  CHECK(c.matches == Names{":quit"});
+  CHECK(at_end(session, ":", 0).matches.size() >= 9);
+  CHECK(at_end(session, "x + :he", 4).matches.empty());  // a command only starts the line
+  c = at_end(session, ":help ro", 6);
+  CHECK(c.matches == Names{"rot"});
+  CHECK(c.append == '\0');
+  CHECK(at_end(session, ":help fun", 6).matches == Names{"functions"});
+  CHECK(at_end(session, ":help mo", 6).matches == Names{"mode"});
+  CHECK(at_end(session, ":help rot x", 10).matches.empty());  // :help takes one topic
+  CHECK(at_end(session, ":mode ex", 6).matches.empty());
+}
+
+TEST_CASE("completion: the word break characters", "[repl][completion]") {
+  const std::string& breaks = qc::repl::word_break_characters();
+  for (char c : std::string(" \t\n()[],;+-*/^=#"))
+    CHECK(breaks.find(c) != std::string::npos);
+  for (char c : std::string("az_AZ09:"))
+    CHECK(breaks.find(c) == std::string::npos);
+  for (char c : std::string("√×π°ε"))  // every byte of a non-ASCII character
+    CHECK(breaks.find(c) != std::string::npos);
+}

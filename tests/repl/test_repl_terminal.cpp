@@ -1,0 +1,352 @@
+// The REPL as a person meets it: the real quatcalc on a pseudo-terminal, typed at key by key —
+// results and errors, recall of a past session's entries, Tab, continued brackets, Ctrl-C while
+// typing and while evaluating, Ctrl-D and :quit, the history file, --no-history, the prompt's color.
+//
+// Keys go in only once the output they answer has shown up (readline would otherwise see type-ahead,
+// and the terminal driver drops what is queued when Ctrl-C arrives), so no test depends on timing.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "subprocess.hpp"
+#include "terminal.hpp"
+
+using qc::test::TempDir;
+using qc::test::Terminal;
+
+namespace {
+
+std::string history_path(const TempDir& home) { return home.path() + "/state/quatcalc/history"; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// quatcalc on a terminal, at its first prompt.
+struct Repl {
+  explicit Repl(const TempDir& home, const std::vector<std::string>& args = {}, const std::vector<std::string>& env = {})
+      : terminal(qc::test::quatcalc_path(), args, home.path(), env) {
+    terminal.expect("> ");
+  }
+
+  // Types a line and waits for readline to show it back, then presses Enter.
+  void enter(const std::string& line) {
+    terminal.send(line);
+    terminal.expect(line);
+    terminal.send("\r");
+    terminal.expect("\r\n");
+  }
+
+  Terminal terminal;
+};
+
+// a_n(x) = 4^n x, computed by 4^n calls of a0: a20(1) takes far longer than any test. Every line
+// fits the 80 columns of the terminal, where readline echoes it as typed.
+std::vector<std::string> slow_definitions() {
+  std::vector<std::string> lines{"a0(x) = x"};
+  for (int n = 1; n <= 20; ++n) {
+    std::string line = "a";
+    line.append(std::to_string(n)).append("(x) = ");
+    for (int term = 0; term < 4; ++term) line.append(term ? " + a" : "a").append(std::to_string(n - 1)).append("(x)");
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("an expression prints its result as script mode does", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])");
+  repl.terminal.expect("(1/2, 1/√2, 1/2)\r\n> ");
+  repl.enter("2i * 3j");
+  auto script = qc::test::run_process(qc::test::quatcalc_path(), {"-e", "2i * 3j"}, {}, {"NO_COLOR=1"});
+  REQUIRE(script.status == 0);
+  std::string value = script.out.substr(0, script.out.size() - 1);
+  repl.terminal.expect(value + "\r\n> ");
+  repl.enter(":quit");
+  CHECK(repl.terminal.wait_exit() == 0);
+}
+
+TEST_CASE("an error shows its caret and the session keeps its variables", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("y = 4");
+  repl.terminal.expect("> ");
+  repl.enter("1/0 + y");
+  repl.terminal.expect("<stdin>:1:3: error: division by zero\r\n1/0 + y\r\n  ^\r\n> ");
+  repl.enter("y + 1");
+  repl.terminal.expect("5\r\n> ");
+}
+
+TEST_CASE("an open bracket continues the entry under '... '", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("x = 2");
+  repl.terminal.expect("> ");
+  repl.enter("(x +");
+  repl.terminal.expect("... ");
+  repl.enter("[1,");
+  repl.terminal.expect("... ");
+  repl.enter("2, 3])");
+  repl.terminal.expect("(2, (1, 2, 3))\r\n> ");
+  CHECK(read_text(history_path(home)) == "x = 2\n(x +\\n[1,\\n2, 3])\n");
+}
+
+TEST_CASE("Up recalls the entries of an earlier session, continued ones whole", "[repl][terminal]") {
+  TempDir home;
+  {
+    Repl first(home);
+    first.enter("11 * 3");
+    first.terminal.expect("33\r\n> ");
+    first.enter("(1 +");
+    first.terminal.expect("... ");
+    first.enter("2)");
+    first.terminal.expect("3\r\n> ");
+    first.enter("z = 7");
+    first.terminal.expect("> ");
+    first.terminal.send("\x04");
+    REQUIRE(first.terminal.wait_exit() == 0);
+  }
+  Repl second(home);
+  second.terminal.send("\x1b[A");
+  second.terminal.expect("z = 7");
+  second.terminal.send("\x1b[A");
+  second.terminal.expect("(1 +");  // TERM=dumb shows the entry's newline as ^J
+  second.terminal.expect("2)");
+  second.terminal.send("\x1b[A");
+  second.terminal.expect("11 * 3");
+  second.terminal.send("\r");
+  second.terminal.expect("\r\n33\r\n> ");
+  second.terminal.send("\x1b[A\x1b[A\x1b[A");  // past the 11 * 3 just entered, and z = 7
+  second.terminal.expect("2)");
+  second.terminal.send("\r");
+  second.terminal.expect("\r\n3\r\n> ");
+  second.terminal.send("\x04");
+  CHECK(second.terminal.wait_exit() == 0);
+  CHECK(read_text(history_path(home)) == "11 * 3\n(1 +\\n2)\nz = 7\n11 * 3\n(1 +\\n2)\n");
+}
+
+TEST_CASE("the history file gets each entry once, without blank lines or repeats", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  for (const char* line : {"1 + 1", "1 + 1", "", "   ", "2", "1 + 1", "foo(", ")"}) {
+    repl.enter(line);
+    repl.terminal.expect(std::string(line) == "foo(" ? "... " : "> ");
+  }
+  // written as each entry is accepted, so the file is complete while the session still runs
+  CHECK(read_text(history_path(home)) == "1 + 1\n2\n1 + 1\nfoo(\\n)\n");
+  CHECK((std::filesystem::status(history_path(home)).permissions() & std::filesystem::perms::others_read) ==
+        std::filesystem::perms::none);
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+}
+
+TEST_CASE("with --no-history the history file is neither read nor written", "[repl][terminal]") {
+  TempDir home;
+  SECTION("an existing file is not read and stays as it was") {
+    std::filesystem::create_directories(home.path() + "/state/quatcalc");
+    std::ofstream(history_path(home)) << "123 + 1\n";
+    Repl repl(home, {"--no-history"});
+    repl.terminal.send("\x1b[A");  // nothing to recall: the line stays empty
+    repl.terminal.send("\r");
+    repl.terminal.expect("\r\n> ");
+    repl.enter("5");
+    repl.terminal.expect("5\r\n> ");
+    repl.terminal.send("\x04");
+    CHECK(repl.terminal.wait_exit() == 0);
+    CHECK(repl.terminal.screen().find("124") == std::string::npos);
+    CHECK(repl.terminal.screen().find("123") == std::string::npos);
+    CHECK(read_text(history_path(home)) == "123 + 1\n");
+  }
+  SECTION("no file or directory is created") {
+    Repl repl(home, {"--no-history"});
+    repl.enter("6");
+    repl.terminal.expect("6\r\n> ");
+    repl.enter(":quit");
+    CHECK(repl.terminal.wait_exit() == 0);
+    CHECK(!std::filesystem::exists(home.path() + "/state"));
+    CHECK(!std::filesystem::exists(home.path() + "/.local"));
+  }
+}
+
+TEST_CASE("the history defaults to ~/.local/state/quatcalc/history", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home, {}, {"XDG_STATE_HOME"});
+  repl.enter("8");
+  repl.terminal.expect("8\r\n> ");
+  repl.enter(":quit");
+  CHECK(repl.terminal.wait_exit() == 0);
+  CHECK(read_text(home.path() + "/.local/state/quatcalc/history") == "8\n:quit\n");
+}
+
+TEST_CASE("Tab completes functions with '(', variables, and :commands", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  SECTION("a built-in function") {
+    repl.terminal.send("un");
+    repl.terminal.expect("un");
+    repl.terminal.send("\t");
+    repl.terminal.expect("it(");
+    repl.enter("[3, 4, 0])");
+    repl.terminal.expect("(3/5, 4/5, 0)\r\n> ");
+  }
+  SECTION("a user function") {
+    repl.enter("double(x) = 2x");
+    repl.terminal.expect("> ");
+    repl.terminal.send("dou\t");
+    repl.terminal.expect("double(");
+    repl.enter("21)");
+    repl.terminal.expect("42\r\n> ");
+  }
+  SECTION("a variable inside a call and after √: no bracket added") {
+    repl.enter("width = 3");
+    repl.terminal.expect("> ");
+    repl.terminal.send("[1, wi\t");
+    repl.terminal.expect("width");
+    repl.terminal.send(", √wi\t");
+    repl.terminal.expect("√width");
+    repl.enter("]");
+    repl.terminal.expect("(1, 3, √3)\r\n> ");
+  }
+  SECTION("an ambiguous prefix lists the candidates: rot([0,0,1], p") {
+    repl.terminal.send("rot([0,0,1], p");
+    repl.terminal.expect("p");
+    repl.terminal.send("\t\t");
+    repl.terminal.expect("pi");
+    repl.terminal.expect("point");
+    repl.terminal.expect("> rot([0,0,1], p");
+    repl.enter("i)");
+    repl.terminal.expect("(0, (0, 0, 1))\r\n> ");
+  }
+  SECTION("a :command after a leading ':'") {
+    repl.terminal.send(":qu\t");
+    repl.terminal.expect(":quit ");
+    repl.terminal.send("\r");
+    CHECK(repl.terminal.wait_exit() == 0);
+  }
+}
+
+TEST_CASE("Ctrl-C while typing discards the entry and the session goes on", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("v = 9");
+  repl.terminal.expect("> ");
+  SECTION("a line") {
+    repl.terminal.send("1 + 2");
+    repl.terminal.expect("1 + 2");
+    repl.terminal.send("\x03");
+  }
+  SECTION("a continued entry") {
+    repl.enter("(1 +");
+    repl.terminal.expect("... ");
+    repl.terminal.send("2");
+    repl.terminal.expect("2");
+    repl.terminal.send("\x03");
+  }
+  repl.terminal.expect("\r\n> ");  // a fresh primary prompt, not "... "
+  repl.enter("v");
+  repl.terminal.expect("9\r\n> ");
+  CHECK(repl.terminal.screen().find("3\r\n") == std::string::npos);
+  CHECK(read_text(history_path(home)) == "v = 9\nv\n");
+}
+
+TEST_CASE("Ctrl-C during an evaluation stops it with 'interrupted' and the session goes on", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  for (const std::string& line : slow_definitions()) {
+    repl.enter(line);
+    repl.terminal.expect("> ");
+  }
+  repl.enter("a20(1)");
+  repl.terminal.expect_canonical_mode();  // readline has handed the line over: a20(1) is running
+  repl.terminal.send("\x03");
+  repl.terminal.expect("interrupted\r\na20(1)\r\n^~~~~~\r\n> ");
+  repl.enter("a3(1)");
+  repl.terminal.expect("64\r\n> ");
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+}
+
+TEST_CASE("Ctrl-D on an empty line and :quit end the session with status 0", "[repl][terminal]") {
+  TempDir home;
+  SECTION("Ctrl-D") {
+    Repl repl(home);
+    repl.enter("1");
+    repl.terminal.expect("1\r\n> ");
+    repl.terminal.send("\x04");
+    CHECK(repl.terminal.wait_exit() == 0);
+  }
+  SECTION("Ctrl-D under the continuation prompt reports the open bracket") {
+    Repl repl(home);
+    repl.enter("(1 +");
+    repl.terminal.expect("... ");
+    repl.terminal.send("\x04");
+    repl.terminal.expect("error: expected");
+    CHECK(repl.terminal.wait_exit() == 0);
+  }
+  SECTION(":quit, after an error") {
+    Repl repl(home);
+    repl.enter("nope");
+    repl.terminal.expect("error: unknown name 'nope'");
+    repl.enter(":quit");
+    CHECK(repl.terminal.wait_exit() == 0);
+  }
+}
+
+TEST_CASE("the prompt is bold only when color is wanted", "[repl][terminal]") {
+  TempDir home;
+  SECTION("NO_COLOR unset") {
+    Terminal t(qc::test::quatcalc_path(), {}, home.path(), {"NO_COLOR"});
+    t.expect("\x1b[1m> \x1b[0m");
+  }
+  SECTION("NO_COLOR=1") {
+    Repl repl(home);
+    repl.enter("1");
+    repl.terminal.expect("1\r\n> ");
+    CHECK(repl.terminal.screen().find('\x1b') == std::string::npos);
+  }
+}
+
+TEST_CASE("readline writes no bracketed-paste escapes, on a terminal that has them", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home, {}, {"TERM=xterm"});
+  repl.enter("1 + 1");
+  repl.terminal.expect("2\r\n> ");
+  repl.enter(":quit");
+  CHECK(repl.terminal.wait_exit() == 0);
+  CHECK(repl.terminal.screen().find("\x1b[?2004") == std::string::npos);
+}
+
+TEST_CASE("SIGTERM while reading gives the terminal back before the program ends by it", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.terminal.send("1");
+  repl.terminal.expect("1");
+  REQUIRE(!repl.terminal.canonical_mode());  // readline's own mode
+  ::kill(repl.terminal.pid(), SIGTERM);
+  CHECK(repl.terminal.wait_exit() == 128 + SIGTERM);
+  CHECK(repl.terminal.canonical_mode());
+}
+
+TEST_CASE("the plain stream on a terminal (--interactive): Ctrl-C discards a continued entry", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home, {"--interactive"});
+  repl.enter("(1 +");  // the terminal echoes it, in canonical mode
+  repl.terminal.expect("... ");
+  repl.terminal.send("\x03");
+  repl.terminal.expect("\r\n> ");
+  repl.enter("4");
+  repl.terminal.expect("4\r\n> ");
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+  CHECK(!std::filesystem::exists(home.path() + "/state"));
+}
