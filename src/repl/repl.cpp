@@ -49,11 +49,13 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
   std::unique_ptr<LineReader> reader =
       options.line_editing ? make_readline_reader(signals, session, history, options.history_size, options.color)
                            : make_plain_reader(signals, options.color);
+  // An entry still inside an open bracket runs nothing yet (false): the loop reads another line.
   auto run_entry = [&](const std::string& entry, bool stop_if_incomplete) {
     auto source = std::make_shared<const diag::Source>("<stdin>", entry);
-    if (stop_if_incomplete && lang::parse(*source).incomplete) return false;
+    lang::ParseResult parsed = lang::parse(*source);
+    if (stop_if_incomplete && parsed.incomplete) return false;
     if (history.record(entry) && !history.entries().empty()) reader->remember(history.entries().back());
-    lang::run(session, source, out, stop_if_incomplete);
+    lang::run(session, source, parsed.statements, out);
     return true;
   };
 

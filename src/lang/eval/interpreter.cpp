@@ -101,24 +101,30 @@ class Runner {
 
 }  // namespace
 
-RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out, bool stop_if_incomplete) {
+namespace {
+
+// Runs one statement; false when the run is to stop (:quit, or Ctrl-C, which stops the whole
+// entry, not only the statement it interrupted).
+bool step(Session& session, Runner& runner, Stmt& stmt) {
+  if (session.quit_requested) return false;
+  runner.statement(stmt);
+  return session.interrupt == nullptr || !session.interrupt->load();
+}
+
+}  // namespace
+
+RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out) {
   Runner runner(session, source, out);
-  auto each = [&](Stmt& stmt) {
-    if (session.quit_requested) return false;
-    runner.statement(stmt);
-    // Ctrl-C stops the whole entry, not only the statement it interrupted.
-    return session.interrupt == nullptr || !session.interrupt->load();
-  };
-  if (stop_if_incomplete) {
-    // An entry still inside an open bracket runs nothing yet: the REPL reads another line.
-    ParseResult parsed = parse(*source);
-    if (parsed.incomplete) return RunResult{0, true};
-    for (Stmt& stmt : parsed.statements)
-      if (!each(stmt)) break;
-  } else {
-    parse_each(*source, each);
-  }
-  return RunResult{runner.errors, false};
+  parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt); });
+  return RunResult{runner.errors};
+}
+
+RunResult run(Session& session, std::shared_ptr<const diag::Source> source, std::vector<Stmt>& statements,
+              Output& out) {
+  Runner runner(session, source, out);
+  for (Stmt& stmt : statements)
+    if (!step(session, runner, stmt)) break;
+  return RunResult{runner.errors};
 }
 
 }  // namespace qc::lang

@@ -7,9 +7,11 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "diag/diagnostic.hpp"
 #include "diag/source.hpp"
+#include "lang/ast.hpp"
 #include "lang/eval/session.hpp"
 
 namespace qc::lang {
@@ -28,12 +30,14 @@ class Output {
 
 struct RunResult {
   int errors = 0;
-  bool incomplete = false;  // the input ended inside an open bracket (the REPL reads more)
 };
 
-// Runs every statement of `source`. With `stop_if_incomplete`, an input that ends inside an open
-// bracket runs nothing and reports incomplete (the REPL's continuation); otherwise it is an error.
-RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out,
-              bool stop_if_incomplete = false);
+// Runs every statement of `source`, each as soon as it is parsed.
+RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out);
+
+// Runs statements parsed already (the REPL parses an entry first, to see whether its bracket is
+// still open); `source` is the text they were parsed from.
+RunResult run(Session& session, std::shared_ptr<const diag::Source> source, std::vector<Stmt>& statements,
+              Output& out);
 
 }  // namespace qc::lang
