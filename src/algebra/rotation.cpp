@@ -1,0 +1,522 @@
+// The rotation toolkit: each function is one textbook formula, written so that exact input stays
+// exact (divide by ‖q‖² rather than normalise, recover angles by atan2 of exact entries so that
+// Calcium can recognise rational multiples of π) and approximate input stays accurate (Shepperd's
+// pivot, atan2 rather than asin/acos near the poles).
+#include "algebra/rotation.hpp"
+
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace qc::algebra {
+
+using number::NumberError;
+
+namespace {
+
+Number two(Context& ctx) { return Number::integer(ctx, 2); }
+
+Vector3 unit_x(Context& ctx) {
+  return make_vector(Number::integer(ctx, 1), Number::integer(ctx, 0), Number::integer(ctx, 0));
+}
+
+bool all_exact(const Matrix3& m) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!m(i, j).is_exact()) return false;
+  return true;
+}
+
+// x = y exactly for exact operands, within k_rotation_tolerance otherwise.
+bool matches(const Number& x, const Number& y) {
+  if (x.is_exact() && y.is_exact()) return x == y;
+  return std::fabs(x.to_double() - y.to_double()) <= k_rotation_tolerance;
+}
+
+// ‖v‖, as |v_i| when only one component is nonzero: sqrt(x²) is not always simplified back to |x|,
+// and an exact |x| = π/4 keeps cos ‖v‖ exact.
+Number vector_norm(const Vector3& v) {
+  int nonzero = 0, last = 0;
+  for (int i = 0; i < 3; ++i)
+    if (!v(i).is_zero()) {
+      ++nonzero;
+      last = i;
+    }
+  if (nonzero == 0) return v(0).zero();
+  if (nonzero == 1) return abs(v(last));
+  return sqrt(dot(v, v));
+}
+
+// p/q with q ≤ 360 when x/π is that fraction to 1e-12: a candidate for an exact angle pπ/q.
+bool pi_fraction(double x, long& p, long& q) {
+  double turns = x / std::numbers::pi;
+  for (q = 1; q <= 360; ++q) {
+    double r = std::round(turns * static_cast<double>(q));
+    if (std::fabs(r / static_cast<double>(q) - turns) <= 1e-12) {
+      p = static_cast<long>(r);
+      return true;
+    }
+  }
+  return false;
+}
+
+// An angle from atan2 moved into (−π, π]: a −0.0 in doubles can give −π.
+Number principal(Number x) {
+  Number pi = Number::pi(x.context());
+  if (compare(x, -pi) <= 0) x += two(x.context()) * pi;
+  return x;
+}
+
+// q / ‖q‖, skipped when q is already a unit quaternion.
+Quaternion unit(const Quaternion& q) {
+  Number n2 = q.norm2();
+  if (n2.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  return n2.is_one() ? q : q / sqrt(n2);
+}
+
+Number quaternion_dot(const Quaternion& p, const Quaternion& q) {
+  return p.scalar() * q.scalar() + dot(p.vector(), q.vector());
+}
+
+// q̌ / ‖q̌‖ with ‖q̌‖ = ‖q‖ + ε ⟨q, qε⟩ / ‖q‖: (q/‖q‖, qε/‖q‖ − q ⟨q, qε⟩ / ‖q‖³).
+DualQuaternion unit(const DualQuaternion& d) {
+  Number n2 = d.real().norm2();
+  if (n2.is_zero()) throw NumberError("a dual quaternion with zero real part is not a rigid motion");
+  Number c = quaternion_dot(d.real(), d.dual());
+  if (n2.is_one() && c.is_zero()) return d;
+  Number n = sqrt(n2);
+  return DualQuaternion(d.real() / n, d.dual() / n - d.real() * (c / (n2 * n)));
+}
+
+// The polar form of q ≠ 0: ‖q‖² , the angle φ = atan2(‖v‖, a) ∈ [0, π] and the unit axis v/‖v‖
+// ((1, 0, 0) when v = 0).
+struct Polar {
+  Number norm2;
+  Number phi;
+  Vector3 axis;
+};
+
+Polar polar(const Quaternion& q) {
+  Number n2 = q.norm2();
+  if (n2.is_zero()) throw NumberError("the zero quaternion has no polar form");
+  Number vn = vector_norm(q.vector());
+  if (vn.is_zero()) {
+    Number phi = q.scalar().sign() > 0 ? q.scalar().zero() : Number::pi(q.context());
+    return {n2, phi, unit_x(q.context())};
+  }
+  return {n2, atan2(vn, q.scalar()), q.vector() / vn};
+}
+
+Quaternion power_by_products(const Quaternion& q, long n) {
+  Quaternion base = n < 0 ? q.inverse() : q;
+  unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
+  Quaternion out = Quaternion::one(q.context());
+  while (e != 0) {
+    if (e & 1UL) out = out * base;
+    e >>= 1;
+    if (e != 0) base = base * base;
+  }
+  return out;
+}
+
+// ---- Euler sequences ----
+
+struct Sequence {
+  // axes of the equivalent intrinsic sequence, R = R_i(a) R_j(b) R_k(c)
+  int i, j, k;
+  bool extrinsic;
+};
+
+Sequence parse_sequence(std::string_view s) {
+  auto bad = [&]() {
+    return NumberError("not an Euler sequence: '" + std::string(s) +
+                       "' (expected three of x, y, z, all upper case for intrinsic or all lower case for "
+                       "extrinsic, with no axis twice in a row)");
+  };
+  if (s.size() != 3) throw bad();
+  bool upper = s[0] >= 'X' && s[0] <= 'Z';
+  std::array<int, 3> axes{};
+  for (int n = 0; n < 3; ++n) {
+    char c = s[static_cast<std::size_t>(n)];
+    char base = upper ? 'X' : 'x';
+    if (c < base || c > base + 2) throw bad();
+    axes[static_cast<std::size_t>(n)] = c - base;
+  }
+  if (axes[0] == axes[1] || axes[1] == axes[2]) throw bad();
+  // extrinsic "ijk" with (a, b, c) is intrinsic "KJI" with (c, b, a)
+  if (!upper) return {axes[2], axes[1], axes[0], true};
+  return {axes[0], axes[1], axes[2], false};
+}
+
+Vector3 basis(Context& ctx, int axis) {
+  Vector3 v = zero_vector(ctx);
+  v(axis) = Number::integer(ctx, 1);
+  return v;
+}
+
+}  // namespace
+
+// ---- matrices ----
+
+Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+  return out;
+}
+
+Vector3 multiply(const Matrix3& a, const Vector3& x) {
+  Vector3 out;
+  for (int i = 0; i < 3; ++i) out(i) = a(i, 0) * x(0) + a(i, 1) * x(1) + a(i, 2) * x(2);
+  return out;
+}
+
+Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
+  Matrix4 out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      out(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j) + a(i, 3) * b(3, j);
+  return out;
+}
+
+Vector3 apply(const Matrix4& m, const Vector3& x) {
+  Vector3 out;
+  for (int i = 0; i < 3; ++i) out(i) = m(i, 0) * x(0) + m(i, 1) * x(1) + m(i, 2) * x(2) + m(i, 3);
+  return out;
+}
+
+Matrix3 rotation_matrix(const Quaternion& q) {
+  Number n2 = q.norm2();
+  if (n2.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  const auto [a, b, c, d] = q.components();
+  Number aa = a * a, bb = b * b, cc = c * c, dd = d * d;
+  Number ab = a * b, ac = a * c, ad = a * d, bc = b * c, bd = b * d, cd = c * d;
+  Number t = two(q.context());
+  Matrix3 m;
+  m << aa + bb - cc - dd, t * (bc - ad), t * (bd + ac),  //
+      t * (bc + ad), aa - bb + cc - dd, t * (cd - ab),   //
+      t * (bd - ac), t * (cd + ab), aa - bb - cc + dd;
+  if (!n2.is_one()) m /= n2;
+  return m;
+}
+
+Matrix4 homogeneous_matrix(const DualQuaternion& d) {
+  Number n2 = d.real().norm2();
+  if (n2.is_zero()) throw NumberError("a dual quaternion with zero real part is not a rigid motion");
+  Matrix3 r = rotation_matrix(d.real());
+  Vector3 t = (d.dual() * d.real().conj()).vector() * two(d.context());
+  if (!n2.is_one()) t /= n2;
+  Number zero = n2.zero(), one = n2.one();
+  Matrix4 m;
+  m << r(0, 0), r(0, 1), r(0, 2), t(0),  //
+      r(1, 0), r(1, 1), r(1, 2), t(1),   //
+      r(2, 0), r(2, 1), r(2, 2), t(2),   //
+      zero, zero, zero, one;
+  return m;
+}
+
+Quaternion from_rotation_matrix(const Matrix3& m) {
+  Context& ctx = m(0, 0).context();
+  Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
+  Matrix3 g = multiply(m.transpose(), m);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!matches(g(i, j), i == j ? one : zero)) throw NumberError("not a rotation matrix: not orthogonal");
+  if (!matches(m.determinant(), one)) throw NumberError("not a rotation matrix: determinant is not 1");
+
+  // Shepperd: 4w² = 1 + tr, 4x² = 1 + 2M00 − tr, …; divide by the largest of the four.
+  Number tr = m(0, 0) + m(1, 1) + m(2, 2);
+  int pivot = -1;  // −1: the trace, else the diagonal index
+  Number best = tr;
+  for (int i = 0; i < 3; ++i)
+    if (compare(m(i, i), best) > 0) {
+      best = m(i, i);
+      pivot = i;
+    }
+  Number four = Number::integer(ctx, 4);
+  std::array<Number, 4> c;  // w, x, y, z
+  if (pivot < 0) {
+    Number s = sqrt(one + tr) * two(ctx);  // 4w
+    c = {s / four, (m(2, 1) - m(1, 2)) / s, (m(0, 2) - m(2, 0)) / s, (m(1, 0) - m(0, 1)) / s};
+  } else {
+    int i = pivot, j = (i + 1) % 3, k = (i + 2) % 3;
+    Number s = sqrt(one + two(ctx) * m(i, i) - tr) * two(ctx);  // 4 times component i
+    c[static_cast<std::size_t>(1 + i)] = s / four;
+    c[0] = (m(k, j) - m(j, k)) / s;
+    c[static_cast<std::size_t>(1 + j)] = (m(j, i) + m(i, j)) / s;
+    c[static_cast<std::size_t>(1 + k)] = (m(k, i) + m(i, k)) / s;
+  }
+  // the sign: scalar part ≥ 0, and at 180° the first nonzero vector component > 0
+  int sign = 0;
+  for (const Number& x : c)
+    if ((sign = x.sign()) != 0) break;
+  Quaternion q = Quaternion::from_components(c[0], c[1], c[2], c[3]);
+  return sign < 0 ? -q : q;
+}
+
+DualQuaternion from_homogeneous_matrix(const Matrix4& m) {
+  Context& ctx = m(0, 0).context();
+  Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
+  for (int j = 0; j < 4; ++j)
+    if (!matches(m(3, j), j == 3 ? one : zero))
+      throw NumberError("not a homogeneous transform: the last row is not (0, 0, 0, 1)");
+  Matrix3 r = m.block<3, 3>(0, 0);
+  Quaternion q = from_rotation_matrix(r);
+  Vector3 half_t = m.block<3, 1>(0, 3) / two(ctx);
+  return DualQuaternion(q, Quaternion::pure(half_t) * q);
+}
+
+// ---- axis, angle, rotation vector ----
+
+Number angle(const Quaternion& q) {
+  if (q.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  return two(q.context()) * atan2(vector_norm(q.vector()), abs(q.scalar()));
+}
+
+Vector3 axis(const Quaternion& q) {
+  if (q.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  Number vn = vector_norm(q.vector());
+  if (vn.is_zero()) return unit_x(q.context());
+  Vector3 v = q.vector() / vn;
+  return q.scalar().sign() < 0 ? Vector3(-v) : v;
+}
+
+Vector3 rotvec(const Quaternion& q) { return axis(q) * angle(q); }
+
+Quaternion from_rotvec(const Vector3& v) {
+  if (is_zero(v)) return Quaternion::one(v(0).context());
+  return axis_angle(v, vector_norm(v));
+}
+
+// ---- Euler angles ----
+
+Quaternion from_euler(std::string_view sequence, const Number& a, const Number& b, const Number& c) {
+  Sequence s = parse_sequence(sequence);
+  Context& ctx = a.context();
+  const Number& first = s.extrinsic ? c : a;
+  const Number& third = s.extrinsic ? a : c;
+  return axis_angle(basis(ctx, s.i), first) * axis_angle(basis(ctx, s.j), b) * axis_angle(basis(ctx, s.k), third);
+}
+
+namespace {
+
+// The angles from the entries of R, by atan2 / asin / acos of Numbers (exact when Calcium
+// recognises the results as multiples of π), or in doubles when R is approximate.
+EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
+  Context& ctx = r(0, 0).context();
+  const int i = s.i, j = s.j;
+  const bool proper = s.i == s.k;
+  const int m = 3 - i - j;  // the axis not in {i, j}
+  // +1 when (i, j, m) is a cyclic order of (x, y, z)
+  const bool cyclic = (j - i + 3) % 3 == 1;
+  auto signed_entry = [&](int row, int col) { return cyclic ? r(row, col) : Number(-r(row, col)); };
+  const bool exact = all_exact(r);
+  Number pi = Number::pi(ctx);
+
+  EulerAngles out;
+  bool lock;
+  if (!proper) {
+    // R = R_i(a) R_j(b) R_k(c): ε R_ik = sin b, R_ii = cos b cos c, ε R_ij = −cos b sin c,
+    // ε R_jk = −sin a cos b, R_kk = cos a cos b (ε = +1 for a cyclic i, j, k)
+    const int k = s.k;
+    Number sb = signed_entry(i, k);
+    if (exact) {
+      lock = compare(abs(sb), sb.one()) == 0;
+      out.second = lock ? pi * Number::rational(ctx, sb.sign(), 2) : asin(sb);
+    } else {
+      double cb = std::hypot(r(i, i).to_double(), r(i, j).to_double());
+      lock = cb <= k_rotation_tolerance;
+      out.second = Number::approximate(ctx, std::atan2(sb.to_double(), cb));
+    }
+    if (!lock) {
+      out.first = principal(atan2(-signed_entry(j, k), r(k, k)));
+      out.third = principal(atan2(-signed_entry(i, j), r(i, i)));
+    }
+  } else {
+    // R = R_i(a) R_j(b) R_i(c): R_ii = cos b, R_ij = sin b sin c, ε R_im = sin b cos c,
+    // R_ji = sin a sin b, −ε R_mi = cos a sin b
+    Number cb = r(i, i);
+    if (exact) {
+      lock = compare(abs(cb), cb.one()) == 0;
+      out.second = lock ? (cb.sign() > 0 ? cb.zero() : pi) : acos(cb);
+    } else {
+      double sb = std::hypot(r(i, j).to_double(), r(i, m).to_double());
+      lock = sb <= k_rotation_tolerance;
+      out.second = Number::approximate(ctx, std::atan2(sb, cb.to_double()));
+    }
+    if (!lock) {
+      out.first = principal(atan2(r(j, i), -signed_entry(m, i)));
+      out.third = principal(atan2(r(i, j), signed_entry(i, m)));
+    }
+  }
+  if (lock) {
+    // third = 0: column j of R_i(a) R_j(b) is R_i(a) e_j, so R_jj = cos a, ε R_mj = sin a
+    out.first = principal(atan2(signed_entry(m, j), r(j, j)));
+    out.third = exact ? Number::integer(ctx, 0) : Number::approximate(ctx, 0.0);
+  }
+  out.gimbal_lock = lock;
+  if (s.extrinsic) std::swap(out.first, out.third);
+  return out;
+}
+
+}  // namespace
+
+EulerAngles euler(const Quaternion& q, std::string_view sequence) {
+  Sequence s = parse_sequence(sequence);
+  Matrix3 r = rotation_matrix(q);
+  if (!all_exact(r)) return angles_from_matrix(r, s);
+  // Exact q: Calcium often cannot recognise atan2 of entries built from several radicals (the
+  // algebraic number it would need has too high a degree), and trying is slow. So the angles in
+  // doubles propose pπ/q values, accepted when from_euler of them is ±q exactly.
+  Matrix3 rd = r.unaryExpr([](const Number& x) { return x.to_approximate(); });
+  EulerAngles guess = angles_from_matrix(rd, s);
+  Context& ctx = q.context();
+  std::array<Number, 3> exact;
+  std::array<long, 3> p{}, den{};
+  const Number* parts[] = {&guess.first, &guess.second, &guess.third};
+  bool all = true;
+  for (std::size_t n = 0; n < 3 && all; ++n) {
+    all = pi_fraction(parts[n]->to_double(), p[n], den[n]);
+    if (all) exact[n] = Number::pi(ctx) * Number::rational(ctx, p[n], den[n]);
+  }
+  if (all) {
+    Quaternion u = unit(q);
+    Quaternion candidate = from_euler(sequence, exact[0], exact[1], exact[2]);
+    if (candidate == u || candidate == -u) {
+      // locked when the second angle is exactly ±π/2 (Tait–Bryan) or 0, π (proper Euler)
+      bool lock = s.i == s.k ? (p[1] == 0 || p[1] == den[1]) : 2 * std::labs(p[1]) == den[1];
+      return {exact[0], exact[1], exact[2], lock};
+    }
+  }
+  return angles_from_matrix(r, s);
+}
+
+// ---- exponential, logarithm, power ----
+
+Quaternion exp(const Quaternion& q) {
+  Context& ctx = q.context();
+  Number scale = q.scalar().is_exact() && q.scalar().is_zero() ? Number::integer(ctx, 1)
+                                                                : Number::approximate(ctx, std::exp(q.scalar().to_double()));
+  Number vn = vector_norm(q.vector());
+  if (vn.is_zero()) return Quaternion::real(scale);
+  return Quaternion(scale * cos(vn), q.vector() * (scale * sin(vn) / vn));
+}
+
+Quaternion log(const Quaternion& q) {
+  Polar p = polar(q);
+  Context& ctx = q.context();
+  Number ln = p.norm2.is_one() ? Number::integer(ctx, 0) : Number::approximate(ctx, 0.5 * std::log(p.norm2.to_double()));
+  if (!q.is_exact()) ln = ln.to_approximate();
+  return Quaternion(ln, p.axis * p.phi);
+}
+
+Quaternion pow(const Quaternion& q, const Number& t) {
+  long n;
+  if (t.to_long(n) && n >= -64 && n <= 64) {
+    if (q.is_zero()) {
+      if (n < 0) throw NumberError("division by zero (the zero quaternion to a negative power)");
+      return n == 0 ? Quaternion::one(q.context()) : q;
+    }
+    return power_by_products(q, n);
+  }
+  Polar p = polar(q);
+  Number scale = p.norm2.is_one() ? p.norm2 : pow(p.norm2, t / two(q.context()));
+  Number tphi = t * p.phi;
+  return Quaternion(scale * cos(tphi), p.axis * (scale * sin(tphi)));
+}
+
+// ---- interpolation ----
+
+Quaternion slerp(const Quaternion& q0, const Quaternion& q1, const Number& t) {
+  Quaternion a = unit(q0), b = unit(q1);
+  if (quaternion_dot(a, b).sign() < 0) b = -b;
+  Quaternion rel = a.conj() * b;
+  if (!rel.is_exact() && 2.0 * std::atan2(vector_norm(rel.vector()).to_double(), rel.scalar().to_double()) <
+                             k_rotation_tolerance)
+    return nlerp(a, b, t);
+  return a * pow(rel, t);
+}
+
+Quaternion nlerp(const Quaternion& q0, const Quaternion& q1, const Number& t) {
+  Quaternion a = unit(q0), b = unit(q1);
+  if (quaternion_dot(a, b).sign() < 0) b = -b;
+  Quaternion mix = (t.one() - t) * a + t * b;
+  if (mix.is_zero()) throw NumberError("nlerp passes through the zero quaternion");
+  return mix.normalized();
+}
+
+Quaternion squad(const Quaternion& q0, const Quaternion& q1, const Quaternion& s0, const Quaternion& s1,
+                 const Number& t) {
+  Number h = two(t.context()) * t * (t.one() - t);
+  return slerp(slerp(q0, q1, t), slerp(s0, s1, t), h);
+}
+
+// ---- dual quaternions ----
+
+Screw screw(const DualQuaternion& d) {
+  DualQuaternion u = unit(d);
+  if (u.real().scalar().sign() < 0) u = -u;
+  Context& ctx = d.context();
+  const Quaternion& q = u.real();
+  Vector3 t = (u.dual() * q.conj()).vector() * two(ctx);
+  Number vn = vector_norm(q.vector());
+  if (vn.is_zero()) {
+    // a pure translation: the screw's line is any line along t, the one through the origin
+    Number tn = vector_norm(t);
+    Vector3 dir = tn.is_zero() ? unit_x(ctx) : Vector3(t / tn);
+    return {dir, q.scalar().zero(), tn, zero_vector(ctx)};
+  }
+  Vector3 l = q.vector() / vn;  // sin θ/2 = vn, cos θ/2 = a
+  Number theta = two(ctx) * atan2(vn, q.scalar());
+  Number disp = dot(t, l);
+  // vec(qε) = d/2 cos θ/2 l̂ + sin θ/2 m
+  Vector3 mom = (u.dual().vector() - l * (disp / two(ctx) * q.scalar())) / vn;
+  return {l, theta, disp, mom};
+}
+
+DualQuaternion from_screw(const Screw& s) {
+  Context& ctx = s.angle.context();
+  Number half = s.angle / two(ctx), hd = s.displacement / two(ctx);
+  Number c = cos(half), sn = sin(half);
+  Vector3 l = s.axis / vector_norm(s.axis);
+  return DualQuaternion(Quaternion(c, l * sn), Quaternion(-hd * sn, l * (hd * c) + s.moment * sn));
+}
+
+DualQuaternion pow(const DualQuaternion& d, const Number& t) {
+  long n;
+  if (t.to_long(n) && n >= -64 && n <= 64) {
+    if (d.real().is_zero()) throw NumberError("a dual quaternion with zero real part has no power");
+    DualQuaternion base = n < 0 ? d.inverse() : d;
+    unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
+    DualQuaternion out(Quaternion::one(d.context()), Quaternion::real(Number::integer(d.context(), 0)));
+    while (e != 0) {
+      if (e & 1UL) out = out * base;
+      e >>= 1;
+      if (e != 0) base = base * base;
+    }
+    return out;
+  }
+  Screw s = screw(d);
+  s.angle *= t;
+  s.displacement *= t;
+  return from_screw(s);
+}
+
+DualQuaternion sclerp(const DualQuaternion& d0, const DualQuaternion& d1, const Number& t) {
+  DualQuaternion a = unit(d0), b = unit(d1);
+  if (quaternion_dot(a.real(), b.real()).sign() < 0) b = -b;
+  return a * pow(a.conj_quaternion() * b, t);
+}
+
+DualQuaternion dh(const Number& theta, const Number& d, const Number& a, const Number& alpha) {
+  Context& ctx = theta.context();
+  Number zero = Number::integer(ctx, 0);
+  return DualQuaternion::rotation(axis_angle(basis(ctx, 2), theta)) *
+         DualQuaternion::translation(make_vector(zero, zero, d)) *
+         DualQuaternion::translation(make_vector(a, zero, zero)) *
+         DualQuaternion::rotation(axis_angle(basis(ctx, 0), alpha));
+}
+
+}  // namespace qc::algebra
