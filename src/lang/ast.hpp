@@ -32,6 +32,10 @@ struct NumberLit {
   std::string text;  // exactly as written: "3.25", ".5", "1e-3"
 };
 
+struct StringLit {
+  std::string text;  // between the quotes, as written
+};
+
 struct Name {
   std::string name;  // pi, π, i, j, k, eps, ε, deg, ans and user names alike
 };
@@ -65,7 +69,7 @@ struct Bracket {
 };
 
 struct Expr {
-  using Node = std::variant<NumberLit, Name, Unary, Binary, Call, Tuple, Bracket>;
+  using Node = std::variant<NumberLit, StringLit, Name, Unary, Binary, Call, Tuple, Bracket>;
   diag::Span span;
   Node node;
 };

@@ -28,6 +28,7 @@ void write_list(std::string& out, std::string_view head, const std::vector<ExprP
 void write(std::string& out, const Expr& expr) {
   std::visit(Overloaded{
                  [&](const NumberLit& n) { out += n.text; },
+                 [&](const StringLit& t) { out += '"' + t.text + '"'; },
                  [&](const Name& n) { out += n.name; },
                  [&](const Unary& u) {
                    out += '(';

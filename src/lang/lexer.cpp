@@ -115,15 +115,28 @@ class Lexer {
 
  private:
   void token() {
-    // grammar: token ::= newline | number | identifier | command_line | operator
+    // grammar: token ::= newline | number | string | identifier | command_line | operator
     const char c = text_[pos_];
     if (c == '\n' || rest().starts_with("\r\n")) return newline();
     if (is_digit(c) || (c == '.' && is_digit(at(pos_ + 1)))) return number();
+    if (c == '"') return string();
     if (identifier_length() > 0) return identifier();
     if (c == ':' && statement_start_) return command_line();
     if (operator_token()) return;
     if (bad_byte()) return;
     unexpected_character();
+  }
+
+  void string() {
+    // grammar: string ::= '"' { character - ( '"' | LF ) } '"'
+    const std::size_t begin = pos_++;
+    while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n') {
+      if (text_[pos_] == '\r' && at(pos_ + 1) == '\n') break;
+      ++pos_;
+    }
+    if (at(pos_) != '"') return error(begin, "unterminated string: a '\"' is missing before the end of the line");
+    ++pos_;
+    emit(TokenKind::string, begin);
   }
 
   void newline() {

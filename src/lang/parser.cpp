@@ -66,6 +66,7 @@ std::string describe(const Token& token) {
   switch (token.kind) {
     case TokenKind::number: return "number '" + std::string(token.text) + "'";
     case TokenKind::identifier: return "name '" + std::string(token.text) + "'";
+    case TokenKind::string: return "string " + std::string(token.text);
     case TokenKind::newline: return "end of line";
     case TokenKind::end_of_input: return "end of input";
     default: return "'" + std::string(token.text) + "'";
@@ -344,10 +345,13 @@ class Parser {
   }
 
   Parsed primary() {
-    // grammar: primary ::= number | call | identifier | group | bracket
+    // grammar: primary ::= number | string | call | identifier | group | bracket
     const Token& token = peek();
     switch (token.kind) {
       case TokenKind::number: advance(); return make(token.span, NumberLit{std::string(token.text)}, 0, token);
+      case TokenKind::string:
+        advance();
+        return make(token.span, StringLit{std::string(token.text.substr(1, token.text.size() - 2))}, 0, token);
       case TokenKind::identifier:
         if (tokens_.at(pos_ + 1).kind == TokenKind::left_paren) return call();
         advance();

@@ -11,6 +11,7 @@ namespace qc::lang {
 
 enum class TokenKind {
   number,
+  string,  // "ZYX": a function's option
   identifier,
   word,  // one whitespace-separated argument of a :command
   plus,

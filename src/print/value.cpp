@@ -30,6 +30,8 @@ class ValueWriter {
       }
       case Kind::quaternion: return quaternion(std::get<Quaternion>(v));
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
+      case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
+      case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
     }
     return {};
   }
@@ -64,6 +66,24 @@ class ValueWriter {
 
   std::string vector(const Vector3& x, double scale) const {
     return open() + scalar(x(0), scale) + ", " + scalar(x(1), scale) + ", " + scalar(x(2), scale) + close();
+  }
+
+  // By rows, one a line, as it is typed: [[a, b, c],\n [d, e, f],\n [g, h, i]]; LaTeX as a pmatrix.
+  std::string matrix(const lang::Matrix& m) {
+    double scale = 0.0;
+    for (Eigen::Index i = 0; i < m.size(); ++i) scale = std::max(scale, magnitude({&m(i)}));
+    bool latex = style_.flavour == Flavour::latex;
+    std::string out = latex ? "\\begin{pmatrix}" : "[";
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      if (r > 0) out += latex ? " \\\\ " : ",\n ";
+      if (!latex) out += "[";
+      for (Eigen::Index c = 0; c < m.cols(); ++c) {
+        if (c > 0) out += latex ? " & " : ", ";
+        out += scalar(m(r, c), scale);
+      }
+      if (!latex) out += "]";
+    }
+    return out + (latex ? "\\end{pmatrix}" : "]");
   }
 
   std::string quaternion(const Quaternion& q) {
@@ -164,6 +184,8 @@ const char* json_type(Kind k) {
     case Kind::vector: return "vector";
     case Kind::quaternion: return "quaternion";
     case Kind::dual_quaternion: return "dualquat";
+    case Kind::matrix: return "matrix";
+    case Kind::text: return "string";
   }
   return "";
 }
@@ -222,10 +244,20 @@ std::string format_json(const lang::Value& value, const Style& style) {
           auto add = [&](const Number& n) { items += (items.empty() ? "" : ", ") + json_number(n); };
           if constexpr (std::is_same_v<T, Vector3>) {
             for (int i = 0; i < 3; ++i) add(x(i));
+            numbers = "[" + items + "]";
+          } else if constexpr (std::is_same_v<T, lang::Matrix>) {
+            for (Eigen::Index r = 0; r < x.rows(); ++r) {
+              std::string row;
+              for (Eigen::Index c = 0; c < x.cols(); ++c) row += (c ? ", " : "") + json_number(x(r, c));
+              items += (r ? ", [" : "[") + row + "]";
+            }
+            numbers = "[" + items + "]";
+          } else if constexpr (std::is_same_v<T, lang::Text>) {
+            numbers = json_string(x.text);
           } else {
             for (const auto& n : x.components()) add(n);
+            numbers = "[" + items + "]";
           }
-          numbers = "[" + items + "]";
         }
       },
       value);

@@ -85,7 +85,7 @@ TEST_CASE("type errors name both kinds", "[eval]") {
   CHECK(eval1("[1, 0, 0] × i") == "error: × needs two vectors, got a vector and a quaternion");
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: the argument must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: the axis must be a vector, got a scalar");
-  CHECK(eval1("i ^ 0.5") == "error: a power of a quaternion needs an integer exponent");
+  CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
   CHECK(eval1("2 ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
   CHECK(eval1("√i") == "error: √ takes a scalar, got a quaternion");
 }

@@ -3,6 +3,7 @@
 //   STATEMENT   # expect: TEXT            the next line on stdout is TEXT
 //   STATEMENT   # expect error: MESSAGE   stderr reports `FILE:L:C: error: MESSAGE` on this line L
 //   STATEMENT   # expect warning: MESSAGE likewise for a warning
+// (a value and a warning may both be expected on one line, the value first)
 // stdout must hold exactly the expected lines; the exit status must be 1 when an error is
 // expected and 0 otherwise. Extra options for quatcalc may follow the file name.
 #include <fstream>
@@ -26,7 +27,15 @@ Expected read_expectations(const std::string& path) {
   const std::string value_tag = "# expect: ", error_tag = "# expect error: ", warning_tag = "# expect warning: ";
   for (int n = 1; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (auto p = line.find(value_tag); p != std::string::npos) e.out.push_back(line.substr(p + value_tag.size()));
+    if (auto p = line.find(value_tag); p != std::string::npos) {
+      // a value and a diagnostic may be expected on one line: the value ends at the next "# expect"
+      std::string value = line.substr(p + value_tag.size());
+      if (auto next = value.find("# expect"); next != std::string::npos) {
+        value.erase(next);
+        while (!value.empty() && value.back() == ' ') value.pop_back();
+      }
+      e.out.push_back(value);
+    }
     if (auto p = line.find(error_tag); p != std::string::npos)
       e.diagnostics.push_back(std::to_string(n) + ": error: " + line.substr(p + error_tag.size()));
     if (auto p = line.find(warning_tag); p != std::string::npos)

@@ -65,21 +65,23 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
   c = at_end(session, "rot([0,0,1], p", 13);
   CHECK(c.matches == Names{"pi", "point"});
   c = at_end(session, "e", 0);
-  CHECK(c.matches == Names{"eps"});
-  CHECK(at_end(session, "an", 0).matches.empty());  // no value yet
+  CHECK(c.matches == Names{"eps", "euler", "exp"});
+  CHECK(at_end(session, "ep", 0).matches == Names{"eps"});
+  CHECK(at_end(session, "an", 0).matches == Names{"angle"});  // ans has no value yet
   run(session, "1 + 1\n");
-  CHECK(at_end(session, "an", 0).matches == Names{"ans"});
+  CHECK(at_end(session, "an", 0).matches == Names{"angle", "ans"});
 }
 
 TEST_CASE("completion: after a number or √, the name that follows", "[repl][completion]") {
   qc::lang::Session session;
   CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point"});
-  CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg"});
+  CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg", "1.5det"});
+  CHECK(at_end(session, "1.5deg", 0).matches == Names{"1.5deg"});
   CHECK(at_end(session, "12", 0).matches.empty());
   // readline starts the word after the first byte of √: its other two stay in front
-  CHECK(at_end(session, "√de", 1).matches == Names{"\x88\x9a" "deg"});
-  CHECK(at_end(session, "√3de", 1).matches == Names{"\x88\x9a" "3deg"});
-  CHECK(at_end(session, "√de", 3).matches == Names{"deg"});
+  CHECK(at_end(session, "√deg", 1).matches == Names{"\x88\x9a" "deg"});
+  CHECK(at_end(session, "√3deg", 1).matches == Names{"\x88\x9a" "3deg"});
+  CHECK(at_end(session, "√de", 3).matches == Names{"deg", "det"});
   CHECK(at_end(session, "2.", 0).matches.empty());
 }
 
@@ -106,7 +108,9 @@ TEST_CASE("completion: :commands after a leading ':', and :help's topics", "[rep
   CHECK(at_end(session, ":", 0).matches.size() >= 9);
   CHECK(at_end(session, "x + :he", 4).matches.empty());  // a command only starts the line
   c = at_end(session, ":help ro", 6);
-  CHECK(c.matches == Names{"rot"});
+  CHECK(c.matches == Names{"rot", "rotvec"});
+  c = at_end(session, ":help rotv", 6);
+  CHECK(c.matches == Names{"rotvec"});
   CHECK(c.append == '\0');
   CHECK(at_end(session, ":help fun", 6).matches == Names{"functions"});
   CHECK(at_end(session, ":help mo", 6).matches == Names{"mode"});

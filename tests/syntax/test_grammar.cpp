@@ -125,7 +125,8 @@ TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
                                  "implicit_factor", "postfix", "power", "prefix", "primary", "program", "separator",
                                  "statement", "sum", "term", "unary"});
   CHECK(names(grammar().rules.at("lexical")) ==
-        std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "token"});
+        std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "string",
+                                 "token"});
   CHECK(names(grammar().rules.at("commands")) == std::vector<std::string>{"command_line", "word"});
 }
 

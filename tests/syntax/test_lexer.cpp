@@ -18,6 +18,7 @@ namespace {
 std::string kind_name(TokenKind kind) {
   switch (kind) {
     case TokenKind::number: return "number";
+    case TokenKind::string: return "string";
     case TokenKind::identifier: return "identifier";
     case TokenKind::word: return "word";
     case TokenKind::plus: return "plus";

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 
+#include "algebra/rotation.hpp"
 #include "lang/eval/session.hpp"
 
 namespace qc::lang {
@@ -26,6 +27,11 @@ const Vector3& vector_arg(std::span<const Value> args, std::size_t i, std::strin
   return std::get<Vector3>(args[i]);
 }
 
+// The error of a function of the quaternion algebra given a matrix or a string.
+TypeError not_algebraic(std::string_view fn, const Value& x) {
+  return TypeError(std::string(fn) + " takes a scalar, vector, quaternion or dual quaternion, got " + a_kind(x));
+}
+
 // A scalar function lifted from number::*.
 template <Number (*F)(const Number&)>
 Value scalar_fn(std::span<const Value> args, Session&, std::string_view name) {
@@ -42,8 +48,10 @@ Value conj_fn(std::span<const Value> args, Session&) {
     case Kind::vector: return Vector3(-std::get<Vector3>(x));
     case Kind::quaternion: return std::get<Quaternion>(x).conj();
     case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
+    case Kind::matrix:
+    case Kind::text: break;
   }
-  return x;
+  throw not_algebraic("conj", x);
 }
 
 Value qconj_fn(std::span<const Value> args, Session& s) {
@@ -53,6 +61,7 @@ Value qconj_fn(std::span<const Value> args, Session& s) {
 
 Value dconj_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).conj_dual();
+  if (kind_of(args[0]) == Kind::matrix || kind_of(args[0]) == Kind::text) throw not_algebraic("dconj", args[0]);
   return args[0];  // no dual part to negate
 }
 
@@ -78,8 +87,10 @@ Value norm_fn(std::span<const Value> args, Session&) {
       Number inner = r[0] * e[0] + r[1] * e[1] + r[2] * e[2] + r[3] * e[3];
       return DualQuaternion(Quaternion::real(n), Quaternion::real(inner / n));
     }
+    case Kind::matrix:
+    case Kind::text: break;
   }
-  return x;
+  throw not_algebraic("norm", x);
 }
 
 Value norm2_fn(std::span<const Value> args, Session&) {
@@ -88,7 +99,9 @@ Value norm2_fn(std::span<const Value> args, Session&) {
     case Kind::scalar: return std::get<Number>(x) * std::get<Number>(x);
     case Kind::vector: return algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x));
     case Kind::quaternion: return std::get<Quaternion>(x).norm2();
-    case Kind::dual_quaternion: break;
+    case Kind::dual_quaternion:
+    case Kind::matrix:
+    case Kind::text: break;
   }
   throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
 }
@@ -114,8 +127,10 @@ Value unit_fn(std::span<const Value> args, Session&) {
       if (n.is_zero()) throw NumberError("unit: the real part is zero");
       return d / n;
     }
+    case Kind::matrix:
+    case Kind::text: break;
   }
-  return x;
+  throw not_algebraic("unit", x);
 }
 
 Value dot_fn(std::span<const Value> args, Session&) {
@@ -196,6 +211,144 @@ Value atan2_fn(std::span<const Value> args, Session&) {
 
 Value approx_fn(std::span<const Value> args, Session&) { return to_approximate(args[0]); }
 
+// ---- the rotation toolkit ----
+
+const Quaternion& quaternion_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) != Kind::quaternion)
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a quaternion, got " + a_kind(args[i]));
+  return std::get<Quaternion>(args[i]);
+}
+
+const DualQuaternion& dual_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) != Kind::dual_quaternion)
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a dual quaternion, got " + a_kind(args[i]));
+  return std::get<DualQuaternion>(args[i]);
+}
+
+const std::string& text_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) != Kind::text)
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a string such as \"ZYX\", got " +
+                    a_kind(args[i]));
+  return std::get<Text>(args[i]).text;
+}
+
+template <int N>
+Eigen::Matrix<Number, N, N> square_matrix(const Matrix& m) {
+  Eigen::Matrix<Number, N, N> out;
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) out(r, c) = m(r, c);
+  return out;
+}
+
+template <typename M>
+Matrix language_matrix(const M& m) {
+  Matrix out(m.rows(), m.cols());
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out(i, j) = m(i, j);
+  return out;
+}
+
+Value matrix_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) == Kind::quaternion) return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
+  if (kind_of(args[0]) == Kind::dual_quaternion)
+    return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
+  throw TypeError("matrix takes a quaternion or a dual quaternion, got " + a_kind(args[0]));
+}
+
+Value frommatrix_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) != Kind::matrix) throw TypeError("frommatrix takes a matrix, got " + a_kind(args[0]));
+  const Matrix& m = std::get<Matrix>(args[0]);
+  if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
+  if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
+  throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+}
+
+Value transpose_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) != Kind::matrix) throw TypeError("transpose takes a matrix, got " + a_kind(args[0]));
+  return Matrix(std::get<Matrix>(args[0]).transpose());
+}
+
+// Laplace expansion along the first row: at most 4×4, and exact.
+Number determinant(const Matrix& m) {
+  if (m.rows() == 1) return m(0, 0);
+  Number sum = m(0, 0).zero();
+  for (Eigen::Index c = 0; c < m.cols(); ++c) {
+    Matrix minor(m.rows() - 1, m.cols() - 1);
+    for (Eigen::Index r = 1; r < m.rows(); ++r)
+      for (Eigen::Index k = 0, j = 0; k < m.cols(); ++k)
+        if (k != c) minor(r - 1, j++) = m(r, k);
+    Number term = m(0, c) * determinant(minor);
+    sum = c % 2 == 0 ? sum + term : sum - term;
+  }
+  return sum;
+}
+
+Value det_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) != Kind::matrix) throw TypeError("det takes a matrix, got " + a_kind(args[0]));
+  const Matrix& m = std::get<Matrix>(args[0]);
+  if (m.rows() != m.cols()) throw TypeError("det takes a square matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+  return determinant(m);
+}
+
+Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(quaternion_arg(args, 0, "axis", "q")); }
+Value angle_fn(std::span<const Value> args, Session&) { return algebra::angle(quaternion_arg(args, 0, "angle", "q")); }
+Value rotvec_fn(std::span<const Value> args, Session&) { return algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")); }
+Value fromrotvec_fn(std::span<const Value> args, Session&) {
+  return algebra::from_rotvec(vector_arg(args, 0, "fromrotvec", "v"));
+}
+
+Value euler_fn(std::span<const Value> args, Session& s) {
+  algebra::EulerAngles e = algebra::euler(quaternion_arg(args, 0, "euler", "q"), text_arg(args, 1, "euler", "the sequence"));
+  if (e.gimbal_lock)
+    s.warnings.push_back("gimbal lock: the first and third axes line up, so only their sum is determined; the third "
+                         "angle is set to 0");
+  return algebra::make_vector(e.first, e.second, e.third);
+}
+
+Value fromeuler_fn(std::span<const Value> args, Session&) {
+  return algebra::from_euler(text_arg(args, 0, "fromeuler", "the sequence"), scalar_arg(args, 1, "fromeuler", "a"),
+                             scalar_arg(args, 2, "fromeuler", "b"), scalar_arg(args, 3, "fromeuler", "c"));
+}
+
+Value exp_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) == Kind::scalar) return algebra::exp(Quaternion::real(std::get<Number>(args[0]))).scalar();
+  return algebra::exp(to_quaternion(args[0]));
+}
+
+Value log_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) == Kind::scalar) {
+    if (std::get<Number>(args[0]).sign() <= 0) throw NumberError("log of a scalar needs a positive argument");
+    return algebra::log(Quaternion::real(std::get<Number>(args[0]))).scalar();
+  }
+  return algebra::log(to_quaternion(args[0]));
+}
+
+Value slerp_fn(std::span<const Value> args, Session&) {
+  return algebra::slerp(quaternion_arg(args, 0, "slerp", "q0"), quaternion_arg(args, 1, "slerp", "q1"),
+                        scalar_arg(args, 2, "slerp", "t"));
+}
+
+Value nlerp_fn(std::span<const Value> args, Session&) {
+  return algebra::nlerp(quaternion_arg(args, 0, "nlerp", "q0"), quaternion_arg(args, 1, "nlerp", "q1"),
+                        scalar_arg(args, 2, "nlerp", "t"));
+}
+
+Value squad_fn(std::span<const Value> args, Session&) {
+  return algebra::squad(quaternion_arg(args, 0, "squad", "q0"), quaternion_arg(args, 1, "squad", "q1"),
+                        quaternion_arg(args, 2, "squad", "s0"), quaternion_arg(args, 3, "squad", "s1"),
+                        scalar_arg(args, 4, "squad", "t"));
+}
+
+Value sclerp_fn(std::span<const Value> args, Session&) {
+  return algebra::sclerp(dual_arg(args, 0, "sclerp", "q̌0"), dual_arg(args, 1, "sclerp", "q̌1"),
+                         scalar_arg(args, 2, "sclerp", "t"));
+}
+
+Value dh_fn(std::span<const Value> args, Session&) {
+  return algebra::dh(scalar_arg(args, 0, "dh", "θ"), scalar_arg(args, 1, "dh", "d"), scalar_arg(args, 2, "dh", "a"),
+                     scalar_arg(args, 3, "dh", "α"));
+}
+
 const Builtin k_builtins[] = {
     {"conj", 1, 1, "conj(x)", "conjugate; for a dual quaternion the document's combined conjugate",
      "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
@@ -246,6 +399,42 @@ const Builtin k_builtins[] = {
      "3π/4", atan2_fn},
     {"approx", 1, 1, "approx(x)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
      "≈0.333333333333333", approx_fn},
+    {"matrix", 1, 1, "matrix(q)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
+     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
+    {"frommatrix", 1, 1, "frommatrix(M)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
+     "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
+    {"transpose", 1, 1, "transpose(M)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
+     "[[1, 3],\n [2, 4]]", transpose_fn},
+    {"det", 1, 1, "det(M)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
+    {"axis", 1, 1, "axis(q)", "the unit rotation axis of q (the identity: (1, 0, 0))", "v̂ of q = (cos θ/2, sin θ/2 v̂)",
+     "axis(rot([0, 0, 2], π/2))", "(0, 0, 1)", axis_fn},
+    {"angle", 1, 1, "angle(q)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
+     "angle(rot([0, 0, 1], π/2))", "π/2", angle_fn},
+    {"rotvec", 1, 1, "rotvec(q)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)",
+     rotvec_fn},
+    {"fromrotvec", 1, 1, "fromrotvec(v)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)",
+     "fromrotvec([0, 0, π/2])", "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
+    {"euler", 2, 2, "euler(q, \"ZYX\")", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
+     "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
+    {"fromeuler", 4, 4, "fromeuler(\"ZYX\", a, b, c)", "the quaternion of Euler angles a, b, c about a sequence of axes",
+     "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)", "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))",
+     fromeuler_fn},
+    {"exp", 1, 1, "exp(q)", "exponential; exact when the scalar part is 0", "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)",
+     "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
+    {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1", "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)",
+     "(0, (0, 0, π/2))", log_fn},
+    {"slerp", 3, 3, "slerp(q0, q1, t)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
+     "slerp(1 + 0i, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
+    {"nlerp", 3, 3, "nlerp(q0, q1, t)", "normalised linear interpolation on the shorter arc",
+     "unit((1 − t) q0 + t q1)", "nlerp(1 + 0i, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
+    {"squad", 5, 5, "squad(q0, q1, s0, s1, t)", "spherical quadrangle interpolation (Shoemake)",
+     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1 + 0i, k, 1 + 0i, k, 1)", "(0, (0, 0, 1))",
+     squad_fn},
+    {"sclerp", 3, 3, "sclerp(q̌0, q̌1, t)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
+     "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
+    {"dh", 4, 4, "dh(θ, d, a, α)", "one Denavit–Hartenberg link (standard convention)",
+     "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
+     dh_fn},
 };
 
 Value make_pi(Session& s) { return Number::pi(s.context); }

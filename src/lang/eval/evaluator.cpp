@@ -74,6 +74,8 @@ Value Evaluator::eval(const Expr& expr) {
           if constexpr (std::is_same_v<T, NumberLit>) {
             if (session_.settings.approximate) return Number::parse_double(session_.context, node.text);
             return Number::parse_decimal(session_.context, node.text);
+          } else if constexpr (std::is_same_v<T, StringLit>) {
+            return Text{node.text};
           } else if constexpr (std::is_same_v<T, Name>) {
             return eval_name(expr, node);
           } else if constexpr (std::is_same_v<T, Unary>) {
@@ -249,6 +251,9 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
 }
 
 Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
+  bool rows = std::all_of(bracket.items.begin(), bracket.items.end(),
+                          [](const ExprPtr& item) { return std::holds_alternative<Bracket>(item->node); });
+  if (rows) return eval_matrix(expr, bracket);
   std::vector<Value> items;
   for (const auto& item : bracket.items) items.push_back(eval(*item));
   if (items.size() == 3 &&
@@ -257,6 +262,28 @@ Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
   fail(expr.span, "a vector [x, y, z] takes three scalars, got " + std::to_string(items.size()) + " item" +
                       (items.size() == 1 ? "" : "s") +
                       (items.size() == 3 ? " that are not all scalars" : ""));
+}
+
+// [[a, b, c], [d, e, f], [g, h, i]]: a bracket of brackets of scalars is a matrix, by rows.
+Value Evaluator::eval_matrix(const Expr& expr, const Bracket& bracket) {
+  const auto& rows = bracket.items;
+  const std::size_t columns = std::get<Bracket>(rows[0]->node).items.size();
+  if (rows.size() > 4 || columns > 4)
+    fail(expr.span, "a matrix has at most 4 rows and 4 columns, got " + std::to_string(rows.size()) + "×" +
+                        std::to_string(columns));
+  Matrix m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(columns));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto& row = std::get<Bracket>(rows[r]->node).items;
+    if (row.size() != columns)
+      fail(rows[r]->span, "row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) + " entries, row 1 has " +
+                              std::to_string(columns));
+    for (std::size_t c = 0; c < columns; ++c) {
+      Value v = eval(*row[c]);
+      if (kind_of(v) != Kind::scalar) fail(row[c]->span, "a matrix entry must be a scalar, got " + a_kind(v));
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = std::get<Number>(std::move(v));
+    }
+  }
+  return m;
 }
 
 }  // namespace qc::lang

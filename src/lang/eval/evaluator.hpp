@@ -32,6 +32,7 @@ class Evaluator {
   Value eval_call(const Expr& expr, const Call& call);
   Value eval_tuple(const Expr& expr, const Tuple& tuple);
   Value eval_bracket(const Expr& expr, const Bracket& bracket);
+  Value eval_matrix(const Expr& expr, const Bracket& bracket);
   [[noreturn]] void fail(diag::Span span, std::string message) const;
 
   Session& session_;

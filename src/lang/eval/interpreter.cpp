@@ -25,6 +25,8 @@ class Runner {
     } catch (const EvalError& e) {
       report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
     }
+    for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, stmt.span, std::move(w));
+    session_.warnings.clear();
     if (session_.context.numeric_decisions > 0) {
       report(*source_, diag::Severity::warning, stmt.span,
              "Calcium could not decide whether a value is zero; quatcalc took it as zero because it is "

@@ -42,6 +42,9 @@ class Session {
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
+  // Warnings a built-in raised during the current statement (euler at gimbal lock); the
+  // interpreter reports them after it and clears them.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace qc::lang

@@ -2,6 +2,8 @@
 // promotion rules, then applies the algebra of that kind.
 #include "lang/eval/value.hpp"
 
+#include "algebra/rotation.hpp"
+
 #include <algorithm>
 
 namespace qc::lang {
@@ -14,6 +16,8 @@ const char* kind_name(Kind k) {
     case Kind::vector: return "vector";
     case Kind::quaternion: return "quaternion";
     case Kind::dual_quaternion: return "dual quaternion";
+    case Kind::matrix: return "matrix";
+    case Kind::text: return "string";
   }
   return "value";
 }
@@ -25,7 +29,8 @@ number::Context& context_of(const Value& v) {
       [](const auto& x) -> number::Context& {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, Number>) return x.context();
-        else if constexpr (std::is_same_v<T, Vector3>) return x(0).context();
+        else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return x(0).context();
+        else if constexpr (std::is_same_v<T, Text>) throw std::logic_error("a string has no number context");
         else return x.context();
       },
       v);
@@ -36,13 +41,16 @@ Quaternion to_quaternion(const Value& v) {
     case Kind::scalar: return Quaternion::real(std::get<Number>(v));
     case Kind::vector: return Quaternion::pure(std::get<Vector3>(v));
     case Kind::quaternion: return std::get<Quaternion>(v);
-    case Kind::dual_quaternion: break;
+    case Kind::dual_quaternion:
+    case Kind::matrix:
+    case Kind::text: break;
   }
-  throw TypeError("a dual quaternion is not a quaternion");
+  throw TypeError(a_kind(v) + " is not a quaternion");
 }
 
 DualQuaternion to_dual_quaternion(const Value& v) {
   if (kind_of(v) == Kind::dual_quaternion) return std::get<DualQuaternion>(v);
+  if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text) throw TypeError(a_kind(v) + " is not a dual quaternion");
   Quaternion q = to_quaternion(v);
   Quaternion zero = Quaternion::real(q.scalar().zero());
   return DualQuaternion(std::move(q), std::move(zero));
@@ -53,6 +61,11 @@ bool is_exact(const Value& v) {
       [](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, Vector3>) return algebra::is_exact(x);
+        else if constexpr (std::is_same_v<T, Matrix>) {
+          for (Eigen::Index i = 0; i < x.size(); ++i)
+            if (!x(i).is_exact()) return false;
+          return true;
+        } else if constexpr (std::is_same_v<T, Text>) return true;
         else return x.is_exact();
       },
       v);
@@ -65,6 +78,28 @@ Vector3 approx(const Vector3& v) {
 }
 Quaternion approx(const Quaternion& q) { return Quaternion(q.scalar().to_approximate(), approx(q.vector())); }
 DualQuaternion approx(const DualQuaternion& d) { return DualQuaternion(approx(d.real()), approx(d.dual())); }
+Matrix approx(const Matrix& m) {
+  Matrix out = m;
+  for (Eigen::Index i = 0; i < out.size(); ++i) out(i) = m(i).to_approximate();
+  return out;
+}
+Text approx(const Text& t) { return t; }
+
+// Operands that promotion cannot bring together: a matrix with a quaternion, a string with
+// anything.
+void check_combinable(const Value& a, const Value& b, const char* what) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  bool text = ka == Kind::text || kb == Kind::text;
+  bool matrix = (ka == Kind::matrix) != (kb == Kind::matrix) && ka != Kind::scalar && kb != Kind::scalar;
+  if (text || matrix) throw TypeError(std::string("cannot ") + what + " " + a_kind(a) + " and " + a_kind(b));
+}
+
+Matrix matrix_sum(const Matrix& a, const Matrix& b, const char* what) {
+  if (a.rows() != b.rows() || a.cols() != b.cols())
+    throw TypeError(std::string("cannot ") + what + " a " + std::to_string(a.rows()) + "×" + std::to_string(a.cols()) +
+                    " and a " + std::to_string(b.rows()) + "×" + std::to_string(b.cols()) + " matrix");
+  return a + b;
+}
 
 // The kind two operands meet at: the larger of the two, and at least a quaternion when a
 // vector meets anything but a vector.
@@ -97,6 +132,16 @@ bool equal(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) == std::get<Number>(b);
   if (ka == Kind::vector && kb == Kind::vector) return algebra::equal(std::get<Vector3>(a), std::get<Vector3>(b));
+  if (ka == Kind::text || kb == Kind::text)
+    return ka == kb && std::get<Text>(a).text == std::get<Text>(b).text;
+  if (ka == Kind::matrix || kb == Kind::matrix) {
+    if (ka != kb) return false;
+    const Matrix &x = std::get<Matrix>(a), &y = std::get<Matrix>(b);
+    if (x.rows() != y.rows() || x.cols() != y.cols()) return false;
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      if (!(x(i) == y(i))) return false;
+    return true;
+  }
   if (common_kind(a, b) == Kind::dual_quaternion) return to_dual_quaternion(a) == to_dual_quaternion(b);
   return to_quaternion(a) == to_quaternion(b);
 }
@@ -105,15 +150,28 @@ Value add(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) + std::get<Number>(b);
   if (ka == Kind::vector && kb == Kind::vector) return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  check_combinable(a, b, "add");
+  if (ka == Kind::matrix && kb == Kind::matrix) return matrix_sum(std::get<Matrix>(a), std::get<Matrix>(b), "add");
+  if (ka == Kind::matrix || kb == Kind::matrix) throw TypeError("cannot add " + a_kind(a) + " and " + a_kind(b));
   return promoted(a, b, [](const Quaternion& p, const Quaternion& q) -> Value { return p + q; },
                   [](const DualQuaternion& p, const DualQuaternion& q) -> Value { return p + q; });
 }
 
 Value negate(const Value& a) {
-  return std::visit([](const auto& x) -> Value { return -x; }, a);
+  return std::visit(
+      [](const auto& x) -> Value {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Text>) throw TypeError("cannot negate a string");
+        else if constexpr (std::is_same_v<T, Matrix> || std::is_same_v<T, Vector3>) return T(-x);
+        else return -x;
+      },
+      a);
 }
 
-Value subtract(const Value& a, const Value& b) { return add(a, negate(b)); }
+Value subtract(const Value& a, const Value& b) {
+  check_combinable(a, b, "subtract");
+  return add(a, negate(b));
+}
 
 namespace {
 
@@ -121,7 +179,8 @@ Value scale(const Number& s, const Value& x) {
   return std::visit(
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, Vector3>) return Vector3(v * s);
+        if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
+        else if constexpr (std::is_same_v<T, Text>) throw TypeError("cannot multiply a string");
         else return s * v;
       },
       x);
@@ -136,8 +195,10 @@ Value inverse(const Value& b) {
     case Kind::vector:
     case Kind::quaternion: return to_quaternion(b).inverse();
     case Kind::dual_quaternion: return std::get<DualQuaternion>(b).inverse();
+    case Kind::matrix:
+    case Kind::text: break;
   }
-  return b;
+  throw TypeError("cannot divide by " + a_kind(b));
 }
 
 }  // namespace
@@ -146,6 +207,33 @@ Value multiply(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar) return scale(std::get<Number>(a), b);
   if (kb == Kind::scalar) return scale(std::get<Number>(b), a);
+  if (ka == Kind::matrix && (kb == Kind::matrix || kb == Kind::vector)) {
+    const Matrix& m = std::get<Matrix>(a);
+    if (kb == Kind::vector) {
+      if (m.rows() != 3 || m.cols() != 3)
+        throw TypeError("a matrix times a vector needs a 3×3 matrix, not " + std::to_string(m.rows()) + "×" +
+                        std::to_string(m.cols()));
+      const Vector3& x = std::get<Vector3>(b);
+      return algebra::make_vector(m(0, 0) * x(0) + m(0, 1) * x(1) + m(0, 2) * x(2),
+                                  m(1, 0) * x(0) + m(1, 1) * x(1) + m(1, 2) * x(2),
+                                  m(2, 0) * x(0) + m(2, 1) * x(1) + m(2, 2) * x(2));
+    }
+    const Matrix& n = std::get<Matrix>(b);
+    if (m.cols() != n.rows())
+      throw TypeError("cannot multiply a " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()) + " and a " +
+                      std::to_string(n.rows()) + "×" + std::to_string(n.cols()) + " matrix");
+    // by hand: Eigen's dynamic-size product wants Scalar(0) and Scalar(1), which a Number is not
+    Matrix out(m.rows(), n.cols());
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index c = 0; c < n.cols(); ++c) {
+        Number sum = m(r, 0) * n(0, c);
+        for (Eigen::Index k = 1; k < m.cols(); ++k) sum += m(r, k) * n(k, c);
+        out(r, c) = std::move(sum);
+      }
+    return out;
+  }
+  check_combinable(a, b, "multiply");
+  if (ka == Kind::matrix || kb == Kind::matrix) throw TypeError("cannot multiply " + a_kind(a) + " and " + a_kind(b));
   return promoted(a, b, [](const Quaternion& p, const Quaternion& q) -> Value { return p * q; },
                   [](const DualQuaternion& p, const DualQuaternion& q) -> Value { return p * q; });
 }
@@ -165,8 +253,13 @@ Value power(const Value& a, const Value& b) {
   const Number& e = std::get<Number>(b);
   if (kind_of(a) == Kind::scalar) return pow(std::get<Number>(a), e);
   long n;
-  if (!e.to_long(n))
+  if (!e.to_long(n)) {
+    // q^t for real t through the polar form, d^t through the screw parameters
+    if (kind_of(a) == Kind::quaternion) return algebra::pow(std::get<Quaternion>(a), e);
+    if (kind_of(a) == Kind::dual_quaternion) return algebra::pow(std::get<DualQuaternion>(a), e);
     throw TypeError("a power of " + a_kind(a) + " needs an integer exponent");
+  }
+  if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text) throw TypeError("cannot raise " + a_kind(a) + " to a power");
   number::Context& ctx = context_of(a);
   if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
     throw NumberError("exponent " + std::to_string(n) + " is past the limit of " +

@@ -4,7 +4,8 @@
 //
 // Promotion, as the language reference states it: a scalar is a real quaternion (s, 0); a vector
 // is the pure quaternion (0, v) as soon as it meets a quaternion; a quaternion is a dual quaternion
-// with zero dual part (q, 0) as soon as it meets a dual quaternion.
+// with zero dual part (q, 0) as soon as it meets a dual quaternion. Matrices meet only scalars
+// (scaling), vectors (M x) and matrices; strings meet nothing.
 #pragma once
 
 #include <string>
@@ -19,12 +20,21 @@ using algebra::Quaternion;
 using algebra::Vector3;
 using number::Number;
 
-using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion>;
+// A matrix of up to 4×4 numbers: 3×3 rotation matrices and 4×4 homogeneous ones, and the
+// literals [[a, b, c], [d, e, f], [g, h, i]] a user types.
+using Matrix = Eigen::Matrix<Number, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
 
-enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3 };
+// A string literal: only a function's option, such as the axis sequence of euler(q, "ZYX").
+struct Text {
+  std::string text;
+};
+
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text>;
+
+enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5 };
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
-// "scalar", "vector", "quaternion", "dual quaternion"
+// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string"
 const char* kind_name(Kind k);
 // With its article, for messages: "a scalar", "a dual quaternion".
 std::string a_kind(Kind k);
@@ -35,7 +45,7 @@ DualQuaternion to_dual_quaternion(const Value& v);  // any kind
 bool is_exact(const Value& v);
 Value to_approximate(const Value& v);
 bool equal(const Value& a, const Value& b);  // after promotion
-number::Context& context_of(const Value& v);
+number::Context& context_of(const Value& v);  // not of a Text, which holds no number
 
 // The language's operators, with its promotion rules; a type error throws TypeError.
 struct TypeError : std::runtime_error {

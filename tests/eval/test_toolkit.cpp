@@ -1,0 +1,82 @@
+// The rotation toolkit through the language: matrix literals and their operators, string
+// options, real powers of quaternions, gimbal-lock warnings, and the errors of each.
+#include <catch2/catch.hpp>
+
+#include "capture.hpp"
+
+using qc::test::eval1;
+using qc::test::eval_in;
+
+TEST_CASE("matrix literals, operators and their errors", "[eval][matrix]") {
+  CHECK(eval1("[[1, 2], [3, 4]]") == "[[1, 2],\n [3, 4]]");
+  CHECK(eval1("[[1, 2], [3, 4]] * [[0, 1], [1, 0]]") == "[[2, 1],\n [4, 3]]");
+  CHECK(eval1("[[0, -1, 0], [1, 0, 0], [0, 0, 1]] * [1, 2, 3]") == "(-2, 1, 3)");
+  CHECK(eval1("2 * [[1, 0], [0, 1]] - [[1, 0], [0, 1]]") == "[[1, 0],\n [0, 1]]");
+  CHECK(eval1("[[1, 2], [3, 4]] / 2") == "[[1/2, 1],\n [3/2, 2]]");
+  // det by hand: 2·(3·5 − 1·0) − 0 + 1·(1·0 − 3·4) = 30 − 12 = 18
+  CHECK(eval1("det([[2, 0, 1], [1, 3, 1], [4, 0, 5]])") == "18");
+  CHECK(eval1("det([[1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 3, 0], [0, 0, 0, 4]])") == "24");
+  CHECK(eval1("transpose([[1, 2, 3], [4, 5, 6]])") == "[[1, 4],\n [2, 5],\n [3, 6]]");
+  CHECK(eval1("[[1, 2], [3]]") == "error: row 2 has 1 entries, row 1 has 2");
+  CHECK(eval1("[[1, i], [3, 4]]") == "error: a matrix entry must be a scalar, got a quaternion");
+  CHECK(eval1("[[1, 2, 3, 4, 5]]") == "error: a matrix has at most 4 rows and 4 columns, got 1×5");
+  CHECK(eval1("[[1, 2], [3, 4]] * [[1, 2, 3]]") == "error: cannot multiply a 2×2 and a 1×3 matrix");
+  CHECK(eval1("[[1, 2], [3, 4]] + i") == "error: cannot add a matrix and a quaternion");
+  CHECK(eval1("[[1, 2], [3, 4]] * [1, 2, 3]") == "error: a matrix times a vector needs a 3×3 matrix, not 2×2");
+  CHECK(eval1("det([[1, 2, 3]])") == "error: det takes a square matrix, got 1×3");
+  CHECK(eval1("conj([[1]])") == "error: conj takes a scalar, vector, quaternion or dual quaternion, got a matrix");
+}
+
+TEST_CASE("matrices of rotations, and back", "[eval][matrix]") {
+  // 90° about x: y → z, z → −y
+  CHECK(eval1("matrix(rot([1, 0, 0], π/2))") == "[[1, 0, 0],\n [0, 0, -1],\n [0, 1, 0]]");
+  CHECK(eval1("matrix(trans([1, 2, 3]))") == "[[1, 0, 0, 1],\n [0, 1, 0, 2],\n [0, 0, 1, 3],\n [0, 0, 0, 1]]");
+  CHECK(eval1("frommatrix([[1, 0, 0], [0, -1, 0], [0, 0, -1]])") == "(0, (1, 0, 0))");  // 180° about x
+  CHECK(eval1("frommatrix([[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]])") == "(1, 0, 0, (1/2, 1, 3/2))");
+  CHECK(eval1("frommatrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]])").rfind("error: not a rotation matrix", 0) == 0);
+  CHECK(eval1("frommatrix([[1, 0, 0], [0, 1, 0], [0, 0, -1]])").rfind("error: not a rotation matrix", 0) == 0);
+  CHECK(eval1("frommatrix([[1, 2], [3, 4]])") == "error: frommatrix takes a 3×3 or a 4×4 matrix, got 2×2");
+}
+
+TEST_CASE("strings are options, nothing else", "[eval][text]") {
+  CHECK(eval1("\"ZYX\"") == "\"ZYX\"");
+  CHECK(eval1("\"ZYX\" + 1") == "error: cannot add a string and a scalar");
+  CHECK(eval1("euler(k, 3)") == "error: euler: the sequence must be a string such as \"ZYX\", got a scalar");
+  CHECK(eval1("fromeuler(\"ZYX\", π/2, 0, 0)") == "(1/√2, (0, 0, 1/√2))");
+  // extrinsic xyz with (a, b, c) is intrinsic ZYX with (c, b, a)
+  CHECK(eval1("fromeuler(\"xyz\", 0, 0, π/2)") == "(1/√2, (0, 0, 1/√2))");
+  // extrinsic zyx: about the fixed z first, so a turn about z is the first angle
+  CHECK(eval1("euler(rot([0, 0, 1], π/2), \"zyx\")") == "(π/2, 0, 0)");
+  CHECK(eval1("euler(rot([0, 0, 1], π/2), \"XYZ\")") == "(0, 0, π/2)");
+}
+
+TEST_CASE("real powers, exp and log of quaternions", "[eval][power]") {
+  // i = (cos π/2, sin π/2 x̂), so i^(1/2) turns by π/4 about x
+  CHECK(eval1("i ^ 0.5") == "(1/√2, (1/√2, 0, 0))");
+  CHECK(eval1("rot([0, 0, 1], π/2) ^ (1/2)") == "(√(2+√2)/2, (0, 0, √(2-√2)/2))");
+  CHECK(eval1("exp(log(rot([1, 0, 0], π/3)))") == "(√3/2, (1/2, 0, 0))");
+  CHECK(eval1("trans([2, 4, 6]) ^ (1/2)") == "(1, 0, 0, (1/2, 1, 3/2))");
+  CHECK(eval1("log(0)") == "error: log of a scalar needs a positive argument");
+}
+
+TEST_CASE("euler at gimbal lock warns and the statement still succeeds", "[eval][euler]") {
+  qc::lang::Session s;
+  std::vector<std::string> diagnostics;
+  auto values = eval_in(s, "euler(fromeuler(\"ZYX\", π/4, π/2, π/6), \"ZYX\")\n", &diagnostics);
+  CHECK(values == std::vector<std::string>{"(π/12, π/2, 0)"});
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0].rfind("1:1: warning: gimbal lock", 0) == 0);
+  // away from the lock there is no warning
+  values = eval_in(s, "euler(fromeuler(\"ZYX\", π/4, π/3, π/6), \"ZYX\")\n", &diagnostics);
+  CHECK(values == std::vector<std::string>{"(π/4, π/3, π/6)"});
+  CHECK(diagnostics.empty());
+}
+
+TEST_CASE("kinematics: a two-link planar arm from DH links", "[eval][dh]") {
+  // links of length 2 and 1 turned by π/2 then -π/2: the tip at (1, 2, 0), by hand
+  CHECK(eval1("F(dh(π/2, 0, 2, 0) * dh(-π/2, 0, 1, 0), [0, 0, 0])") == "(1, 0, 0, (1, 2, 0))");
+  // translating by (2, 0, 0) then turning by π about z is a half turn about the vertical line
+  // through (-1, 0, 0); halfway along that screw the origin is at (-1, 0, 0) + (0, 1, 0)
+  CHECK(eval1("F(sclerp(trans([0, 0, 0]), rot([0, 0, 1], π) * trans([2, 0, 0]), 1/2), [0, 0, 0])") ==
+        "(1, 0, 0, (-1, 1, 0))");
+}
