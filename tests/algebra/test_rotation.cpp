@@ -6,6 +6,8 @@
 // stated bound.
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>  // MatrixBase::determinant is defined here
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
