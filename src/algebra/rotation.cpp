@@ -484,6 +484,28 @@ DualQuaternion from_screw(const Screw& s) {
   return DualQuaternion(Quaternion(c, l * sn), Quaternion(-hd * sn, l * (hd * c) + s.moment * sn));
 }
 
+DualQuaternion log(const DualQuaternion& d) {
+  Screw s = screw(d);
+  Context& ctx = d.context();
+  Number half_angle = s.angle / two(ctx), half_disp = s.displacement / two(ctx);
+  return DualQuaternion(Quaternion::pure(s.axis * half_angle),
+                        Quaternion::pure(s.moment * half_angle + s.axis * half_disp));
+}
+
+DualQuaternion exp(const DualQuaternion& xi) {
+  if (!xi.real().scalar().is_zero() || !xi.dual().scalar().is_zero())
+    throw NumberError("exp takes a pure dual quaternion (0, w, 0, u), the logarithm of a screw");
+  Context& ctx = xi.context();
+  const Vector3& w = xi.real().vector();
+  const Vector3& u = xi.dual().vector();
+  Number half_angle = vector_norm(w);
+  if (half_angle.is_zero()) return DualQuaternion(Quaternion::one(ctx), Quaternion::pure(u));
+  Vector3 l = w / half_angle;
+  Number half_disp = dot(u, l);
+  Vector3 moment = (u - l * half_disp) / half_angle;
+  return from_screw(Screw{l, half_angle * two(ctx), half_disp * two(ctx), moment});
+}
+
 DualQuaternion pow(const DualQuaternion& d, const Number& t) {
   long n;
   if (t.to_long(n) && n >= -64 && n <= 64) {

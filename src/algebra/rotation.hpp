@@ -132,6 +132,13 @@ struct Screw {
 Screw screw(const DualQuaternion& d);
 // The dual quaternion of a screw (the formula above); moment must be orthogonal to axis.
 DualQuaternion from_screw(const Screw& s);
+
+// The logarithm of a unit dual quaternion (of q̌/‖q‖ otherwise): with the dual angle θ + ε d and
+// the dual line l̂ + ε m of its screw, log q̌ = (θ/2 + ε d/2)(l̂ + ε m), the pure dual quaternion
+// (0, θ/2 l̂, 0, θ/2 m + d/2 l̂). exp is its inverse, for pure dual quaternions (0, w, 0, u) only:
+// exp(0, 0, 0, u) is the translation by 2u.
+DualQuaternion log(const DualQuaternion& d);
+DualQuaternion exp(const DualQuaternion& xi);
 // q̌^t: the screw with angle tθ and displacement t d on the same line (of q̌ / ‖q̌‖). An exact
 // integer t with |t| ≤ 64 is computed by repeated products of q̌ itself, as for quaternions.
 DualQuaternion pow(const DualQuaternion& d, const Number& t);

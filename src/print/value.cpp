@@ -32,6 +32,13 @@ class ValueWriter {
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
       case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
       case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::record: {
+        // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
+        std::string out = open();
+        for (const lang::Field& f : std::get<lang::Record>(v).fields)
+          out += (out.size() > open().size() ? ", " : "") + f.name + ": " + value(f.value);
+        return out + close();
+      }
     }
     return {};
   }
@@ -186,6 +193,7 @@ const char* json_type(Kind k) {
     case Kind::dual_quaternion: return "dualquat";
     case Kind::matrix: return "matrix";
     case Kind::text: return "string";
+    case Kind::record: return "record";
   }
   return "";
 }
@@ -254,6 +262,11 @@ std::string format_json(const lang::Value& value, const Style& style) {
             numbers = "[" + items + "]";
           } else if constexpr (std::is_same_v<T, lang::Text>) {
             numbers = json_string(x.text);
+          } else if constexpr (std::is_same_v<T, lang::Record>) {
+            // {"axis": {…the field's own object…}, …}
+            for (const lang::Field& f : x.fields)
+              items += (items.empty() ? "" : ", ") + json_string(f.name) + ": " + format_json(f.value, style);
+            numbers = "{" + items + "}";
           } else {
             for (const auto& n : x.components()) add(n);
             numbers = "[" + items + "]";

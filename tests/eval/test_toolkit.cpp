@@ -80,3 +80,19 @@ TEST_CASE("kinematics: a two-link planar arm from DH links", "[eval][dh]") {
   CHECK(eval1("F(sclerp(trans([0, 0, 0]), rot([0, 0, 1], π) * trans([2, 0, 0]), 1/2), [0, 0, 0])") ==
         "(1, 0, 0, (-1, 1, 0))");
 }
+
+TEST_CASE("screws, and exp and log of dual quaternions", "[eval][screw]") {
+  // turn by π/2 about z, then translate by (1, 0, 0): a rotation about the vertical line through
+  // the fixed point p = (1/2, 1/2, 0) (R p + (1, 0, 0) = p), so the moment is p × z = (1/2, -1/2, 0)
+  CHECK(eval1("screw(trans([1, 0, 0]) * rot([0, 0, 1], π/2))") ==
+        "(axis: (0, 0, 1), angle: π/2, displacement: 0, moment: (1/2, -1/2, 0))");
+  CHECK(eval1("log(trans([1, 0, 0]) * rot([0, 0, 1], π/2))") == "(0, (0, 0, π/4), 0, (π/8, -π/8, 0))");
+  CHECK(eval1("exp(log(trans([1, 0, 0]) * rot([0, 0, 1], π/2)))") == eval1("trans([1, 0, 0]) * rot([0, 0, 1], π/2)"));
+  // a pure translation by T: log is (0, 0, 0, T/2) and exp brings it back
+  CHECK(eval1("log(trans([2, 4, 6]))") == "(0, 0, 0, (1, 2, 3))");
+  CHECK(eval1("exp((0, 0, 0, [1, 2, 3]))") == "(1, 0, 0, (1, 2, 3))");
+  CHECK(eval1("exp((1, 0, 0, [1, 0, 0]))") == "error: exp takes a pure dual quaternion (0, w, 0, u), the logarithm of a screw");
+  CHECK(eval1("screw(1 + 0i)") == "(axis: (1, 0, 0), angle: 0, displacement: 0, moment: (0, 0, 0))");
+  CHECK(eval1("screw(trans([0, 0, 2])) + 1") == "error: cannot add a record and a scalar");
+}
+

@@ -49,7 +49,8 @@ Value conj_fn(std::span<const Value> args, Session&) {
     case Kind::quaternion: return std::get<Quaternion>(x).conj();
     case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw not_algebraic("conj", x);
 }
@@ -61,7 +62,7 @@ Value qconj_fn(std::span<const Value> args, Session& s) {
 
 Value dconj_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).conj_dual();
-  if (kind_of(args[0]) == Kind::matrix || kind_of(args[0]) == Kind::text) throw not_algebraic("dconj", args[0]);
+  if (kind_of(args[0]) >= Kind::matrix) throw not_algebraic("dconj", args[0]);
   return args[0];  // no dual part to negate
 }
 
@@ -88,7 +89,8 @@ Value norm_fn(std::span<const Value> args, Session&) {
       return DualQuaternion(Quaternion::real(n), Quaternion::real(inner / n));
     }
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw not_algebraic("norm", x);
 }
@@ -101,7 +103,8 @@ Value norm2_fn(std::span<const Value> args, Session&) {
     case Kind::quaternion: return std::get<Quaternion>(x).norm2();
     case Kind::dual_quaternion:
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
 }
@@ -128,7 +131,8 @@ Value unit_fn(std::span<const Value> args, Session&) {
       return d / n;
     }
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw not_algebraic("unit", x);
 }
@@ -312,6 +316,7 @@ Value fromeuler_fn(std::span<const Value> args, Session&) {
 
 Value exp_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::scalar) return algebra::exp(Quaternion::real(std::get<Number>(args[0]))).scalar();
+  if (kind_of(args[0]) == Kind::dual_quaternion) return algebra::exp(std::get<DualQuaternion>(args[0]));
   return algebra::exp(to_quaternion(args[0]));
 }
 
@@ -320,6 +325,7 @@ Value log_fn(std::span<const Value> args, Session&) {
     if (std::get<Number>(args[0]).sign() <= 0) throw NumberError("log of a scalar needs a positive argument");
     return algebra::log(Quaternion::real(std::get<Number>(args[0]))).scalar();
   }
+  if (kind_of(args[0]) == Kind::dual_quaternion) return algebra::log(std::get<DualQuaternion>(args[0]));
   return algebra::log(to_quaternion(args[0]));
 }
 
@@ -342,6 +348,11 @@ Value squad_fn(std::span<const Value> args, Session&) {
 Value sclerp_fn(std::span<const Value> args, Session&) {
   return algebra::sclerp(dual_arg(args, 0, "sclerp", "q̌0"), dual_arg(args, 1, "sclerp", "q̌1"),
                          scalar_arg(args, 2, "sclerp", "t"));
+}
+
+Value screw_fn(std::span<const Value> args, Session&) {
+  algebra::Screw sc = algebra::screw(to_dual_quaternion(args[0]));
+  return Record{{{"axis", sc.axis}, {"angle", sc.angle}, {"displacement", sc.displacement}, {"moment", sc.moment}}};
 }
 
 Value dh_fn(std::span<const Value> args, Session&) {
@@ -419,9 +430,9 @@ const Builtin k_builtins[] = {
     {"fromeuler", 4, 4, "fromeuler(\"ZYX\", a, b, c)", "the quaternion of Euler angles a, b, c about a sequence of axes",
      "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)", "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))",
      fromeuler_fn},
-    {"exp", 1, 1, "exp(q)", "exponential; exact when the scalar part is 0", "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)",
+    {"exp", 1, 1, "exp(q)", "exponential; exact when the scalar part is 0; of a pure dual quaternion, a screw", "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)",
      "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
-    {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1", "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)",
+    {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)", "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)",
      "(0, (0, 0, π/2))", log_fn},
     {"slerp", 3, 3, "slerp(q0, q1, t)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
      "slerp(1 + 0i, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
@@ -432,6 +443,9 @@ const Builtin k_builtins[] = {
      squad_fn},
     {"sclerp", 3, 3, "sclerp(q̌0, q̌1, t)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
      "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
+    {"screw", 1, 1, "screw(q̌)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
+     "q̌ = cos(θ̂/2) + sin(θ̂/2)(l̂ + ε m), θ̂ = θ + ε d", "screw(rot([0, 0, 1], π/2) * trans([0, 0, 2]))",
+     "(axis: (0, 0, 1), angle: π/2, displacement: 2, moment: (0, 0, 0))", screw_fn},
     {"dh", 4, 4, "dh(θ, d, a, α)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
      dh_fn},

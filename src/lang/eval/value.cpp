@@ -18,6 +18,7 @@ const char* kind_name(Kind k) {
     case Kind::dual_quaternion: return "dual quaternion";
     case Kind::matrix: return "matrix";
     case Kind::text: return "string";
+    case Kind::record: return "record";
   }
   return "value";
 }
@@ -31,6 +32,7 @@ number::Context& context_of(const Value& v) {
         if constexpr (std::is_same_v<T, Number>) return x.context();
         else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return x(0).context();
         else if constexpr (std::is_same_v<T, Text>) throw std::logic_error("a string has no number context");
+        else if constexpr (std::is_same_v<T, Record>) return context_of(x.fields.at(0).value);
         else return x.context();
       },
       v);
@@ -43,14 +45,16 @@ Quaternion to_quaternion(const Value& v) {
     case Kind::quaternion: return std::get<Quaternion>(v);
     case Kind::dual_quaternion:
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw TypeError(a_kind(v) + " is not a quaternion");
 }
 
 DualQuaternion to_dual_quaternion(const Value& v) {
   if (kind_of(v) == Kind::dual_quaternion) return std::get<DualQuaternion>(v);
-  if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text) throw TypeError(a_kind(v) + " is not a dual quaternion");
+  if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text || kind_of(v) == Kind::record)
+    throw TypeError(a_kind(v) + " is not a dual quaternion");
   Quaternion q = to_quaternion(v);
   Quaternion zero = Quaternion::real(q.scalar().zero());
   return DualQuaternion(std::move(q), std::move(zero));
@@ -66,7 +70,11 @@ bool is_exact(const Value& v) {
             if (!x(i).is_exact()) return false;
           return true;
         } else if constexpr (std::is_same_v<T, Text>) return true;
-        else return x.is_exact();
+        else if constexpr (std::is_same_v<T, Record>) {
+          for (const Field& f : x.fields)
+            if (!is_exact(f.value)) return false;
+          return true;
+        } else return x.is_exact();
       },
       v);
 }
@@ -84,12 +92,17 @@ Matrix approx(const Matrix& m) {
   return out;
 }
 Text approx(const Text& t) { return t; }
+Record approx(const Record& r) {
+  Record out;
+  for (const Field& f : r.fields) out.fields.push_back(Field{f.name, to_approximate(f.value)});
+  return out;
+}
 
 // Operands that promotion cannot bring together: a matrix with a quaternion, a string with
 // anything.
 void check_combinable(const Value& a, const Value& b, const char* what) {
   Kind ka = kind_of(a), kb = kind_of(b);
-  bool text = ka == Kind::text || kb == Kind::text;
+  bool text = ka == Kind::text || kb == Kind::text || ka == Kind::record || kb == Kind::record;
   bool matrix = (ka == Kind::matrix) != (kb == Kind::matrix) && ka != Kind::scalar && kb != Kind::scalar;
   if (text || matrix) throw TypeError(std::string("cannot ") + what + " " + a_kind(a) + " and " + a_kind(b));
 }
@@ -134,6 +147,14 @@ bool equal(const Value& a, const Value& b) {
   if (ka == Kind::vector && kb == Kind::vector) return algebra::equal(std::get<Vector3>(a), std::get<Vector3>(b));
   if (ka == Kind::text || kb == Kind::text)
     return ka == kb && std::get<Text>(a).text == std::get<Text>(b).text;
+  if (ka == Kind::record || kb == Kind::record) {
+    if (ka != kb) return false;
+    const auto &x = std::get<Record>(a).fields, &y = std::get<Record>(b).fields;
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].name != y[i].name || !equal(x[i].value, y[i].value)) return false;
+    return true;
+  }
   if (ka == Kind::matrix || kb == Kind::matrix) {
     if (ka != kb) return false;
     const Matrix &x = std::get<Matrix>(a), &y = std::get<Matrix>(b);
@@ -161,7 +182,7 @@ Value negate(const Value& a) {
   return std::visit(
       [](const auto& x) -> Value {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, Text>) throw TypeError("cannot negate a string");
+        if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record>) throw TypeError("cannot negate " + a_kind(Value(x)));
         else if constexpr (std::is_same_v<T, Matrix> || std::is_same_v<T, Vector3>) return T(-x);
         else return -x;
       },
@@ -180,7 +201,8 @@ Value scale(const Number& s, const Value& x) {
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
-        else if constexpr (std::is_same_v<T, Text>) throw TypeError("cannot multiply a string");
+        else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record>)
+          throw TypeError("cannot multiply " + a_kind(Value(v)));
         else return s * v;
       },
       x);
@@ -196,7 +218,8 @@ Value inverse(const Value& b) {
     case Kind::quaternion: return to_quaternion(b).inverse();
     case Kind::dual_quaternion: return std::get<DualQuaternion>(b).inverse();
     case Kind::matrix:
-    case Kind::text: break;
+    case Kind::text:
+    case Kind::record: break;
   }
   throw TypeError("cannot divide by " + a_kind(b));
 }
@@ -259,7 +282,8 @@ Value power(const Value& a, const Value& b) {
     if (kind_of(a) == Kind::dual_quaternion) return algebra::pow(std::get<DualQuaternion>(a), e);
     throw TypeError("a power of " + a_kind(a) + " needs an integer exponent");
   }
-  if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text) throw TypeError("cannot raise " + a_kind(a) + " to a power");
+  if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text || kind_of(a) == Kind::record)
+    throw TypeError("cannot raise " + a_kind(a) + " to a power");
   number::Context& ctx = context_of(a);
   if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
     throw NumberError("exponent " + std::to_string(n) + " is past the limit of " +

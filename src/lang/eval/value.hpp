@@ -5,11 +5,12 @@
 // Promotion, as the language reference states it: a scalar is a real quaternion (s, 0); a vector
 // is the pure quaternion (0, v) as soon as it meets a quaternion; a quaternion is a dual quaternion
 // with zero dual part (q, 0) as soon as it meets a dual quaternion. Matrices meet only scalars
-// (scaling), vectors (M x) and matrices; strings meet nothing.
+// (scaling), vectors (M x) and matrices; strings and records meet nothing.
 #pragma once
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "algebra/algebra.hpp"
 
@@ -29,12 +30,23 @@ struct Text {
   std::string text;
 };
 
-using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text>;
+// Named results of one function, such as screw's axis, angle, displacement and moment.
+struct Field;
+struct Record {
+  std::vector<Field> fields;
+};
 
-enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5 };
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record>;
+
+struct Field {
+  std::string name;
+  Value value;
+};
+
+enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6 };
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
-// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string"
+// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record"
 const char* kind_name(Kind k);
 // With its article, for messages: "a scalar", "a dual quaternion".
 std::string a_kind(Kind k);
