@@ -34,9 +34,9 @@ euler(q, "ZYX")              # expect: (π/12, π/2, 0)    # expect warning: gim
 
 # Easy interpolation (Slerp): a third and two thirds of the way from 1 to p turn by 30° and
 # 60°, with unit norm on the way: an animation at constant angular speed.
-s = slerp(1 + 0i, p, 1/3)
+s = slerp(1, p, 1/3)
 s                            # expect: (√(2+√3)/2, (0, 0, √(2-√3)/2))
 angle(s)                     # expect: π/6
-angle(slerp(1 + 0i, p, 2/3)) # expect: π/3
+angle(slerp(1, p, 2/3)) # expect: π/3
 norm(s)                      # expect: 1
 R(s, [1, 0, 0])              # expect: (√3/2, 1/2, 0)

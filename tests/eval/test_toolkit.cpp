@@ -50,6 +50,15 @@ TEST_CASE("strings are options, nothing else", "[eval][text]") {
   CHECK(eval1("euler(rot([0, 0, 1], π/2), \"XYZ\")") == "(0, 0, π/2)");
 }
 
+TEST_CASE("a scalar stands for the real quaternion in the interpolations", "[eval][slerp]") {
+  // slerp(1, rot(z, π/2), 1/2) is rot(z, π/4) exactly: (cos π/8, (0, 0, sin π/8))
+  CHECK(eval1("slerp(1, rot([0, 0, 1], π/2), 1/2)") == eval1("rot([0, 0, 1], π/4)"));
+  CHECK(eval1("slerp(1, rot([0, 0, 1], π/2), 1/2)") == "(√(2+√2)/2, (0, 0, √(2-√2)/2))");
+  CHECK(eval1("slerp(1, k, 0)") == "(1, (0, 0, 0))");
+  CHECK(eval1("slerp(1, k, 1)") == "(0, (0, 0, 1))");
+  CHECK(eval1("slerp([1, 0, 0], k, 1)") == "error: slerp: q0 must be a quaternion, got a vector");
+}
+
 TEST_CASE("real powers, exp and log of quaternions", "[eval][power]") {
   // i = (cos π/2, sin π/2 x̂), so i^(1/2) turns by π/4 about x
   CHECK(eval1("i ^ 0.5") == "(1/√2, (1/√2, 0, 0))");

@@ -217,7 +217,9 @@ Value approx_fn(std::span<const Value> args, Session&) { return to_approximate(a
 
 // ---- the rotation toolkit ----
 
-const Quaternion& quaternion_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+// A quaternion argument; a scalar is the real quaternion it stands for (slerp(1, q, t)).
+Quaternion quaternion_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  if (kind_of(args[i]) == Kind::scalar) return Quaternion::real(std::get<Number>(args[i]));
   if (kind_of(args[i]) != Kind::quaternion)
     throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a quaternion, got " + a_kind(args[i]));
   return std::get<Quaternion>(args[i]);
@@ -435,11 +437,11 @@ const Builtin k_builtins[] = {
     {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)", "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)",
      "(0, (0, 0, π/2))", log_fn},
     {"slerp", 3, 3, "slerp(q0, q1, t)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
-     "slerp(1 + 0i, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
+     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
     {"nlerp", 3, 3, "nlerp(q0, q1, t)", "normalised linear interpolation on the shorter arc",
-     "unit((1 − t) q0 + t q1)", "nlerp(1 + 0i, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
+     "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
     {"squad", 5, 5, "squad(q0, q1, s0, s1, t)", "spherical quadrangle interpolation (Shoemake)",
-     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1 + 0i, k, 1 + 0i, k, 1)", "(0, (0, 0, 1))",
+     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1, k, 1, k, 1)", "(0, (0, 0, 1))",
      squad_fn},
     {"sclerp", 3, 3, "sclerp(q̌0, q̌1, t)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
      "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
