@@ -15,16 +15,22 @@ namespace {
 
 using number::NumberError;
 
+// Argument i of fn as a T, or the error "fn: what must be EXPECTED, got a …".
+template <typename T>
+const T& typed_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what,
+                   std::string_view expected) {
+  if (!std::holds_alternative<T>(args[i]))
+    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be " + std::string(expected) + ", got " +
+                    a_kind(args[i]));
+  return std::get<T>(args[i]);
+}
+
 const Number& scalar_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  if (kind_of(args[i]) != Kind::scalar)
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a scalar, got " + a_kind(args[i]));
-  return std::get<Number>(args[i]);
+  return typed_arg<Number>(args, i, fn, what, "a scalar");
 }
 
 const Vector3& vector_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  if (kind_of(args[i]) != Kind::vector)
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a vector, got " + a_kind(args[i]));
-  return std::get<Vector3>(args[i]);
+  return typed_arg<Vector3>(args, i, fn, what, "a vector");
 }
 
 // The error of a function of the quaternion algebra given a matrix or a string.
@@ -220,22 +226,15 @@ Value approx_fn(std::span<const Value> args, Session&) { return to_approximate(a
 // A quaternion argument; a scalar is the real quaternion it stands for (slerp(1, q, t)).
 Quaternion quaternion_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
   if (kind_of(args[i]) == Kind::scalar) return Quaternion::real(std::get<Number>(args[i]));
-  if (kind_of(args[i]) != Kind::quaternion)
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a quaternion, got " + a_kind(args[i]));
-  return std::get<Quaternion>(args[i]);
+  return typed_arg<Quaternion>(args, i, fn, what, "a quaternion");
 }
 
 const DualQuaternion& dual_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  if (kind_of(args[i]) != Kind::dual_quaternion)
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a dual quaternion, got " + a_kind(args[i]));
-  return std::get<DualQuaternion>(args[i]);
+  return typed_arg<DualQuaternion>(args, i, fn, what, "a dual quaternion");
 }
 
 const std::string& text_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  if (kind_of(args[i]) != Kind::text)
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be a string such as \"ZYX\", got " +
-                    a_kind(args[i]));
-  return std::get<Text>(args[i]).text;
+  return typed_arg<Text>(args, i, fn, what, "a string such as \"ZYX\"").text;
 }
 
 template <int N>
