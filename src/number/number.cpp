@@ -332,6 +332,16 @@ int Number::sign() const {
   return 0;
 }
 
+bool Number::is_zero() const {
+  if (kind_ == Kind::approximate) return approx_ == 0.0;
+  const ca_struct* x = static_cast<const ca_struct*>(ca());
+  ca_ctx_struct* ctx = raw(context());
+  if (ca_is_qq_elem(x, ctx)) return fmpq_is_zero(CA_FMPQ(x));
+  truth_t zero = ca_check_is_zero(x, ctx);
+  if (zero != T_UNKNOWN) return zero == T_TRUE;
+  return sign() == 0;  // decided numerically, and counted, there
+}
+
 bool Number::is_one() const {
   if (kind_ == Kind::approximate) return approx_ == 1.0;
   return compare(*this, one()) == 0;

@@ -93,7 +93,8 @@ class Number {
   // -1, 0 or 1. Exact where Calcium can decide; otherwise from a high-precision enclosure, and
   // counted in Context::numeric_decisions.
   int sign() const;
-  bool is_zero() const { return sign() == 0; }
+  // Cheaper than sign() == 0: no enclosure is computed when Calcium decides zero-ness itself.
+  bool is_zero() const;
   bool is_one() const;
   // Exact comparison with the same fallback as sign(); an approximate operand compares as double.
   friend int compare(const Number& a, const Number& b);
