@@ -468,6 +468,17 @@ Number sin(const Number& x) {
 }
 
 Number tan(const Number& x) {
+  if (x.is_exact()) {
+    // straight from qqbar: sin/cos would divide in a field of degree up to ~q/2, seconds for q ≈ 360
+    Fmpq r;
+    slong p;
+    ulong q;
+    if (as_pi_multiple(x, r) && small_fraction(r, x.context().limits.max_trig_denominator, p, q)) {
+      Qqbar v;
+      if (!qqbar_tan_pi(v.v, p, q)) throw NumberError("tan is undefined where cos is 0 (an odd multiple of π/2)");
+      return from_qqbar(x.context(), v.v);
+    }
+  }
   Number c = cos(x);
   if (c.is_zero()) throw NumberError("tan is undefined where cos is 0 (an odd multiple of π/2)");
   return sin(x) / c;

@@ -207,3 +207,14 @@ TEST_CASE_METHOD(Numbers, "regression: cos and sin of a huge rational multiple o
   Number s = sin(angle + pi() / n(6));
   CHECK(near(s, 0.5, 1e-15));
 }
+
+TEST_CASE_METHOD(Numbers, "tan of a high-degree angle comes straight from qqbar", "[number][trig][regression]") {
+  // tan(π/359) by sin/cos divided in a field of degree ~179 took about 10 s; qqbar_tan_pi takes
+  // a fraction of a second. The value agrees with the double tan(π/359).
+  Number t = tan(pi() / n(359));
+  CHECK(t.is_exact());
+  CHECK(std::abs(t.to_double() - std::tan(3.14159265358979323846 / 359)) < 1e-15);
+  CHECK(tan(pi() * q(3, 4)) == n(-1));
+  CHECK_THROWS_AS(tan(pi() * q(3, 2)), NumberError);
+}
+
