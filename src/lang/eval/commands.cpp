@@ -162,11 +162,23 @@ std::string help_text(std::string_view topic) {
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
   if (topic == "functions") {
+    // columns by what a terminal shows: code points, less combining marks (the ̌ of q̌)
+    auto width = [](std::string_view text) {
+      std::size_t w = 0;
+      for (std::size_t i = 0; i < text.size(); ++i) {
+        auto c = static_cast<unsigned char>(text[i]);
+        bool continuation = (c & 0xC0) == 0x80;
+        bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
+                                       static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
+        if (!continuation && !combining) ++w;
+      }
+      return w;
+    };
+    std::size_t column = 0;
+    for (const auto& b : builtins()) column = std::max(column, width(b.signature) + 2);
     std::string s;
-    for (const auto& b : builtins()) {
-      std::string sig(b.signature);
-      s += "  " + sig + std::string(sig.size() < 14 ? 14 - sig.size() : 1, ' ') + std::string(b.summary) + "\n";
-    }
+    for (const auto& b : builtins())
+      s += "  " + std::string(b.signature) + std::string(column - width(b.signature), ' ') + std::string(b.summary) + "\n";
     return s;
   }
   if (topic == "constants") {
