@@ -30,7 +30,7 @@ unit(2 * p)                  # expect: (1/√2, (0, 0, 1/√2))
 # No gimbal lock: with the Euler sequence ZYX at a pitch of 90°, yaw and roll turn about the
 # same axis and only their difference survives; the quaternion keeps the rotation whole.
 q = fromeuler("ZYX", π/4, π/2, π/6)
-euler(q, "ZYX")              # expect: (π/12, π/2, 0)    # expect warning: gimbal lock: the first and third axes line up, so only their sum is determined; the third angle is set to 0
+euler(q, "ZYX")              # expect: (π/12, π/2, 0)    # expect warning: gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is determined; the third angle is set to 0
 
 # Easy interpolation (Slerp): a third and two thirds of the way from 1 to p turn by 30° and
 # 60°, with unit norm on the way: an animation at constant angular speed.

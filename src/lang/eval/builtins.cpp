@@ -305,8 +305,9 @@ Value fromrotvec_fn(std::span<const Value> args, Session&) {
 Value euler_fn(std::span<const Value> args, Session& s) {
   algebra::EulerAngles e = algebra::euler(quaternion_arg(args, 0, "euler", "q"), text_arg(args, 1, "euler", "the sequence"));
   if (e.gimbal_lock)
-    s.warnings.push_back("gimbal lock: the first and third axes line up, so only their sum is determined; the third "
-                         "angle is set to 0");
+    s.warnings.push_back(
+        "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
+        "determined; the third angle is set to 0");
   return algebra::make_vector(e.first, e.second, e.third);
 }
 
