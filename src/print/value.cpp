@@ -34,10 +34,10 @@ class ValueWriter {
       case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
       case Kind::record: {
         // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
-        std::string out = open();
+        std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          out += (out.size() > open().size() ? ", " : "") + f.name + ": " + value(f.value);
-        return out + close();
+          fields += (fields.empty() ? "" : ", ") + f.name + ": " + value(f.value);
+        return open() + fields + close();
       }
     }
     return {};
