@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -217,14 +218,47 @@ Matrix4 homogeneous_matrix(const DualQuaternion& d) {
   return m;
 }
 
-Quaternion from_rotation_matrix(const Matrix3& m) {
-  Context& ctx = m(0, 0).context();
+namespace {
+
+std::string short_decimal(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", x);
+  return buf;
+}
+
+}  // namespace
+
+Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
+  Context& ctx = m_in(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
+  Matrix3 m = m_in;
   Matrix3 g = multiply(m.transpose(), m);
+  Number det = m.determinant();
+  // how far from a rotation: the largest entry of MᵀM − I, and |det M − 1|
+  double off = 0.0;
+  bool orthogonal = true;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (!matches(g(i, j), i == j ? one : zero)) throw NumberError("not a rotation matrix: not orthogonal");
-  if (!matches(m.determinant(), one)) throw NumberError("not a rotation matrix: determinant is not 1");
+    for (int j = 0; j < 3; ++j) {
+      Number e = g(i, j) - (i == j ? one : zero);
+      off = std::max(off, std::fabs(e.to_double()));
+      orthogonal = orthogonal && matches(g(i, j), i == j ? one : zero);
+    }
+  if (det.sign() < 0 && std::fabs(det.to_double() + 1.0) <= k_matrix_tolerance)
+    throw NumberError("not a rotation matrix: determinant is -1 (a reflection)");
+  bool unit_det = matches(det, one);
+  double det_off = std::fabs((det - one).to_double());
+  if (!orthogonal || !unit_det) {
+    // Printed by another tool (6 decimals from MATLAB or ROS, 17 digits from numpy): the nearest
+    // rotation, in balls; farther than k_matrix_tolerance it is no rotation at all.
+    double worst = std::max(off, det_off);
+    if (worst > k_matrix_tolerance) {
+      throw NumberError(std::string("not a rotation matrix: ") + (orthogonal ? "its determinant is " : "MᵀM is ") +
+                        short_decimal(worst) + " away from " + (orthogonal ? "1" : "the identity") +
+                        " (up to " + short_decimal(k_matrix_tolerance) + " is taken as rounding)");
+    }
+    if (corrected != nullptr) *corrected = worst;
+    m = m.unaryExpr([](const Number& x) { return x.to_approximate(); });
+  }
 
   // Shepperd: 4w² = 1 + tr, 4x² = 1 + 2M00 − tr, …; divide by the largest of the four.
   Number tr = m(0, 0) + m(1, 1) + m(2, 2);
@@ -253,17 +287,18 @@ Quaternion from_rotation_matrix(const Matrix3& m) {
   for (const Number& x : c)
     if ((sign = x.sign()) != 0) break;
   Quaternion q = Quaternion::from_components(c[0], c[1], c[2], c[3]);
+  if (!orthogonal || !unit_det) q = unit(q);  // Shepperd's q of a nearly orthogonal M, made unit
   return sign < 0 ? -q : q;
 }
 
-DualQuaternion from_homogeneous_matrix(const Matrix4& m) {
+DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected) {
   Context& ctx = m(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   for (int j = 0; j < 4; ++j)
     if (!matches(m(3, j), j == 3 ? one : zero))
       throw NumberError("not a homogeneous transform: the last row is not (0, 0, 0, 1)");
   Matrix3 r = m.block<3, 3>(0, 0);
-  Quaternion q = from_rotation_matrix(r);
+  Quaternion q = from_rotation_matrix(r, corrected);
   Vector3 half_t = m.block<3, 1>(0, 3) / two(ctx);
   return DualQuaternion(q, Quaternion::pure(half_t) * q);
 }
@@ -326,9 +361,9 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
       lock = compare(abs(sb), sb.one()) == 0;
       out.second = lock ? pi * Number::rational(ctx, sb.sign(), 2) : asin(sb);
     } else {
-      double cb = std::hypot(r(i, i).to_double(), r(i, j).to_double());
-      lock = cb <= k_rotation_tolerance;
-      out.second = Number::approximate(ctx, std::atan2(sb.to_double(), cb));
+      Number cb = sqrt(r(i, i) * r(i, i) + r(i, j) * r(i, j));
+      lock = cb.to_double() <= k_rotation_tolerance;
+      out.second = atan2(sb, cb);
     }
     if (!lock) {
       out.first = principal(atan2(-signed_entry(j, k), r(k, k)));
@@ -342,9 +377,9 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
       lock = compare(abs(cb), cb.one()) == 0;
       out.second = lock ? (cb.sign() > 0 ? cb.zero() : pi) : acos(cb);
     } else {
-      double sb = std::hypot(r(i, j).to_double(), r(i, m).to_double());
-      lock = sb <= k_rotation_tolerance;
-      out.second = Number::approximate(ctx, std::atan2(sb, cb.to_double()));
+      Number sb = sqrt(r(i, j) * r(i, j) + r(i, m) * r(i, m));
+      lock = sb.to_double() <= k_rotation_tolerance;
+      out.second = atan2(sb, cb);
     }
     if (!lock) {
       out.first = principal(atan2(r(j, i), -signed_entry(m, i)));
@@ -352,9 +387,19 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
     }
   }
   if (lock) {
-    // third = 0: column j of R_i(a) R_j(b) is R_i(a) e_j, so R_jj = cos a, ε R_mj = sin a
-    out.first = principal(atan2(signed_entry(m, j), r(j, j)));
-    out.third = exact ? Number::integer(ctx, 0) : Number::approximate(ctx, 0.0);
+    // The returned third angle is 0, as SciPy sets it for intrinsic and extrinsic sequences alike.
+    Number zero = exact ? Number::integer(ctx, 0) : Number::approximate(ctx, 0.0);
+    if (!s.extrinsic) {
+      // third = 0: column j of R_i(a) R_j(b) is R_i(a) e_j, so R_jj = cos a, ε R_mj = sin a
+      out.first = principal(atan2(signed_entry(m, j), r(j, j)));
+      out.third = zero;
+    } else {
+      // extrinsic: the intrinsic first angle is the returned third. first = 0: row j of
+      // R_j(b) R_k(c) is row j of R_k(c), so R_jj = cos c and sin c = ε R_ji (k = m, Tait–Bryan)
+      // or −ε R_jm (k = i, proper Euler)
+      out.first = zero;
+      out.third = principal(atan2(proper ? Number(-signed_entry(j, m)) : signed_entry(j, i), r(j, j)));
+    }
   }
   out.gimbal_lock = lock;
   if (s.extrinsic) std::swap(out.first, out.third);
@@ -396,9 +441,7 @@ EulerAngles euler(const Quaternion& q, std::string_view sequence) {
 // ---- exponential, logarithm, power ----
 
 Quaternion exp(const Quaternion& q) {
-  Context& ctx = q.context();
-  Number scale = q.scalar().is_exact() && q.scalar().is_zero() ? Number::integer(ctx, 1)
-                                                                : Number::approximate(ctx, std::exp(q.scalar().to_double()));
+  Number scale = number::exp(q.scalar());
   Number vn = vector_norm(q.vector());
   if (vn.is_zero()) return Quaternion::real(scale);
   return Quaternion(scale * cos(vn), q.vector() * (scale * sin(vn) / vn));
@@ -406,9 +449,7 @@ Quaternion exp(const Quaternion& q) {
 
 Quaternion log(const Quaternion& q) {
   Polar p = polar(q);
-  Context& ctx = q.context();
-  Number ln = p.norm2.is_one() ? Number::integer(ctx, 0) : Number::approximate(ctx, 0.5 * std::log(p.norm2.to_double()));
-  if (!q.is_exact()) ln = ln.to_approximate();
+  Number ln = number::log(p.norm2) / two(q.context());
   return Quaternion(ln, p.axis * p.phi);
 }
 

@@ -29,6 +29,10 @@ using Matrix4 = Eigen::Matrix<Number, 4, 4>;
 // value. Exact input is checked exactly. The same bound decides gimbal lock for approximate input
 // (|cos β| resp. |sin β| at most this) and the switch from slerp to nlerp (relative angle below it).
 inline constexpr double k_rotation_tolerance = 1e-9;
+// A matrix within this of a rotation (every entry of MᵀM − I and det M − 1) is taken as one that
+// was printed with a few digits (MATLAB and ROS print 6 decimals, orthogonal to about 1e-6):
+// from_rotation_matrix then gives the nearest rotation, approximately. Farther, it is an error.
+inline constexpr double k_matrix_tolerance = 1e-5;
 
 // ---- matrices ----
 
@@ -49,11 +53,13 @@ Matrix4 homogeneous_matrix(const DualQuaternion& d);
 // The unit quaternion of a rotation matrix by Shepperd's method (divide by the largest of 1 + trace,
 // 1 + 2M00 − trace, …), accurate near 180°. The scalar part is made nonnegative; at exactly 180°
 // (scalar part 0) the first nonzero vector component is made positive. A matrix that is not
-// orthogonal, or has determinant −1, is an error ("not a rotation matrix: …").
-Quaternion from_rotation_matrix(const Matrix3& m);
+// orthogonal, or has determinant −1, is an error ("not a rotation matrix: …"). A matrix off by
+// more than k_rotation_tolerance but at most k_matrix_tolerance gives the unit quaternion of
+// Shepperd's method, approximately, and how far off it was in *corrected.
+Quaternion from_rotation_matrix(const Matrix3& m, double* corrected = nullptr);
 // The unit dual quaternion (q, ½ t q) of [R t; 0 0 0 1]; R must pass from_rotation_matrix and the
 // last row must be (0, 0, 0, 1).
-DualQuaternion from_homogeneous_matrix(const Matrix4& m);
+DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected = nullptr);
 
 // ---- axis, angle, rotation vector ----
 

@@ -29,6 +29,7 @@ struct Options {
   std::string format = "unicode";
   std::string notation = "pair";
   int digits = 15;
+  std::string exact = "budget";
   bool approx = false;
   bool rationalize = false;
   bool no_history = false;
@@ -87,8 +88,11 @@ int run(int argc, char** argv) {
   app.add_option("--format", opt.format, "output format")
       ->check(CLI::IsMember({"unicode", "ascii", "latex", "json"}))
       ->option_text("unicode|ascii|latex|json");
-  app.add_flag("--approx", opt.approx, "compute in double precision instead of exactly");
-  app.add_option("--digits", opt.digits, "significant digits of decimals (default 15)")
+  app.add_flag("--approx", opt.approx, "compute in balls (proven decimals) instead of exactly");
+  app.add_option("--exact", opt.exact, "exact work within the budget, or exact however long it takes")
+      ->check(CLI::IsMember({"budget", "strict"}))
+      ->option_text("budget|strict");
+  app.add_option("--digits", opt.digits, "significant digits of decimals, all correct (default 15)")
       ->check(CLI::Range(1, 1000))
       ->option_text("N (1 to 1000)");
   app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
@@ -122,6 +126,8 @@ int run(int argc, char** argv) {
   lang::Session session;
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
+  session.context.set_digits(opt.digits);
+  session.context.limits.strict = opt.exact == "strict";
   session.settings.rationalize = opt.rationalize;
   session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
   session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii

@@ -44,7 +44,14 @@ class Inspector {
   static ca_struct* ca(Number& x) { return static_cast<ca_struct*>(x.ca()); }
   static const ca_struct* ca(const Number& x) { return static_cast<const ca_struct*>(x.ca()); }
   static ca_ctx_struct* ctx(const Number& x) { return static_cast<ca_ctx_struct*>(x.context().raw()); }
-  static double approx(const Number& x) { return x.approx_; }
+  static arb_struct* ball(Number& x) { return reinterpret_cast<arb_struct*>(x.storage_); }
+  static const arb_struct* ball(const Number& x) { return reinterpret_cast<const arb_struct*>(x.storage_); }
+  // A fresh approximate Number (the ball 0 ± 0) in ctx.
+  static Number blank_ball(Context& ctx) {
+    Number n;
+    n.init_ball(ctx);
+    return n;
+  }
   // A fresh exact Number (value 0) in ctx, ready for a ca_* call to write into.
   static Number blank(Context& ctx) {
     Number n;
@@ -101,6 +108,13 @@ struct Arb {
 };
 
 std::string fmpz_to_string(const fmpz_t z);
+// x as a ball with a relative accuracy of about `bits` (exact values are evaluated; a ball is
+// copied, radius and all).
+void to_ball(arb_t out, const Number& x, slong bits);
+// For an element of a field Q(cos(π/N)) of exact trigonometry: N, else 0.
+long trig_order(const Number& x);
+// cos(kπ/N) in the field Q(cos(π/N)), written into out (a ca_t of x's context).
+void trig_value(ca_t out, Context& ctx, long k, long n);
 // Decimal text of an arb ball's midpoint with `digits` significant digits, in our style.
 std::string arb_decimal(const arb_t x, int digits);
 // Our style for a double: "%.{digits}g" with "e+" written "e" and no leading '+'.

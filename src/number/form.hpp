@@ -22,6 +22,7 @@ struct Form {
     pi,       // π
     cos,      // cos(args[0]), args[0] an angle form such as π/16: for algebraic numbers with no
               // radical form Calcium finds
+    sin,      // sin(args[0]), likewise (the lecture's sin θ/2)
     decimal,  // text: a decimal numeral (may start with '-'); approximate says it is rounded
   };
   Kind kind = Kind::integer;

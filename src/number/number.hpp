@@ -1,11 +1,17 @@
-// The exact number type of quatcalc: a real number that is either exact (a Calcium ca_t: a
-// rational, an algebraic number such as √2 or cos(π/8), or an expression in π) or approximate (an
-// IEEE double, which is what approximate mode and transcendental results with no closed form use).
-// Every operation says which it produced; an approximate operand makes the result approximate.
+// The number type of quatcalc: a real number that is either exact (a Calcium ca_t: a rational, an
+// algebraic number such as √2 or cos(π/8), or an expression in π) or approximate (an Arb ball: a
+// midpoint and a radius that together are proven to contain the true value). Every operation says
+// which it produced; an approximate operand makes the result approximate.
 //
-// This header does not include Calcium: the ca_t lives in opaque storage and only number/*.cpp
-// sees <calcium/...>. The Context owns the ca_ctx_t, the limits that keep exact work bounded, and
-// the count of decisions that had to be made numerically because Calcium answered "unknown".
+// Exact work is bounded by a budget decided before the work, from the operands alone (the degree
+// of the number field an algebraic value lives in, a rational's size, an exponent): an operation
+// whose exact result would pass it is computed in balls from the exact operands instead, so the
+// same input gives the same output on every machine and nothing ordinary stalls. `:exact strict`
+// lifts the budget (Limits::strict).
+//
+// This header does not include Calcium or Arb: the ca_t or arb_t lives in opaque storage and only
+// number/*.cpp sees <calcium/...>. The Context owns the ca_ctx_t, the working precision of balls,
+// the limits, and the fields that exact trigonometry shares.
 #pragma once
 
 #include <cstdint>
@@ -25,13 +31,29 @@ class NumberError : public std::runtime_error {
 };
 
 struct Limits {
+  // The budget: the largest degree of a number field that exact arithmetic works in (an estimate
+  // made before each operation: the product of the degrees of the operands' generators). Past it
+  // the result is a ball. Chosen by measurement (bench/bench_budget): see :help exact.
+  long max_degree = 32;
+  // No budget: every exact result is computed exactly however long it takes (:exact strict).
+  bool strict = false;
   // Largest numerator or denominator of an exact rational, in bits (about 30,000 digits).
   long max_bits = 100'000;
   // Largest |n| for an exact power x^n.
   long max_exponent = 100'000;
-  // Largest q for which sin, cos, tan of p·π/q are computed exactly (cos(π/q) has degree ~q/2).
+  // Largest |n| for an exact power of an irrational x (of a quaternion with an irrational
+  // component): (1+√2)^n has coefficients of about 1.3n bits, and printing them costs more: past
+  // it the power is a ball.
+  long max_irrational_exponent = 1'000;
+  // Largest q for which sin, cos, tan of p·π/q are computed exactly under :exact strict (the
+  // budget's degree decides otherwise; cos(π/q) has degree about q/2).
   long max_trig_denominator = 360;
+  // Largest rational, in bits, whose square root is taken exactly (a larger one would need its
+  // square factors, which can take minutes to find): past it √x is a ball.
+  long max_sqrt_bits = 2'000;
 };
+
+struct TrigFields;  // number.cpp: the fields Q(cos(π/N)) that exact sin and cos live in
 
 class Context {
  public:
@@ -42,14 +64,23 @@ class Context {
 
   // The ca_ctx_struct*, for number/*.cpp only.
   void* raw() const { return ctx_; }
+  TrigFields& trig_fields() const { return *trig_; }
 
   Limits limits;
-  // How many comparisons Calcium could not decide and we decided from a 512-bit enclosure; the
-  // evaluator reads and resets it to tell the user.
+  // How many zero tests the exact engine could not decide and that were decided from a 4096-bit
+  // enclosure instead (tests assert it stays 0 on the document's inputs).
   long numeric_decisions = 0;
+
+  // The working precision of balls, from the significant digits a decimal shows: enough bits for
+  // `digits` plus guard bits, so that a few operations' rounding never reaches a printed digit.
+  void set_digits(int digits);
+  long precision() const { return precision_; }
+  static constexpr long k_guard_bits = 32;
 
  private:
   void* ctx_;
+  TrigFields* trig_;
+  long precision_ = 0;
 };
 
 class Number {
@@ -70,6 +101,7 @@ class Number {
   // The same literal as the nearest double (approximate mode), without the exact detour.
   static Number parse_double(Context& ctx, std::string_view text);
   static Number pi(Context& ctx);
+  // A ball of radius zero at the double's value.
   static Number approximate(Context& ctx, double value);
 
   bool empty() const { return ctx_ == nullptr; }
@@ -90,13 +122,13 @@ class Number {
   friend Number operator*(Number a, const Number& b) { return a *= b; }
   friend Number operator/(Number a, const Number& b) { return a /= b; }
 
-  // -1, 0 or 1. Exact where Calcium can decide; otherwise from a high-precision enclosure, and
-  // counted in Context::numeric_decisions.
+  // -1, 0 or 1. Exact for exact values; a ball that contains 0 has sign 0: the tolerance of every
+  // decision on approximate values is the ball's radius, about 2^-precision relative to the
+  // operands (see :help exact).
   int sign() const;
-  // Cheaper than sign() == 0: no enclosure is computed when Calcium decides zero-ness itself.
   bool is_zero() const;
   bool is_one() const;
-  // Exact comparison with the same fallback as sign(); an approximate operand compares as double.
+  // Exact comparison of exact values; with an approximate operand, the sign of the difference.
   friend int compare(const Number& a, const Number& b);
   friend bool operator==(const Number& a, const Number& b) { return compare(a, b) == 0; }
 
@@ -104,15 +136,21 @@ class Number {
   bool is_rational() const;
   // The exact integer value when it is an integer that fits in a long.
   bool to_long(long& out) const;
-  // Nearest double (for exact values, correctly rounded from a 128-bit enclosure).
+  // Nearest double (for exact values, correctly rounded from a 128-bit enclosure; for a ball, its
+  // midpoint).
   double to_double() const;
-  // The same value as an approximate number.
+  // The same value as a ball at the working precision.
   Number to_approximate() const;
+  // The ball's radius relative to its midpoint's magnitude (0 for exact values; infinity for a
+  // ball around zero).
+  double relative_radius() const;
 
-  // The canonical symbolic form for printing: radicals first, then cos(pπ/q), then a decimal with
-  // `digits` significant digits. `rationalize` prints √2/2 rather than the document's 1/√2.
+  // The canonical symbolic form for printing: radicals first, then cos(pπ/q) or sin(pπ/q), then a
+  // decimal with `digits` significant digits (for a ball, only the digits it guarantees).
+  // `rationalize` prints √2/2 rather than the document's 1/√2.
   Form form(int digits, bool rationalize) const;
-  // A decimal string with `digits` significant digits ("0.5", "1.4142135623731", "-3e-20").
+  // A decimal string with at most `digits` significant digits, all of them correct ("0.5",
+  // "1.4142135623731", "-3e-20"; "0" for a ball around zero).
   std::string decimal(int digits) const;
 
   friend Number sqrt(const Number& x);
@@ -124,6 +162,8 @@ class Number {
   friend Number atan(const Number& x);
   friend Number atan2(const Number& y, const Number& x);
   friend Number abs(const Number& x);
+  friend Number exp(const Number& x);
+  friend Number log(const Number& x);
   // x^y: exact for an exact integer y, and for an exact rational y = p/q (an algebraic result)
   // when x ≥ 0 or q is odd ((-8)^(1/3) = -2); otherwise approximate. 0^negative is an error.
   friend Number pow(const Number& x, const Number& y);
@@ -135,15 +175,15 @@ class Number {
   const void* ca() const { return storage_; }
   void init_exact(Context& ctx);
   void release();
+  void init_ball(Context& ctx);
   void check_size() const;
-  static Number from_double(Context& ctx, double value);
-  template <typename ExactOp, typename ApproxOp>
-  Number& combine(const Number& rhs, ExactOp exact, ApproxOp approx);
+  template <typename ExactOp, typename BallOp>
+  Number& combine(const Number& rhs, ExactOp exact, BallOp ball);
 
   Context* ctx_ = nullptr;
   Kind kind_ = Kind::exact;
-  double approx_ = 0.0;
-  alignas(8) unsigned char storage_[40];
+  // A ca_struct (40 bytes) or an arb_struct (48 bytes), by kind_.
+  alignas(8) unsigned char storage_[48];
 
   friend class Inspector;
 };
@@ -159,6 +199,8 @@ Number acos(const Number& x);
 Number atan(const Number& x);
 Number atan2(const Number& y, const Number& x);
 Number abs(const Number& x);
+Number exp(const Number& x);
+Number log(const Number& x);
 Number pow(const Number& x, const Number& y);
 Number pow(const Number& x, long n);
 

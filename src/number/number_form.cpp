@@ -51,7 +51,7 @@ std::string double_decimal(double x, int digits) {
 }
 
 std::string arb_decimal(const arb_t x, int digits) {
-  if (arb_is_zero(x)) return "0";
+  if (arb_contains_zero(x)) return "0";  // a ball around zero: no digit of it is certain
   char* s = arb_get_str(x, std::max(digits, 1), ARB_STR_NO_RADIUS);
   std::string out(s);
   flint_free(s);
@@ -381,6 +381,7 @@ bool evaluate(ca_t out, const Form& f, ca_ctx_struct* ctx) {
       return true;
     }
     case Kind::cos:
+    case Kind::sin:
     case Kind::decimal: return false;
   }
   return false;
@@ -527,25 +528,64 @@ std::optional<Form> generic_field_form(const ca_struct* x, ca_ctx_struct* ctx) {
 }  // namespace
 
 std::string Number::decimal(int digits) const {
-  if (kind_ == Kind::approximate) return double_decimal(approx_, digits);
   Arb ball;
-  slong bits = static_cast<slong>(digits * 3.33) + 64;
-  {
-    Acb z;
-    ca_get_acb_accurate_parts(z.v, static_cast<const ca_struct*>(ca()), bits, raw(context()));
-    arb_set(ball.v, acb_realref(z.v));
-  }
+  if (kind_ == Kind::approximate)
+    arb_set(ball.v, Inspector::ball(*this));
+  else
+    to_ball(ball.v, *this, static_cast<slong>(digits * 3.33) + 64);
   return arb_decimal(ball.v, digits);
 }
 
-Form Number::form(int digits, bool rationalize) const {
-  if (kind_ == Kind::approximate) {
-    Form f;
-    f.kind = Form::Kind::decimal;
-    f.text = double_decimal(approx_, std::min(digits, 17));
-    f.approximate = true;
-    return f;
+namespace {
+
+// A value of a field of exact trigonometry Q(cos(π/N)) as ±cos(α) or ±sin(β), the angle the
+// smaller (cos(π/36), sin(π/36), as the lecture writes cos θ/2 and sin θ/2); checked exactly.
+std::optional<Form> trig_form(const Number& x) {
+  long n = trig_order(x);
+  if (n == 0) return std::nullopt;
+  double d = x.to_double();
+  if (!(std::fabs(d) <= 1.0)) return std::nullopt;
+  double t = std::acos(std::fabs(d)) * static_cast<double>(n) / M_PI;  // |x| = cos(tπ/N), t ∈ [0, N/2]
+  long k = std::lround(t);
+  if (std::fabs(t - static_cast<double>(k)) > 1e-6) return std::nullopt;
+  ca_ctx_struct* ctx = raw(x.context());
+  ca_t c;
+  ca_init(c, ctx);
+  trig_value(c, x.context(), k, n);
+  if (d < 0) ca_neg(c, c, ctx);
+  bool equal = ca_check_equal(c, Inspector::ca(x), ctx) == T_TRUE;
+  ca_clear(c, ctx);
+  if (!equal) return std::nullopt;
+  bool as_sine = 2 * k > n / 2;  // cos(kπ/N) = sin((N/2 − k)π/N), the angle below π/4
+  Fmpz p, q;
+  fmpz_set_si(p.v, as_sine ? n / 2 - k : k);
+  fmpz_set_si(q.v, n);
+  Fmpz g;
+  fmpz_gcd(g.v, p.v, q.v);
+  fmpz_divexact(p.v, p.v, g.v);
+  fmpz_divexact(q.v, q.v, g.v);
+  Form f = Form::make(as_sine ? Form::Kind::sin : Form::Kind::cos, {pi_form(p.v, q.v)});
+  return d < 0 ? negate(std::move(f)) : f;
+}
+
+// The largest field degree whose values the printer turns into qqbars (minimal polynomials) to
+// look for a radical or trigonometric form: past it, printing would cost more than the arithmetic.
+constexpr double k_print_qqbar_degree = 16.0;
+
+double generator_degree(const ca_struct* x) {
+  ca_field_srcptr field = CA_FIELD(x, nullptr);
+  double d = 1.0;
+  for (slong i = 0; i < CA_FIELD_LENGTH(field); ++i) {
+    ca_ext_srcptr e = CA_FIELD_EXT_ELEM(field, i);
+    d *= CA_EXT_IS_QQBAR(e) ? static_cast<double>(qqbar_degree(CA_EXT_QQBAR(e))) : CA_EXT_HEAD(e) == CA_Pi ? 1.0 : 2.0;
   }
+  return d;
+}
+
+}  // namespace
+
+Form Number::form(int digits, bool rationalize) const {
+  if (kind_ == Kind::approximate) return decimal_form(*this, digits);
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
   if (ca_is_qq_elem(x, ctx)) return rational_form(CA_FMPQ_NUMREF(x), CA_FMPQ_DENREF(x));
@@ -555,8 +595,10 @@ Form Number::form(int digits, bool rationalize) const {
     if (quadratic_coordinates(x, ctx, a, b, d)) return quadratic_from_coordinates(a, b, d, rationalize);
   }
   if (auto f = generic_field_form(x, ctx)) return *f;
+  bool small = generator_degree(x) <= k_print_qqbar_degree || context().limits.strict;
   Qqbar v;
-  if (ca_get_qqbar(v.v, x, ctx)) {
+  bool algebraic = small && ca_get_qqbar(v.v, x, ctx);
+  if (algebraic) {
     slong degree = qqbar_degree(v.v);
     if (degree == 1) {
       Fmpq r;
@@ -576,6 +618,9 @@ Form Number::form(int digits, bool rationalize) const {
     if (degree <= 8) {
       if (auto f = radical_form(v.v, x, ctx)) return *f;
     }
+  }
+  if (auto f = trig_form(*this)) return *f;
+  if (algebraic && trig_order(*this) == 0) {
     slong p;
     ulong q;
     if (qqbar_acos_pi(&p, &q, v.v)) {
@@ -584,10 +629,9 @@ Form Number::form(int digits, bool rationalize) const {
       fmpz_set_ui(fq.v, q);
       return Form::make(Form::Kind::cos, {pi_form(fp.v, fq.v)});
     }
-    return decimal_form(*this, digits);
   }
   Fmpq r;
-  {
+  if (!ca_is_nf_elem(x, ctx)) {
     ca_t pi, t;
     ca_init(pi, ctx);
     ca_init(t, ctx);

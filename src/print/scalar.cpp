@@ -44,8 +44,11 @@ class Writer {
         if (latex()) return wrap(f.args[0], level_atom, true) + "^{" + write(f.args[1], true) + "}";
         return wrap(f.args[0], level_atom, true) + "^" + wrap(f.args[1], level_atom, true);
       case Kind::cos:
-        if (latex()) return "\\cos\\left(" + write(f.args[0], true) + "\\right)";
-        return "cos(" + write(f.args[0], true) + ")";
+      case Kind::sin: {
+        const char* name = f.kind == Kind::cos ? "cos" : "sin";
+        if (latex()) return std::string("\\") + name + "\\left(" + write(f.args[0], true) + "\\right)";
+        return std::string(name) + "(" + write(f.args[0], true) + ")";
+      }
     }
     return {};
   }

@@ -23,10 +23,10 @@ class ValueWriter {
 
   std::string value(const Value& v) {
     switch (lang::kind_of(v)) {
-      case Kind::scalar: return scalar(std::get<Number>(v), 0.0);
+      case Kind::scalar: return scalar(std::get<Number>(v));
       case Kind::vector: {
         const Vector3& x = std::get<Vector3>(v);
-        return vector(x, magnitude({&x(0), &x(1), &x(2)}));
+        return vector(x);
       }
       case Kind::quaternion: return quaternion(std::get<Quaternion>(v));
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
@@ -44,41 +44,26 @@ class ValueWriter {
   }
 
  private:
-  // An approximate component below the shown precision of the largest one in its tuple is
-  // rounding noise (q x q⁻¹ in doubles leaves −5.55e-17 where 0 belongs): it prints as 0.
-  double magnitude(std::initializer_list<const Number*> xs) const {
-    double m = 0.0;
-    for (const Number* x : xs)
-      if (!x->is_exact()) m = std::max(m, std::fabs(x->to_double()));
-    return m;
-  }
+  // Whether a component is left out (sum notation) or a vector written 0: exactly zero, or a
+  // ball around zero (q x q⁻¹ in balls leaves ≈0 where 0 belongs). A ball prints the digits it
+  // guarantees, so a small but certain component is never written as 0.
+  static bool is_zero(const Number& x) { return x.is_zero(); }
 
-  bool is_noise(const Number& x, double scale) const {
-    return !x.is_exact() && scale > 0.0 && std::fabs(x.to_double()) < scale * std::pow(10.0, -(style_.digits - 1));
-  }
+  number::Form form(const Number& x) const { return x.form(style_.digits, style_.rationalize); }
 
-  bool is_zero(const Number& x, double scale) const { return is_noise(x, scale) || x.is_zero(); }
-
-  number::Form form(const Number& x, double scale) const {
-    if (is_noise(x, scale)) return number::Form::integer("0");
-    return x.form(style_.digits, style_.rationalize);
-  }
-
-  std::string scalar(const Number& x, double scale) const {
-    return format_scalar(form(x, scale), ScalarStyle{style_.flavour, style_.mark_approximate});
+  std::string scalar(const Number& x) const {
+    return format_scalar(form(x), ScalarStyle{style_.flavour, style_.mark_approximate});
   }
 
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
 
-  std::string vector(const Vector3& x, double scale) const {
-    return open() + scalar(x(0), scale) + ", " + scalar(x(1), scale) + ", " + scalar(x(2), scale) + close();
+  std::string vector(const Vector3& x) const {
+    return open() + scalar(x(0)) + ", " + scalar(x(1)) + ", " + scalar(x(2)) + close();
   }
 
   // By rows, one a line, as it is typed: [[a, b, c],\n [d, e, f],\n [g, h, i]]; LaTeX as a pmatrix.
   std::string matrix(const lang::Matrix& m) {
-    double scale = 0.0;
-    for (Eigen::Index i = 0; i < m.size(); ++i) scale = std::max(scale, magnitude({&m(i)}));
     bool latex = style_.flavour == Flavour::latex;
     std::string out = latex ? "\\begin{pmatrix}" : "[";
     for (Eigen::Index r = 0; r < m.rows(); ++r) {
@@ -86,7 +71,7 @@ class ValueWriter {
       if (!latex) out += "[";
       for (Eigen::Index c = 0; c < m.cols(); ++c) {
         if (c > 0) out += latex ? " & " : ", ";
-        out += scalar(m(r, c), scale);
+        out += scalar(m(r, c));
       }
       if (!latex) out += "]";
     }
@@ -95,49 +80,47 @@ class ValueWriter {
 
   std::string quaternion(const Quaternion& q) {
     const Vector3& v = q.vector();
-    double scale = magnitude({&q.scalar(), &v(0), &v(1), &v(2)});
-    if (style_.notation == Notation::sum) return sum(q, scale);
-    return open() + scalar(q.scalar(), scale) + ", " + vector(v, scale) + close();
+    if (style_.notation == Notation::sum) return sum(q);
+    return open() + scalar(q.scalar()) + ", " + vector(v) + close();
   }
 
   std::string dual_quaternion(const DualQuaternion& d) {
     const Vector3 &v = d.real().vector(), &w = d.dual().vector();
-    double scale = magnitude({&d.real().scalar(), &v(0), &v(1), &v(2), &d.dual().scalar(), &w(0), &w(1), &w(2)});
     if (style_.notation == Notation::sum) {
-      bool real_zero = quaternion_zero(d.real(), scale), dual_zero = quaternion_zero(d.dual(), scale);
+      bool real_zero = quaternion_zero(d.real()), dual_zero = quaternion_zero(d.dual());
       std::string eps = style_.flavour == Flavour::ascii ? "eps" : style_.flavour == Flavour::latex ? "\\varepsilon" : "ε";
       std::string mul = style_.flavour == Flavour::latex ? " " : "*";
-      std::string dual_part = eps + mul + open() + sum(d.dual(), scale) + close();
-      if (dual_zero) return sum(d.real(), scale);
+      std::string dual_part = eps + mul + open() + sum(d.dual()) + close();
+      if (dual_zero) return sum(d.real());
       if (real_zero) return dual_part;
-      return sum(d.real(), scale) + " + " + dual_part;
+      return sum(d.real()) + " + " + dual_part;
     }
     // A zero vector is written 0, as the document writes the point (1, 0, 0, x) — but not both
     // at once: (a, 0, aε, 0) would read back as the quaternion (w, x, y, z).
-    bool both_zero = vector_zero(v, scale) && vector_zero(w, scale);
+    bool both_zero = vector_zero(v) && vector_zero(w);
     auto slot = [&](const Vector3& x, bool first) {
-      return vector_zero(x, scale) && !(both_zero && first) ? std::string("0") : vector(x, scale);
+      return vector_zero(x) && !(both_zero && first) ? std::string("0") : vector(x);
     };
-    return open() + scalar(d.real().scalar(), scale) + ", " + slot(v, true) + ", " +
-           scalar(d.dual().scalar(), scale) + ", " + slot(w, false) + close();
+    return open() + scalar(d.real().scalar()) + ", " + slot(v, true) + ", " +
+           scalar(d.dual().scalar()) + ", " + slot(w, false) + close();
   }
 
-  bool vector_zero(const Vector3& x, double scale) const {
-    return is_zero(x(0), scale) && is_zero(x(1), scale) && is_zero(x(2), scale);
+  bool vector_zero(const Vector3& x) const {
+    return is_zero(x(0)) && is_zero(x(1)) && is_zero(x(2));
   }
-  bool quaternion_zero(const Quaternion& q, double scale) const {
-    return is_zero(q.scalar(), scale) && vector_zero(q.vector(), scale);
+  bool quaternion_zero(const Quaternion& q) const {
+    return is_zero(q.scalar()) && vector_zero(q.vector());
   }
 
   // a + x i + y j + z k: zero terms left out, a unit coefficient not written, a negative one
   // joined with " - "; 0 when every term is zero.
-  std::string sum(const Quaternion& q, double scale) const {
+  std::string sum(const Quaternion& q) const {
     static const char* units[] = {"", "i", "j", "k"};
     auto c = q.components();
     std::string out;
     for (int n = 0; n < 4; ++n) {
-      if (is_zero(c[n], scale)) continue;
-      number::Form f = form(c[n], scale);
+      if (is_zero(c[n])) continue;
+      number::Form f = form(c[n]);
       bool negative = f.is_negative();
       if (negative) f = negated(std::move(f));
       std::string term;
@@ -274,8 +257,12 @@ std::string format_json(const lang::Value& value, const Style& style) {
         }
       },
       value);
+  // "exact": the text is the exact value, not a decimal standing for it (an exact value with no
+  // closed form prints as a ≈ decimal; in exact mode every approximate value is marked ≈)
+  std::string text = format_value(value, text_style);
+  bool exact = lang::is_exact(value) && text.find("≈") == std::string::npos;
   return std::string("{\"type\": \"") + json_type(lang::kind_of(value)) + "\", \"text\": " +
-         json_string(format_value(value, text_style)) + ", \"exact\": " + (lang::is_exact(value) ? "true" : "false") +
+         json_string(text) + ", \"exact\": " + (exact ? "true" : "false") +
          ", \"value\": " + numbers + "}";
 }
 

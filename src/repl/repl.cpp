@@ -55,6 +55,7 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
     lang::ParseResult parsed = lang::parse(*source);
     if (stop_if_incomplete && parsed.incomplete) return false;
     if (history.record(entry) && !history.entries().empty()) reader->remember(history.entries().back());
+    SignalScope::Evaluating running;
     lang::run(session, source, parsed.statements, out);
     return true;
   };

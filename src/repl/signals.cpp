@@ -20,10 +20,18 @@ constexpr int k_signals[] = {SIGINT, SIGWINCH, SIGTERM, SIGHUP, SIGQUIT};
 std::atomic<bool> g_interrupt{false};
 std::atomic<bool> g_resized{false};
 std::atomic<int> g_terminate{0};
+std::atomic<bool> g_evaluating{false};
 
 extern "C" void on_signal(int signal_number) {
   if (signal_number == SIGWINCH) {
     g_resized.store(true);
+    return;
+  }
+  if (signal_number != SIGINT && g_evaluating.load()) {
+    // While an entry runs the terminal is as the user had it (readline has let go of it), and a
+    // library call may not return for a while: end at once, by the signal's default action.
+    signal(signal_number, SIG_DFL);
+    raise(signal_number);
     return;
   }
   if (signal_number != SIGINT) g_terminate.store(signal_number);
@@ -65,6 +73,9 @@ SignalScope::~SignalScope() {
 std::atomic<bool>& SignalScope::interrupt_flag() { return g_interrupt; }
 
 void SignalScope::clear_interrupt() { g_interrupt.store(false); }
+
+SignalScope::Evaluating::Evaluating() { g_evaluating.store(true); }
+SignalScope::Evaluating::~Evaluating() { g_evaluating.store(false); }
 
 Wake SignalScope::wait_for_input(int fd) {
   sigset_t ours = our_signals();

@@ -38,6 +38,16 @@ class SignalScope {
   // Clears the SIGINT flag (before each entry, so a stale Ctrl-C interrupts nothing).
   void clear_interrupt();
 
+  // For its lifetime an entry is running: SIGTERM, SIGHUP and SIGQUIT end the process at once
+  // (the terminal is the user's then), even inside a long library call; SIGINT still stops the
+  // evaluation at its next step.
+  struct Evaluating {
+    Evaluating();
+    ~Evaluating();
+    Evaluating(const Evaluating&) = delete;
+    Evaluating& operator=(const Evaluating&) = delete;
+  };
+
   // Blocks until `fd` is readable or one of the signals arrives; the flags reported are cleared,
   // except the interrupt flag (the caller clears it).
   Wake wait_for_input(int fd);

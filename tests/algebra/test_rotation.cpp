@@ -242,26 +242,34 @@ TEST_CASE_METHOD(Rot, "from_rotation_matrix in doubles: accurate near 180°, tol
   Matrix3 m;
   m << approx(1 + 1e-12), approx(0), approx(0), approx(0), approx(1), approx(0), approx(0), approx(0), approx(1);
   CHECK(close(algebra::from_rotation_matrix(m), quat(1, 0, 0, 0)));
+  // off by about 1e-6 (a matrix printed with 6 decimals): the nearest rotation, with how far off
   m(0, 0) = approx(1 + 1e-6);
-  CHECK_THROWS_WITH(algebra::from_rotation_matrix(m), "not a rotation matrix: not orthogonal");
+  double corrected = 0.0;
+  CHECK(close(algebra::from_rotation_matrix(m, &corrected), quat(1, 0, 0, 0), 1e-6));
+  CHECK(corrected == Approx(2e-6).epsilon(1e-3));  // (MᵀM − I)₀₀ = 2·10⁻⁶ + 10⁻¹²
+  // off by 1e-4: no rotation
+  m(0, 0) = approx(1 + 1e-4);
+  CHECK_THROWS_WITH(algebra::from_rotation_matrix(m),
+                    "not a rotation matrix: MᵀM is 0.0002 away from the identity (up to 1e-05 is taken as rounding)");
 }
 
 TEST_CASE_METHOD(Rot, "non-rotations are rejected", "[rotation][matrix]") {
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(mat3({1, 0, 0, 0, 1, 0, 0, 0, 2})),
-                    "not a rotation matrix: not orthogonal");
+                    "not a rotation matrix: MᵀM is 3 away from the identity (up to 1e-05 is taken as rounding)");
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(mat3({1, 1, 0, 0, 1, 0, 0, 0, 1})),
-                    "not a rotation matrix: not orthogonal");
+                    "not a rotation matrix: MᵀM is 1 away from the identity (up to 1e-05 is taken as rounding)");
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(mat3({1, 0, 0, 0, 1, 0, 0, 0, -1})),
-                    "not a rotation matrix: determinant is not 1");
+                    "not a rotation matrix: determinant is -1 (a reflection)");
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(mat3({0, 1, 0, 1, 0, 0, 0, 0, 1})),
-                    "not a rotation matrix: determinant is not 1");
+                    "not a rotation matrix: determinant is -1 (a reflection)");
   Matrix4 m = algebra::homogeneous_matrix(DualQuaternion::translation(vec(1, 2, 3)));
   CHECK(algebra::from_homogeneous_matrix(m) == DualQuaternion::translation(vec(1, 2, 3)));
   m(3, 0) = n(1);
   CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m), "not a homogeneous transform: the last row is not (0, 0, 0, 1)");
   m(3, 0) = n(0);
   m(0, 0) = n(2);
-  CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m), "not a rotation matrix: not orthogonal");
+  CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m),
+                    "not a rotation matrix: MᵀM is 3 away from the identity (up to 1e-05 is taken as rounding)");
 }
 
 // ---- axis, angle, rotation vector ----
@@ -415,8 +423,8 @@ TEST_CASE_METHOD(Rot, "Euler angles at gimbal lock: third = 0, first carries the
       auto got = algebra::euler(r, s);
       CHECK(got.gimbal_lock);
       CHECK(got.second == b);
-      // the zeroed angle is the last one applied about the body axes
-      CHECK((s[0] >= 'X' && s[0] <= 'Z' ? got.third : got.first) == n(0));
+      // the third returned angle is zeroed, intrinsic or extrinsic, as SciPy's as_euler does
+      CHECK(got.third == n(0));
       CHECK(compare(got.first, -pi()) > 0);
       CHECK(compare(got.first, pi()) <= 0);
       CHECK(compare(got.third, -pi()) > 0);
@@ -435,8 +443,8 @@ TEST_CASE_METHOD(Rot, "Euler angles of approximate rotations, near and at gimbal
   CHECK(close(e.third, 2.5));
   e = algebra::euler(algebra::from_euler("zxz", approx(0.3), approx(1e-13), approx(0.4)), "zxz");
   CHECK(e.gimbal_lock);
-  CHECK(close(e.first, 0.0));
-  CHECK(close(e.third, 0.7));
+  CHECK(close(e.first, 0.7));  // extrinsic too: the third returned angle is 0, as in SciPy
+  CHECK(close(e.third, 0.0));
   // just off the lock (|cos β| ≈ 1e-6 > 1e-9): the angles are still resolved
   e = algebra::euler(algebra::from_euler("ZYX", approx(0.5), approx(std::numbers::pi / 2 - 1e-6), approx(0.25)), "ZYX");
   CHECK_FALSE(e.gimbal_lock);

@@ -119,7 +119,8 @@ TEST_CASE("output options", "[cli]") {
   CHECK(quatcalc({"--rationalize", "-e", "cos(π/4)"}).out == "√2/2\n");
   CHECK(quatcalc({"--approx", "-e", "cos(π/4)"}).out == "0.707106781186548\n");
   CHECK(quatcalc({"--approx", "--digits", "5", "-e", "1/3"}).out == "0.33333\n");
-  CHECK(quatcalc({"--digits", "30", "-e", "approx(1/3)"}).out == "≈0.33333333333333331\n");
+  // 30 correct digits, not a double's 17
+  CHECK(quatcalc({"--digits", "30", "-e", "approx(1/3)"}).out == "≈0.333333333333333333333333333333\n");
 }
 
 TEST_CASE("the document's examples run as files", "[cli]") {

@@ -79,13 +79,24 @@ TEST_CASE_METHOD(Numbers, "tan is exact and undefined at odd multiples of π/2",
   CHECK(ctx.numeric_decisions == 0);
 }
 
-TEST_CASE_METHOD(Numbers, "trig at a denominator past the limit is approximate", "[number][trig][limits]") {
-  Number exact = cos(pi() / n(360));  // the largest denominator computed exactly
+TEST_CASE_METHOD(Numbers, "trig past the budget is a ball; :exact strict computes it exactly", "[number][trig][limits]") {
+  // cos(π/N) has degree φ(2N)/2: 32 for N = 120, within the budget; 48 for N = 144, past it
+  CHECK(ctx.limits.max_degree == 32);
+  Number inside = cos(pi() / n(120));
+  CHECK(inside.is_exact());
+  CHECK(near(inside, 0.99965732497555726, 1e-15));
+  Number past = cos(pi() / n(144));
+  CHECK_FALSE(past.is_exact());
+  CHECK(near(past, 0.9997620270799091, 1e-15));
+  Number rounded = cos(pi() / n(360));  // degree 96
+  CHECK_FALSE(rounded.is_exact());
+  CHECK(near(rounded, 0.9999619230641713, 1e-15));
+  ctx.limits.strict = true;
+  Number exact = cos(pi() / n(360));  // the largest denominator computed exactly under :exact strict
   CHECK(exact.is_exact());
   CHECK(near(exact, 0.9999619230641713, 1e-15));
-  Number rounded = cos(pi() / n(361));
-  CHECK_FALSE(rounded.is_exact());
-  CHECK(near(rounded, 0.9999621337232169, 1e-15));
+  CHECK_FALSE(cos(pi() / n(361)).is_exact());
+  CHECK(near(cos(pi() / n(361)), 0.9999621337232169, 1e-15));
 }
 
 TEST_CASE_METHOD(Numbers, "inverse trig recognises rational multiples of π", "[number][trig][inverse]") {
@@ -208,9 +219,14 @@ TEST_CASE_METHOD(Numbers, "regression: cos and sin of a huge rational multiple o
   CHECK(near(s, 0.5, 1e-15));
 }
 
-TEST_CASE_METHOD(Numbers, "tan of a high-degree angle comes straight from qqbar", "[number][trig][regression]") {
-  // tan(π/359) by sin/cos divided in a field of degree ~179 took about 10 s; qqbar_tan_pi takes
-  // a fraction of a second. The value agrees with the double tan(π/359).
+TEST_CASE_METHOD(Numbers, "tan of a high-degree angle is a ball, and exact only under :exact strict", "[number][trig][regression]") {
+  // tan(π/359) by sin/cos divided in a field of degree ~179 took about 10 s. Past the budget it
+  // is a ball; under :exact strict it is exact, in Q(cos(π/718)) (about a second). The value
+  // agrees with the double tan(π/359).
+  Number b = tan(pi() / n(359));
+  CHECK_FALSE(b.is_exact());
+  CHECK(std::abs(b.to_double() - std::tan(3.14159265358979323846 / 359)) < 1e-15);
+  ctx.limits.strict = true;
   Number t = tan(pi() / n(359));
   CHECK(t.is_exact());
   CHECK(std::abs(t.to_double() - std::tan(3.14159265358979323846 / 359)) < 1e-15);

@@ -122,6 +122,7 @@ TEST_CASE_METHOD(Printing, "algebraic numbers with no radical form print as cos(
   CHECK(ascii(c) == "cos(pi/16)");
   CHECK(latex(c) == "\\cos\\left(\\frac{\\pi}{16}\\right)");
   CHECK(text(cos(pi() / n(7))) == "cos(π/7)");
+  ctx.limits.strict = true;  // degree 96, past the budget
   CHECK(text(cos(pi() / n(360))) == "cos(π/360)");
 }
 

@@ -1,6 +1,7 @@
 // The built-in functions and constants. Each entry states its signature, its definition in the
 // document's notation and an example with its printed result; tests/eval runs every example, so
 // :help never shows an example that does not hold.
+#include <cstdio>
 #include "lang/eval/builtins.hpp"
 
 #include <algorithm>
@@ -260,11 +261,21 @@ Value matrix_fn(std::span<const Value> args, Session&) {
   throw TypeError("matrix takes a quaternion or a dual quaternion, got " + a_kind(args[0]));
 }
 
-Value frommatrix_fn(std::span<const Value> args, Session&) {
+Value frommatrix_fn(std::span<const Value> args, Session& s) {
   if (kind_of(args[0]) != Kind::matrix) throw TypeError("frommatrix takes a matrix, got " + a_kind(args[0]));
   const Matrix& m = std::get<Matrix>(args[0]);
-  if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
-  if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
+  double corrected = 0.0;
+  auto note = [&](Value v) {
+    if (corrected > 1e-9) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2g", corrected);
+      s.warnings.push_back(std::string("frommatrix: the matrix is ") + buf +
+                           " away from a rotation; the nearest rotation is used");
+    }
+    return v;
+  };
+  if (m.rows() == 3 && m.cols() == 3) return note(algebra::from_rotation_matrix(square_matrix<3>(m), &corrected));
+  if (m.rows() == 4 && m.cols() == 4) return note(algebra::from_homogeneous_matrix(square_matrix<4>(m), &corrected));
   throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
 }
 

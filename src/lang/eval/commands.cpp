@@ -65,6 +65,12 @@ void cmd_digits(Session& s, const std::vector<std::string>& args, Output&) {
   int n = digits_only ? std::stoi(w) : 0;
   if (n < 1 || n > 1000) throw CommandError("the number of digits must be a whole number from 1 to 1000", 0);
   s.settings.digits = n;
+  s.context.set_digits(n);
+}
+
+void cmd_exact(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 1, 1, ":exact budget|strict");
+  s.context.limits.strict = pick<bool>(args[0], {{"budget", false}, {"strict", true}}, ":exact budget|strict");
 }
 
 void cmd_notation(Session& s, const std::vector<std::string>& args, Output&) {
@@ -90,8 +96,10 @@ const CommandSpec k_commands[] = {
     {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", cmd_quit},
     {"vars", ":vars", "list the variables and user functions with their values", cmd_vars},
     {"clear", ":clear", "forget every variable, user function and ans", cmd_clear},
-    {"mode", ":mode exact|approx", "compute exactly (the default) or in double precision", cmd_mode},
-    {"digits", ":digits N", "significant digits of decimals (1 to 1000; doubles show at most 17)", cmd_digits},
+    {"mode", ":mode exact|approx", "compute exactly where it is cheap (the default), or in balls throughout", cmd_mode},
+    {"exact", ":exact budget|strict", "keep exact work within the budget (the default), or exact however long it takes",
+     cmd_exact},
+    {"digits", ":digits N", "significant digits of decimals, all of them correct (1 to 1000)", cmd_digits},
     {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", cmd_notation},
     {"format", ":format unicode|ascii|latex|json", "the output format", cmd_format},
     {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", cmd_rationalize},
@@ -104,6 +112,7 @@ const char* k_overview =
     "  syntax       numbers, operators, precedence, statements\n"
     "  types        scalars, vectors, quaternions, dual quaternions and promotion\n"
     "  conventions  Hamilton product, active rotations, the three conjugates\n"
+    "  exact        exact numbers, the budget, balls and their digits\n"
     "  functions    the built-in functions (:help NAME explains one)\n"
     "  constants    pi, i, j, k, eps, deg\n"
     "  commands     the :commands\n";
@@ -139,6 +148,26 @@ const char* k_conventions =
     "  dconj(q̌) = (q, −qε)           the dual conjugate\n"
     "A point is (1, 0, 0, x); a translation by T is trans(T) = (1, 0, 0, T/2).\n";
 
+const char* k_exact =
+    "Exact where it is cheap, proven decimals where it is not.\n"
+    "Exact: rationals (0.1 is 1/10), square roots, π, and sin, cos, tan of rational multiples of π,\n"
+    "which live in the field Q(cos(π/N)) of degree φ(2N)/2 (N = q for pπ/q with q even, else 2q).\n"
+    "The budget: an exact operation whose field would have degree above 32 (the product of its\n"
+    "generators' degrees, decided before the work from the operands) is done in balls instead,\n"
+    "from the exact operands. So rotations by multiples of 3°, 5°, 7.5°, 15°, 18°, 22.5°, and two\n"
+    "such families together, stay exact; 1° or 17° (degree 96) are balls, in milliseconds. Also\n"
+    "balls: √ of a rational of over 2000 bits that is not a square, powers of irrationals past\n"
+    "the 1000th. :exact strict (--exact=strict) lifts the budget: exact however long it takes.\n"
+    "Balls: an approximate number is a midpoint and a radius proven to hold the value, at the\n"
+    "working precision of :digits N (default 15) plus 32 guard bits. It prints only the digits it\n"
+    "guarantees (≈0 when the ball holds 0); a function of an exact argument gets full precision\n"
+    "however large the argument (sin(10^100)). approx(x), --approx and :mode approx make balls.\n"
+    "An approximate operand gives an approximate result. Decisions on a ball (division, a zero\n"
+    "vector, gimbal lock, frommatrix's checks) take a ball that holds 0 as 0: the tolerance is\n"
+    "its radius, about 10^-digits relative to the operands.\n"
+    "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
+    "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
+
 }  // namespace
 
 std::span<const CommandSpec> commands() { return k_commands; }
@@ -150,7 +179,7 @@ const CommandSpec* find_command(std::string_view name) {
 }
 
 namespace {
-constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "functions", "constants", "commands"};
+constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exact", "functions", "constants", "commands"};
 }  // namespace
 
 std::span<const std::string_view> help_topics() { return k_topics; }
@@ -161,6 +190,7 @@ std::string help_text(std::string_view topic) {
   if (topic == "syntax") return k_syntax;
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
+  if (topic == "exact") return k_exact;
   if (topic == "functions") {
     // columns by what a terminal shows: code points, less combining marks (the ̌ of q̌)
     auto width = [](std::string_view text) {

@@ -137,14 +137,18 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
   Value a = eval(*binary.lhs);
   Value b = eval(*binary.rhs);
   try {
-    switch (binary.op) {
-      case BinaryOp::add: return add(a, b);
-      case BinaryOp::sub: return subtract(a, b);
-      case BinaryOp::mul: return multiply(a, b);
-      case BinaryOp::div: return divide(a, b);
-      case BinaryOp::pow: return power(a, b);
-      case BinaryOp::cross: return cross_product(a, b);
-    }
+    auto apply = [&]() -> Value {
+      switch (binary.op) {
+        case BinaryOp::add: return add(a, b);
+        case BinaryOp::sub: return subtract(a, b);
+        case BinaryOp::mul: return multiply(a, b);
+        case BinaryOp::div: return divide(a, b);
+        case BinaryOp::pow: return power(a, b);
+        case BinaryOp::cross: return cross_product(a, b);
+      }
+      return a;
+    };
+    return carry_approximation(apply(), {&a, &b});
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
@@ -193,7 +197,10 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   std::vector<Value> args;
   args.reserve(call.args.size());
   for (const auto& a : call.args) args.push_back(eval(*a));
-  return b->call(args, session_);
+  Value result = b->call(args, session_);
+  for (const Value& a : args)
+    if (!is_exact(a)) return carry_approximation(std::move(result), {&a});
+  return result;
 }
 
 Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {

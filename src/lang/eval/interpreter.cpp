@@ -19,7 +19,6 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
-    session_.context.numeric_decisions = 0;
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
@@ -27,12 +26,6 @@ class Runner {
     }
     for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, stmt.span, std::move(w));
     session_.warnings.clear();
-    if (session_.context.numeric_decisions > 0) {
-      report(*source_, diag::Severity::warning, stmt.span,
-             "Calcium could not decide whether a value is zero; quatcalc took it as zero because it is "
-             "below 2^-512 in magnitude");
-      session_.context.numeric_decisions = 0;
-    }
   }
 
  private:

@@ -141,6 +141,13 @@ Value to_approximate(const Value& v) {
       v);
 }
 
+Value carry_approximation(Value result, std::initializer_list<const Value*> operands) {
+  if (kind_of(result) == Kind::text || !is_exact(result)) return result;
+  for (const Value* v : operands)
+    if (!is_exact(*v)) return to_approximate(result);
+  return result;
+}
+
 bool equal(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) == std::get<Number>(b);
@@ -289,6 +296,12 @@ Value power(const Value& a, const Value& b) {
     throw NumberError("exponent " + std::to_string(n) + " is past the limit of " +
                       std::to_string(ctx.limits.max_exponent));
   Value base = kind_of(a) == Kind::vector ? Value(to_quaternion(a)) : a;
+  if ((n > ctx.limits.max_irrational_exponent || n < -ctx.limits.max_irrational_exponent) && !ctx.limits.strict) {
+    // an irrational component: the exact power would be enormous, so it is computed in balls
+    bool rational = true;
+    for (const Number& c : to_dual_quaternion(base).components()) rational = rational && c.is_rational();
+    if (!rational) base = to_approximate(base);
+  }
   if (n < 0) base = inverse(base);
   // square and multiply
   Value result = kind_of(base) == Kind::dual_quaternion

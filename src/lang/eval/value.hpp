@@ -8,6 +8,7 @@
 // (scaling), vectors (M x) and matrices; strings and records meet nothing.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <variant>
 #include <vector>
@@ -56,6 +57,9 @@ Quaternion to_quaternion(const Value& v);          // scalar, vector or quaterni
 DualQuaternion to_dual_quaternion(const Value& v);  // any kind
 bool is_exact(const Value& v);
 Value to_approximate(const Value& v);
+// An approximate operand gives an approximate result: a result computed from a ball that came out
+// exact all the same (unit(sin(1)) = 1, approx(q)^0 = 1) is made a ball too.
+Value carry_approximation(Value result, std::initializer_list<const Value*> operands);
 bool equal(const Value& a, const Value& b);  // after promotion
 number::Context& context_of(const Value& v);  // not of a Text, which holds no number
 
