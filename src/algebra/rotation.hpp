@@ -31,7 +31,8 @@ using Matrix4 = Eigen::Matrix<Number, 4, 4>;
 inline constexpr double k_rotation_tolerance = 1e-9;
 // A matrix within this of a rotation (every entry of MᵀM − I and det M − 1) is taken as one that
 // was printed with a few digits (MATLAB and ROS print 6 decimals, orthogonal to about 1e-6):
-// from_rotation_matrix then gives the nearest rotation, approximately. Farther, it is an error.
+// from_rotation_matrix then gives Shepperd's quaternion of it made unit, approximately (within
+// the same distance of the nearest rotation). Farther, it is an error.
 inline constexpr double k_matrix_tolerance = 1e-5;
 
 // ---- matrices ----

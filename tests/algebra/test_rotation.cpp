@@ -701,3 +701,21 @@ TEST_CASE_METHOD(Rot, "Denavit–Hartenberg links", "[rotation][dh]") {
                   .vector();
   CHECK(algebra::equal(y, vec(0, 0, 4)));
 }
+
+TEST_CASE_METHOD(Rot, "gimbal lock as SciPy resolves it, for intrinsic and extrinsic sequences", "[rotation][euler]") {
+  // SciPy 1.10: Rotation.from_euler(seq, [0.4, b, 0.9]).as_euler(seq) with b at the lock gives
+  // these first angles and a third angle of 0
+  struct Case {
+    const char* seq;
+    double b, first;
+  } cases[] = {{"xyz", M_PI / 2, -0.5}, {"zyx", M_PI / 2, 1.3}, {"xzy", M_PI / 2, 1.3}, {"zxz", 0, 1.3},
+               {"xyx", 0, 1.3},         {"ZYX", M_PI / 2, -0.5}, {"XYZ", M_PI / 2, 1.3}, {"ZXZ", 0, 1.3}};
+  for (const Case& c : cases) {
+    INFO(c.seq);
+    auto e = algebra::euler(algebra::from_euler(c.seq, approx(0.4), approx(c.b), approx(0.9)), c.seq);
+    CHECK(e.gimbal_lock);
+    CHECK(close(e.first, c.first, 1e-12));
+    CHECK(close(e.second, c.b, 1e-12));
+    CHECK(close(e.third, 0.0, 1e-12));
+  }
+}

@@ -105,3 +105,45 @@ TEST_CASE("screws, and exp and log of dual quaternions", "[eval][screw]") {
   CHECK(eval1("screw(trans([0, 0, 2])) + 1") == "error: cannot add a record and a scalar");
 }
 
+
+TEST_CASE("sclerp promotes as slerp does, and pow is x^t", "[eval][interpolation]") {
+  // trans([1, 2, 3]) = (1, 0, 0, (1/2, 1, 3/2)): halfway from the identity to trans([2, 4, 6])
+  CHECK(eval1("sclerp(1, trans([2, 4, 6]), 1/2)") == "(1, 0, 0, (1/2, 1, 3/2))");
+  // k, then k·trans([0, 0, 2]): halfway is k·trans([0, 0, 1]) = (k, k·(1/2)k) = (k, −1/2)
+  CHECK(eval1("sclerp(k, k * trans([0, 0, 2]), 1/2)") == "(0, (0, 0, 1), -1/2, 0)");
+  CHECK(eval1("sclerp([1, 2, 3], k, 1/2)") == "error: sclerp: q̌0 must be a dual quaternion, got a vector");
+  CHECK(eval1("pow(2, 10)") == "1024");
+  CHECK(eval1("pow(rot([0, 0, 1], π/2), 1/2)") == eval1("rot([0, 0, 1], π/4)"));
+  CHECK(eval1("pow(trans([1, 2, 3]), 2)") == eval1("trans([2, 4, 6])"));
+  CHECK(eval1("pow(i, 2)") == "(-1, (0, 0, 0))");
+}
+
+TEST_CASE("an approximate operand never gives an exact result", "[eval][ball]") {
+  CHECK(eval1("unit(sin(1))") == "≈1");
+  CHECK(eval1("approx(1 + i)^0") == "(≈1, (≈0, ≈0, ≈0))");
+  CHECK(eval1("fromrotvec(approx([0, 0, 0]))") == "(≈1, (≈0, ≈0, ≈0))");
+  CHECK(eval1("unit(approx(√2)^2 - 2)") == "error: unit: 0 has no direction");
+  // exact operands stay exact: 0 times a ball component is 0
+  CHECK(eval1("rot([0, 0, 1], 17°)") == "(≈0.989015863361917, (0, 0, ≈0.147809411129611))");
+}
+
+TEST_CASE("frommatrix reads a matrix printed by another tool", "[eval][matrix]") {
+  // rot(z, 30°) printed with 6 decimals: MᵀM − I is about 7e-7 off. Shepperd's quaternion of it,
+  // made unit (by hand: w = √(1 + 2·0.866025 + 1)/2, z = 1/(4w), then divided by √(w² + z²)):
+  // (0.96592581228776…, (≈0, ≈0, 0.25881909735608…)), in balls, with a warning
+  qc::lang::Session s;
+  std::vector<std::string> diagnostics;
+  auto values = eval_in(s, "frommatrix([[0.866025, -0.5, 0], [0.5, 0.866025, 0], [0, 0, 1]])\n", &diagnostics);
+  CHECK(values == std::vector<std::string>{"(≈0.965925812287767, (≈0, ≈0, ≈0.258819097356082))"});
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0].find("warning: frommatrix: the matrix is 7e-07 away from a rotation") != std::string::npos);
+  // numpy's full precision: off by about 1e-16, no warning
+  values = eval_in(s, "frommatrix([[0.8660254037844387, -0.49999999999999994, 0], "
+                      "[0.49999999999999994, 0.8660254037844387, 0], [0, 0, 1]])\n",
+                   &diagnostics);
+  CHECK(values == std::vector<std::string>{"(≈0.965925826289068, (≈0, ≈0, ≈0.258819045102521))"});
+  CHECK(diagnostics.empty());
+  // 3 decimals: 4.4e-5 off, more than the 1e-5 taken as rounding
+  CHECK(eval1("frommatrix([[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]])") ==
+        "error: not a rotation matrix: MᵀM is 4.4e-05 away from the identity (up to 1e-05 is taken as rounding)");
+}

@@ -63,7 +63,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
   CHECK(c.matches == Names{"double"});
   CHECK(c.append == '(');
   c = at_end(session, "rot([0,0,1], p", 13);
-  CHECK(c.matches == Names{"pi", "point"});
+  CHECK(c.matches == Names{"pi", "point", "pow"});
   c = at_end(session, "e", 0);
   CHECK(c.matches == Names{"eps", "euler", "exp"});
   CHECK(at_end(session, "ep", 0).matches == Names{"eps"});
@@ -74,7 +74,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
 
 TEST_CASE("completion: after a number or √, the name that follows", "[repl][completion]") {
   qc::lang::Session session;
-  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point"});
+  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point", "2pow"});
   CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg", "1.5det"});
   CHECK(at_end(session, "1.5deg", 0).matches == Names{"1.5deg"});
   CHECK(at_end(session, "12", 0).matches.empty());

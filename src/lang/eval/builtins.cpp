@@ -230,7 +230,10 @@ Quaternion quaternion_arg(std::span<const Value> args, std::size_t i, std::strin
   return typed_arg<Quaternion>(args, i, fn, what, "a quaternion");
 }
 
-const DualQuaternion& dual_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+// A dual quaternion, or a scalar or quaternion promoted to one (q, 0), as quaternion_arg promotes.
+DualQuaternion dual_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
+  Kind k = kind_of(args[i]);
+  if (k == Kind::scalar || k == Kind::quaternion) return to_dual_quaternion(args[i]);
   return typed_arg<DualQuaternion>(args, i, fn, what, "a dual quaternion");
 }
 
@@ -270,7 +273,7 @@ Value frommatrix_fn(std::span<const Value> args, Session& s) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.2g", corrected);
       s.warnings.push_back(std::string("frommatrix: the matrix is ") + buf +
-                           " away from a rotation; the nearest rotation is used");
+                           " away from a rotation; it is read as the rotation it approximates");
     }
     return v;
   };
@@ -363,6 +366,8 @@ Value sclerp_fn(std::span<const Value> args, Session&) {
                          scalar_arg(args, 2, "sclerp", "t"));
 }
 
+Value pow_fn(std::span<const Value> args, Session&) { return power(args[0], args[1]); }
+
 Value screw_fn(std::span<const Value> args, Session&) {
   algebra::Screw sc = algebra::screw(to_dual_quaternion(args[0]));
   return Record{{{"axis", sc.axis}, {"angle", sc.angle}, {"displacement", sc.displacement}, {"moment", sc.moment}}};
@@ -447,6 +452,8 @@ const Builtin k_builtins[] = {
      "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
     {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
      "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
+    {"pow", 2, 2, "pow(x, t)", "x to the power t, the function form of x^t (any kind ^ takes)", "xᵗ",
+     "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
     {"slerp", 3, 3, "slerp(q0, q1, t)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
      "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
     {"nlerp", 3, 3, "nlerp(q0, q1, t)", "normalised linear interpolation on the shorter arc",
