@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "number/form.hpp"
 
@@ -187,6 +188,12 @@ class Number {
 
   friend class Inspector;
 };
+
+// The forms of a tuple's components, written alike: a component that is a rational multiple of an
+// earlier one is written from that one's form (unit((1, 2, 3, 4)) is (1/√30, (2/√30, 3/√30,
+// 4/√30))), and when one irrational component has no closed form, every irrational one prints as
+// a decimal.
+std::vector<Form> forms_alike(const std::vector<const Number*>& xs, int digits, bool rationalize);
 
 // Namespace-scope declarations of the friends above, so that number::cos names them.
 int compare(const Number& a, const Number& b);

@@ -50,16 +50,27 @@ class ValueWriter {
   static bool is_zero(const Number& x) { return x.is_zero(); }
 
   number::Form form(const Number& x) const { return x.form(style_.digits, style_.rationalize); }
-
-  std::string scalar(const Number& x) const {
-    return format_scalar(form(x), ScalarStyle{style_.flavour, style_.mark_approximate});
+  // The components of one tuple, written alike (number::forms_alike).
+  std::vector<number::Form> forms(std::vector<const Number*> xs) const {
+    return number::forms_alike(xs, style_.digits, style_.rationalize);
   }
+
+  std::string text(const number::Form& f) const {
+    return format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+  }
+  std::string scalar(const Number& x) const { return text(form(x)); }
 
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
 
-  std::string vector(const Vector3& x) const {
-    return open() + scalar(x(0)) + ", " + scalar(x(1)) + ", " + scalar(x(2)) + close();
+  std::string vector(const Vector3& x) const { return triple(forms({&x(0), &x(1), &x(2)}), 0); }
+  // (f[i], f[i+1], f[i+2])
+  std::string triple(const std::vector<number::Form>& f, std::size_t i) const {
+    return open() + text(f[i]) + ", " + text(f[i + 1]) + ", " + text(f[i + 2]) + close();
+  }
+  std::vector<number::Form> forms(const Quaternion& q) const {
+    const Vector3& v = q.vector();
+    return forms({&q.scalar(), &v(0), &v(1), &v(2)});
   }
 
   // By rows, one a line, as it is typed: [[a, b, c],\n [d, e, f],\n [g, h, i]]; LaTeX as a pmatrix.
@@ -79,9 +90,9 @@ class ValueWriter {
   }
 
   std::string quaternion(const Quaternion& q) {
-    const Vector3& v = q.vector();
     if (style_.notation == Notation::sum) return sum(q);
-    return open() + scalar(q.scalar()) + ", " + vector(v) + close();
+    auto f = forms(q);
+    return open() + text(f[0]) + ", " + triple(f, 1) + close();
   }
 
   std::string dual_quaternion(const DualQuaternion& d) {
@@ -98,11 +109,11 @@ class ValueWriter {
     // A zero vector is written 0, as the document writes the point (1, 0, 0, x) — but not both
     // at once: (a, 0, aε, 0) would read back as the quaternion (w, x, y, z).
     bool both_zero = vector_zero(v) && vector_zero(w);
-    auto slot = [&](const Vector3& x, bool first) {
-      return vector_zero(x) && !(both_zero && first) ? std::string("0") : vector(x);
+    auto fr = forms(d.real()), fd = forms(d.dual());
+    auto slot = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      return vector_zero(x) && !(both_zero && first) ? std::string("0") : triple(f, 1);
     };
-    return open() + scalar(d.real().scalar()) + ", " + slot(v, true) + ", " +
-           scalar(d.dual().scalar()) + ", " + slot(w, false) + close();
+    return open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
   }
 
   bool vector_zero(const Vector3& x) const {
@@ -117,10 +128,11 @@ class ValueWriter {
   std::string sum(const Quaternion& q) const {
     static const char* units[] = {"", "i", "j", "k"};
     auto c = q.components();
+    auto all = forms(q);
     std::string out;
     for (int n = 0; n < 4; ++n) {
       if (is_zero(c[n])) continue;
-      number::Form f = form(c[n]);
+      number::Form f = all[static_cast<std::size_t>(n)];
       bool negative = f.is_negative();
       if (negative) f = negated(std::move(f));
       std::string term;

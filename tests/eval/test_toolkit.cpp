@@ -147,3 +147,26 @@ TEST_CASE("frommatrix reads a matrix printed by another tool", "[eval][matrix]")
   CHECK(eval1("frommatrix([[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]])") ==
         "error: not a rotation matrix: MᵀM is 4.4e-05 away from the identity (up to 1e-05 is taken as rounding)");
 }
+
+TEST_CASE("printing: reduced fractions, components alike, sine as sine", "[eval][print]") {
+  // rot([1, 2, 3], 90°) = (1/√2, (1, 2, 3)/(√2·√14)) and √2·√14 = 2√7
+  CHECK(eval1("rot([1, 2, 3], 90°)") == "(1/√2, (1/(2√7), 1/√7, 3/(2√7)))");
+  CHECK(eval1("2√7/28") == "1/(2√7)");
+  // ‖(1, 2, 3, 4)‖ = √30; ‖(1, 1, 1)‖ = √3 and sin 45° = 1/√2
+  CHECK(eval1("unit((1, 2, 3, 4))") == "(1/√30, (2/√30, 3/√30, 4/√30))");
+  CHECK(eval1("rot([1, 1, 1], 90°)") == "(1/√2, (1/√6, 1/√6, 1/√6))");
+  // the third component is 3 times the first, and is written so
+  CHECK(eval1("rot([1, 2, 3], 45°)") == "(√(2+√2)/2, (√(28-14√2)/28, √(28-14√2)/14, 3√(28-14√2)/28))");
+  // the lecture's (cos θ/2, sin θ/2 v̂)
+  CHECK(eval1("rot([1, 2, 3], 10°)") == "(cos(π/36), (sin(π/36)/√14, 2sin(π/36)/√14, 3sin(π/36)/√14))");
+  CHECK(eval1("rot([1, 1, 0], 10°)") == "(cos(π/36), (sin(π/36)/√2, sin(π/36)/√2, 0))");
+  CHECK(eval1("rot([0, 0, 1], 15°)") == "(cos(π/24), (0, 0, sin(π/24)))");
+  CHECK(eval1("sin(5°)") == "sin(π/36)");
+  CHECK(eval1("cos(85°)") == "sin(π/36)");
+  // past the budget every irrational component is a decimal, zeros stay 0
+  CHECK(eval1("rot([0, 0, 1], 17°)") == "(≈0.989015863361917, (0, 0, ≈0.147809411129611))");
+  // an exact value equal to a rational prints as that rational
+  CHECK(eval1("cos(π/90)^2 + sin(π/90)^2 - 1") == "0");
+  CHECK(eval1("norm(rot([1, 0, 0], 3°))") == "1");
+  CHECK(eval1("norm(rot([1, 0, 0], 1°))") == "≈1");
+}
