@@ -43,15 +43,16 @@ struct Limits {
   // Largest |n| for an exact power x^n.
   long max_exponent = 100'000;
   // Largest |n| for an exact power of an irrational x (of a quaternion with an irrational
-  // component): (1+√2)^n has coefficients of about 1.3n bits, and printing them costs more: past
-  // it the power is a ball.
-  long max_irrational_exponent = 1'000;
+  // component): (1+√2)^n has coefficients of about 1.3n bits, and printing a quaternion's took
+  // about a second at n = 1000: past it the power is a ball.
+  long max_irrational_exponent = 256;
   // Largest q for which sin, cos, tan of p·π/q are computed exactly under :exact strict (the
   // budget's degree decides otherwise; cos(π/q) has degree about q/2).
   long max_trig_denominator = 360;
-  // Largest rational, in bits, whose square root is taken exactly (a larger one would need its
-  // square factors, which can take minutes to find): past it √x is a ball.
-  long max_sqrt_bits = 2'000;
+  // Largest rational, in bits, whose square root is taken exactly unless it is a square (a larger
+  // one would need its square factors: 0.6 s at 1660 bits, minutes past that): past it √x is a
+  // ball.
+  long max_sqrt_bits = 256;
 };
 
 struct TrigFields;  // number.cpp: the fields Q(cos(π/N)) that exact sin and cos live in

@@ -164,7 +164,7 @@ TEST_CASE_METHOD(Numbers, "the budget's switch points, both sides", "[number][bu
 }
 
 TEST_CASE_METHOD(Numbers, "other bounded exact requests are balls", "[number][budget]") {
-  // √ of a 2000-bit-plus rational that is not a square: a ball at once (it took 284 s)
+  // √ of a 256-bit-plus rational that is not a square: a ball at once (it took 284 s)
   Number big = pow(n(10), 10000) + n(1);
   Number r = sqrt(big);
   CHECK_FALSE(r.is_exact());
@@ -173,8 +173,8 @@ TEST_CASE_METHOD(Numbers, "other bounded exact requests are balls", "[number][bu
   Number sq = sqrt(pow(n(10), 10000));
   CHECK(sq.is_exact());
   CHECK(sq == pow(n(10), 5000));
-  // a power of an irrational past the 1000th is a ball; the 1000th is exact
-  CHECK(pow(n(1) + sqrt(n(2)), 1000).is_exact());
+  // a power of an irrational past the 256th is a ball; the 256th is exact
+  CHECK(pow(n(1) + sqrt(n(2)), 256).is_exact());
   Number p = pow(n(1) + sqrt(n(2)), 30000);
   CHECK_FALSE(p.is_exact());
   CHECK(p.decimal(6).rfind("e11483") != std::string::npos);  // 30000·log10(1+√2) = 11483.6
