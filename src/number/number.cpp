@@ -73,6 +73,8 @@ ca_ctx_struct* ctx_of(const Number& x) { return Inspector::ctx(x); }
 
 double ball_to_double(const arb_t x) { return arf_get_d(arb_midref(x), ARF_RND_NEAR); }
 
+constexpr long k_max_trig_field_degree = 96;
+
 // The degree of the field Q(cos(π/N)): φ(2N)/2, and 1 for N ≤ 2 (cos π = −1, cos(π/2) = 0).
 long trig_degree(long n) { return n <= 2 ? 1 : static_cast<long>(n_euler_phi(static_cast<ulong>(2 * n)) / 2); }
 
@@ -762,10 +764,12 @@ bool exact_trig(Number& out, Context& ctx, Trig which, slong p, long q) {
   long degree = trig_degree(n);
   if (degree == 2) ctx.trig_fields().generator(n);  // Q(√2) or Q(√3): known as a field of trigonometry
   bool in_budget = degree <= ctx.limits.max_degree;
-  // past the budget, :exact strict still computes it exactly (as a qqbar of its own, up to the
-  // denominator limit), however long it takes
+  // past the budget, :exact strict still computes it exactly (up to the denominator limit),
+  // however long it takes
   if (!in_budget && !(ctx.limits.strict && q <= ctx.limits.max_trig_denominator)) return false;
-  if (degree <= 2 || !in_budget) {
+  // Q(cos(π/N)) up to degree 96 (whole and half degrees) is fast to work in (bench_budget); past
+  // it, under :exact strict, the value is a qqbar of its own, as qqbar_tan_pi gives it at once
+  if (degree <= 2 || degree > k_max_trig_field_degree) {
     Qqbar v;
     switch (which) {
       case Trig::sin: qqbar_sin_pi(v.v, p, static_cast<ulong>(q)); break;
