@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "subprocess.hpp"
 #include "terminal.hpp"
@@ -349,4 +350,18 @@ TEST_CASE("the plain stream on a terminal (--interactive): Ctrl-C discards a con
   repl.terminal.send("\x04");
   CHECK(repl.terminal.wait_exit() == 0);
   CHECK(!std::filesystem::exists(home.path() + "/state"));
+}
+
+TEST_CASE("SIGTERM inside a long library call ends the session at once, the terminal given back", "[repl][terminal]") {
+  // under :exact strict one exact product of rotations by 1° and 7° about integer axes is a
+  // single long stretch of Calcium (about 20 s here), where the evaluator polls nothing
+  TempDir home;
+  Repl repl(home, {"--exact", "strict"});
+  repl.enter("rot([1, 2, 3], 1°) * rot([3, 2, 1], 7°)");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto start = std::chrono::steady_clock::now();
+  ::kill(repl.terminal.pid(), SIGTERM);
+  CHECK(repl.terminal.wait_exit(std::chrono::milliseconds(2000)) == 128 + SIGTERM);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1000));
+  CHECK(repl.terminal.canonical_mode());
 }
