@@ -22,6 +22,7 @@ namespace qc::cli {
 namespace {
 
 constexpr int k_exit_usage = 2;
+constexpr const char* k_version = "0.1.0";
 
 struct Options {
   std::vector<std::string> expressions;
@@ -78,7 +79,7 @@ int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
 int run(int argc, char** argv) {
   Options opt;
   CLI::App app{"quatcalc — an exact calculator for quaternions and dual quaternions", "quatcalc"};
-  app.set_version_flag("--version", std::string("quatcalc 0.1.0 (") + number::engine_version() + ")");
+  app.set_version_flag("--version", std::string("quatcalc ") + k_version + " (" + number::engine_version() + ")");
   app.add_option("-e,--expression", opt.expressions, "evaluate STMTS (repeatable; run before FILEs)")
       ->type_name("STMTS")
       ->allow_extra_args(false);
@@ -148,6 +149,8 @@ int run(int argc, char** argv) {
       ro.history = !opt.no_history && !opt.interactive;
       ro.line_editing = stdin_terminal && !opt.interactive;
       ro.color = color_wanted(STDOUT_FILENO);
+      if (stdin_terminal)
+        ro.banner = std::string("quatcalc ") + k_version + ", exact quaternions. :help for help, :quit or Ctrl-D to leave.";
       return repl::run(session, ro);
     }
     std::string text;

@@ -21,6 +21,9 @@ std::string_view name(BinaryOp op) {
     case BinaryOp::div: return "/";
     case BinaryOp::pow: return "^";
     case BinaryOp::cross: return "×";
+    case BinaryOp::eq: return "==";
+    case BinaryOp::ne: return "!=";
+    case BinaryOp::same_rotation: return "~=";
   }
   return "?";
 }

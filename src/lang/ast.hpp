@@ -19,9 +19,12 @@
 namespace qc::lang {
 
 enum class UnaryOp { neg, plus, sqrt /* prefix √x */, degree /* postfix x° */ };
-enum class BinaryOp { add, sub, mul /* '*', '·' and implicit */, div, pow, cross /* '×' */ };
+enum class BinaryOp {
+  add, sub, mul /* '*', '·' and implicit */, div, pow, cross /* '×' */,
+  eq /* == */, ne /* != */, same_rotation /* ~=: equal up to sign */
+};
 
-// The names the AST dump uses: "neg" "plus" "sqrt" "deg", and "+" "-" "*" "/" "^" "×".
+// The names the AST dump uses: "neg" "plus" "sqrt" "deg", and "+" "-" "*" "/" "^" "×" "==" "!=" "~=".
 std::string_view name(UnaryOp op);
 std::string_view name(BinaryOp op);
 
@@ -58,6 +61,13 @@ struct Call {
   std::vector<ExprPtr> args;
 };
 
+// x.name: a component of a vector (x, y, z) or quaternion (w, x, y, z), or a field of a record.
+struct Member {
+  ExprPtr object;
+  std::string name;
+  diag::Span name_span;
+};
+
 // (a, b, ...): two or more items; (x) is just x.
 struct Tuple {
   std::vector<ExprPtr> items;
@@ -69,7 +79,7 @@ struct Bracket {
 };
 
 struct Expr {
-  using Node = std::variant<NumberLit, StringLit, Name, Unary, Binary, Call, Tuple, Bracket>;
+  using Node = std::variant<NumberLit, StringLit, Name, Unary, Binary, Call, Member, Tuple, Bracket>;
   diag::Span span;
   Node node;
 };

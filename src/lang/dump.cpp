@@ -47,6 +47,13 @@ void write(std::string& out, const Expr& expr) {
                    out += ')';
                  },
                  [&](const Call& c) { write_list(out, "call " + c.callee, c.args); },
+                 [&](const Member& m) {
+                   out += "(. ";
+                   write(out, *m.object);
+                   out += ' ';
+                   out += m.name;
+                   out += ')';
+                 },
                  [&](const Tuple& t) { write_list(out, "tuple", t.items); },
                  [&](const Bracket& b) { write_list(out, "bracket", b.items); },
              },

@@ -77,8 +77,10 @@ struct Spelling {
   TokenKind kind;
 };
 
-constexpr std::array<Spelling, 17> operators{{
-    {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"*", TokenKind::star},
+// "==" before "=": the first spelling that matches is taken.
+constexpr std::array<Spelling, 21> operators{{
+    {"==", TokenKind::equal_equal}, {"!=", TokenKind::not_equal},    {"~=", TokenKind::tilde_equal},
+    {".", TokenKind::period},       {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"*", TokenKind::star},
     {"·", TokenKind::middle_dot},   {"/", TokenKind::slash},         {"×", TokenKind::cross},
     {"^", TokenKind::caret},        {"°", TokenKind::degree},        {"√", TokenKind::sqrt},
     {"=", TokenKind::equals},       {",", TokenKind::comma},         {";", TokenKind::semicolon},
@@ -191,7 +193,7 @@ class Lexer {
   }
 
   bool operator_token() {
-    // grammar: operator ::= '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
+    // grammar: operator ::= '==' | '!=' | '~=' | '.' | '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
     for (const Spelling& spelling : operators) {
       if (rest().starts_with(spelling.text)) {
         const std::size_t begin = pos_;

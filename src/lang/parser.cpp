@@ -46,6 +46,9 @@ bool wants_operand(TokenKind kind) {
     case TokenKind::caret:
     case TokenKind::sqrt:
     case TokenKind::equals:
+    case TokenKind::equal_equal:
+    case TokenKind::not_equal:
+    case TokenKind::tilde_equal:
     case TokenKind::comma: return true;
     default: return false;
   }
@@ -70,6 +73,15 @@ std::string describe(const Token& token) {
     case TokenKind::newline: return "end of line";
     case TokenKind::end_of_input: return "end of input";
     default: return "'" + std::string(token.text) + "'";
+  }
+}
+
+std::optional<BinaryOp> comparison_op(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::equal_equal: return BinaryOp::eq;
+    case TokenKind::not_equal: return BinaryOp::ne;
+    case TokenKind::tilde_equal: return BinaryOp::same_rotation;
+    default: return std::nullopt;
   }
 }
 
@@ -251,8 +263,25 @@ class Parser {
   }
 
   Parsed expression() {
-    // grammar: expression ::= sum
-    return sum();
+    // grammar: expression ::= comparison
+    return comparison();
+  }
+
+  Parsed comparison() {
+    // grammar: comparison ::= sum [ ( '==' | '!=' | '~=' ) sum ]
+    // Not associative: a == b == c would compare a truth value with c.
+    Parsed lhs = sum();
+    const Token& op = peek();
+    const std::optional<BinaryOp> kind = comparison_op(op.kind);
+    if (!kind) return lhs;
+    advance();
+    Parsed rhs = sum();
+    const Token& next = peek();
+    if (comparison_op(next.kind)) {
+      fail(next.span, "comparisons do not chain: '" + std::string(next.text) + "' after '" + std::string(op.text) +
+                          "' needs parentheses");
+    }
+    return binary(*kind, std::move(lhs), std::move(rhs), op);
   }
 
   Parsed sum() {
@@ -334,14 +363,28 @@ class Parser {
   }
 
   Parsed prefix() {
-    // grammar: prefix ::= '√' prefix | primary
+    // grammar: prefix ::= '√' prefix | member
     const Token& op = peek();
-    if (op.kind != TokenKind::sqrt) return primary();
+    if (op.kind != TokenKind::sqrt) return member();
     advance();
     const Nesting nesting(*this, op);
     Parsed operand = prefix();
     const diag::Span span = join(op.span, operand.expr->span);
     return make(span, Unary{UnaryOp::sqrt, std::move(operand.expr)}, operand.height, op);
+  }
+
+  Parsed member() {
+    // grammar: member ::= primary { '.' identifier }
+    Parsed object = primary();
+    while (peek().kind == TokenKind::period) {
+      advance();
+      const Token& name = peek();
+      if (name.kind != TokenKind::identifier) expected("a component name after '.' (x, y, z, w or a field)", name);
+      advance();
+      const diag::Span span = join(object.expr->span, name.span);
+      object = make(span, Member{std::move(object.expr), std::string(name.text), name.span}, object.height, name);
+    }
+    return object;
   }
 
   Parsed primary() {
@@ -446,10 +489,15 @@ class Parser {
     return make(span, Binary{op, std::move(lhs.expr), std::move(rhs.expr), implicit}, height, at);
   }
 
-  // The current token; inside brackets a newline is whitespace and is stepped over. An error token
-  // becomes the statement's diagnostic here, so every lexer error is reported where it stands.
+  // Whether the statement so far ends in an operator that wants an operand ("1 +", "x ="): the
+  // statement goes on past a line break, as inside a bracket.
+  bool continues() const { return previous_ != nullptr && wants_operand(previous_->kind); }
+
+  // The current token; inside brackets and after an operator a newline is whitespace and is stepped
+  // over. An error token becomes the statement's diagnostic here, so every lexer error is reported
+  // where it stands.
   const Token& peek() {
-    while (depth_ > 0 && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
+    while ((depth_ > 0 || continues()) && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
     const Token& token = tokens_.at(pos_);
     if (token.kind == TokenKind::error) fail(token.span, token.message);
     return token;
@@ -472,7 +520,7 @@ class Parser {
     const bool at_end = found.kind == TokenKind::newline || found.kind == TokenKind::end_of_input;
     const diag::Span span = at_end ? diag::Span{found.span.begin, found.span.begin} : found.span;
     throw SyntaxError{{diag::Severity::error, span, "expected " + what + ", found " + describe(found) + std::string(hint)},
-                      found.kind == TokenKind::end_of_input && depth_ > 0};
+                      found.kind == TokenKind::end_of_input && (depth_ > 0 || continues())};
   }
 
   [[noreturn]] void fail(diag::Span span, std::string message) {

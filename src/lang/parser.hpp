@@ -20,8 +20,9 @@ inline constexpr int max_height = 1000;
 
 struct ParseResult {
   std::vector<Stmt> statements;
-  // The input ended inside an open '(' or '[' (the last statement is then Invalid, "found end of
-  // input"): a REPL reads another line and parses again instead of reporting it.
+  // The input ended inside an open '(' or '[', or right after an operator that wants an operand
+  // ("1 +"; the last statement is then Invalid, "found end of input"): a REPL reads another line
+  // and parses again instead of reporting it.
   bool incomplete = false;
 };
 

@@ -24,6 +24,10 @@ enum class TokenKind {
   degree,
   sqrt,
   equals,
+  equal_equal,  // ==
+  not_equal,    // !=
+  tilde_equal,  // ~=, the same rotation
+  period,       // . of a component, v.x
   comma,
   semicolon,
   colon,

@@ -19,6 +19,9 @@ class StreamOutput : public lang::Output {
   void text(std::string_view text) override;
   void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override;
 
+ protected:
+  const lang::Session& session() const { return session_; }
+
  private:
   bool json() const { return session_.settings.format == lang::OutputFormat::json; }
   void write(std::FILE* f, std::string_view s);

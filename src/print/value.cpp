@@ -32,6 +32,10 @@ class ValueWriter {
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
       case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
       case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::boolean: {
+        const char* word = std::get<lang::Boolean>(v).value ? "true" : "false";
+        return style_.flavour == Flavour::latex ? std::string("\\text{") + word + "}" : std::string(word);
+      }
       case Kind::record: {
         // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
         std::string fields;
@@ -194,6 +198,7 @@ const char* json_type(Kind k) {
     case Kind::matrix: return "matrix";
     case Kind::text: return "string";
     case Kind::record: return "record";
+    case Kind::boolean: return "boolean";
   }
   return "";
 }
@@ -262,6 +267,8 @@ std::string format_json(const lang::Value& value, const Style& style) {
             numbers = "[" + items + "]";
           } else if constexpr (std::is_same_v<T, lang::Text>) {
             numbers = json_string(x.text);
+          } else if constexpr (std::is_same_v<T, lang::Boolean>) {
+            numbers = x.value ? "true" : "false";
           } else if constexpr (std::is_same_v<T, lang::Record>) {
             // {"axis": {…the field's own object…}, …}
             for (const lang::Field& f : x.fields)

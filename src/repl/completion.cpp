@@ -2,7 +2,10 @@
 // readline.
 #include "repl/completion.hpp"
 
+#include <algorithm>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
@@ -20,7 +23,31 @@ bool is_ascii_name(std::string_view name) {
 
 bool starts_name(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
-enum class Kind { value, function, command, topic };
+enum class Kind { value, function, command, topic, sequence };
+
+// Whether the word being completed is inside a string: nullopt if not; otherwise whether that
+// string opens right before the word as an argument of euler or fromeuler.
+std::optional<bool> sequence_string(std::string_view before) {
+  if (std::count(before.begin(), before.end(), '"') % 2 == 0) return std::nullopt;
+  if (before.empty() || before.back() != '"') return false;
+  // the innermost '(' still open before the quote, outside strings, and the name in front of it
+  std::vector<std::size_t> open;
+  bool in_string = false;
+  for (std::size_t i = 0; i + 1 < before.size(); ++i) {
+    char c = before[i];
+    if (c == '"') in_string = !in_string;
+    if (in_string) continue;
+    if (c == '(' || c == '[') open.push_back(c == '(' ? i : std::string_view::npos);
+    if ((c == ')' || c == ']') && !open.empty()) open.pop_back();
+  }
+  if (open.empty() || open.back() == std::string_view::npos) return false;
+  std::string_view head = before.substr(0, open.back());
+  while (!head.empty() && (head.back() == ' ' || head.back() == '\t')) head.remove_suffix(1);
+  std::size_t name = head.size();
+  while (name > 0 && (starts_name(head[name - 1]) || (head[name - 1] >= '0' && head[name - 1] <= '9'))) --name;
+  std::string_view callee = head.substr(name);
+  return callee == "euler" || callee == "fromeuler";
+}
 
 
 void add_names(const lang::Session& session, std::map<std::string, Kind>& names) {
@@ -64,17 +91,28 @@ Completion complete(const lang::Session& session, std::string_view line, std::si
     head = ":";
     word.remove_prefix(1);
   } else if (first != std::string_view::npos && before[first] == ':') {
-    // an argument of a :command: only :help's topics are names
+    // the argument of a :command: :help's topics, or the words a command takes (:format ascii)
     std::string_view command = before.substr(first + 1);
     command = command.substr(0, command.find_first_of(" \t"));
-    if (command != "help" || before.find_first_not_of(" \t", first + 1 + command.size()) != std::string_view::npos)
+    if (before.find_first_not_of(" \t", first + 1 + command.size()) != std::string_view::npos) return result;
+    const lang::CommandSpec* spec = lang::find_command(command);
+    if (spec != nullptr && !spec->values.empty()) {
+      for (std::string_view v : spec->values) names.emplace(v, Kind::topic);
+    } else if (command != "help") {
       return result;
-    for (const auto& b : lang::builtins())
-      if (is_ascii_name(b.name)) names.emplace(b.name, Kind::topic);
-    for (const auto& c : lang::constants())
-      if (is_ascii_name(c.name)) names.emplace(c.name, Kind::topic);
-    for (const auto& c : lang::commands()) names.emplace(c.name, Kind::topic);
-    for (std::string_view t : lang::help_topics()) names.emplace(t, Kind::topic);
+    }
+    if (command == "help") {
+      for (const auto& b : lang::builtins())
+        if (is_ascii_name(b.name)) names.emplace(b.name, Kind::topic);
+      for (const auto& c : lang::constants())
+        if (is_ascii_name(c.name)) names.emplace(c.name, Kind::topic);
+      for (const auto& c : lang::commands()) names.emplace(c.name, Kind::topic);
+      for (std::string_view t : lang::help_topics()) names.emplace(t, Kind::topic);
+    }
+  } else if (auto quote = sequence_string(before); quote) {
+    // the axis sequence of euler(q, "ZYX") or fromeuler("ZYX", …), inside its quotes
+    if (!*quote) return result;
+    for (std::string_view seq : lang::euler_sequences()) names.emplace(seq, Kind::sequence);
   } else {
     // A name in an expression, perhaps right after a number (implicit multiplication: 2pi). Readline
     // breaks a word after the first byte of a non-ASCII character, so the word may begin with the
@@ -99,6 +137,7 @@ Completion complete(const lang::Session& session, std::string_view line, std::si
     bool bracket_follows = end < line.size() && line[end] == '(';
     if (kind == Kind::function && !bracket_follows) result.append = '(';
     if (kind == Kind::command) result.append = ' ';
+    if (kind == Kind::sequence && !(end < line.size() && line[end] == '"')) result.append = '"';
   }
   return result;
 }

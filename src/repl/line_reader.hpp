@@ -26,6 +26,9 @@ class LineReader {
   virtual ReadResult read(bool continuation) = 0;
   // The entry just recorded in the history, for recall (the plain stream has none).
   virtual void remember(const std::string& /*entry*/) {}
+  // Whether reading can go on after `end`: readline's end is Ctrl-D on an empty line, a plain
+  // stream's is the end of the stream.
+  virtual bool resumes_after_end() const { return false; }
 };
 
 // Prompts are bold with color.

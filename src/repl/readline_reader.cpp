@@ -84,6 +84,7 @@ class ReadlineReader : public LineReader {
   }
 
   void remember(const std::string& entry) override { add_history(entry.c_str()); }
+  bool resumes_after_end() const override { return true; }
 
  private:
   // The line handler: readline has a whole line (or end of input).

@@ -1,6 +1,8 @@
 // The REPL loop, the same over readline and over a plain stream: an entry grows line by line while
-// the parser reports it incomplete (an open bracket), is recorded in the history once complete,
-// before it runs, and then runs like a script, printing exactly what script mode prints.
+// the parser reports it incomplete (an open bracket, a trailing operator), is recorded in the
+// history once complete, before it runs, and then runs like a script, printing exactly what script
+// mode prints (a long text through the pager). Diagnostics name the entry: [3]:1:5 is line 1,
+// column 5 of the session's third entry.
 #include "repl/repl.hpp"
 
 #include <unistd.h>
@@ -11,9 +13,9 @@
 
 #include "lang/eval/interpreter.hpp"
 #include "lang/parser.hpp"
-#include "print/stream_output.hpp"
 #include "repl/history.hpp"
 #include "repl/line_reader.hpp"
+#include "repl/pager.hpp"
 #include "repl/signals.hpp"
 
 namespace qc::repl {
@@ -44,17 +46,27 @@ std::optional<HistoryFile> history_file(const Options& options) {
 
 // Runs the session; returns the signal that ends it, or 0.
 int session_loop(lang::Session& session, const Options& options, SignalScope& signals) {
-  print::StreamOutput out(session, stdout, stderr, options.color && isatty(STDERR_FILENO) != 0);
+  PagedOutput out(session, stdout, stderr, options.color && isatty(STDERR_FILENO) != 0);
   History history(history_file(options), options.history_size);
   std::unique_ptr<LineReader> reader =
       options.line_editing ? make_readline_reader(signals, session, history, options.history_size, options.color)
                            : make_plain_reader(signals, options.color);
+  if (!options.banner.empty()) {
+    std::fputs(options.banner.c_str(), stdout);
+    std::fputs("\n", stdout);
+    std::fflush(stdout);
+  }
+  int entry_number = 1;  // of the entry being read; blank entries are not counted
   // An entry still inside an open bracket runs nothing yet (false): the loop reads another line.
   auto run_entry = [&](const std::string& entry, bool stop_if_incomplete) {
-    auto source = std::make_shared<const diag::Source>("<stdin>", entry);
+    // (built piece by piece: g++ 12 warns falsely on "literal" + std::string temporaries)
+    std::string name(1, '[');
+    name.append(std::to_string(entry_number)).append(1, ']');
+    auto source = std::make_shared<const diag::Source>(std::move(name), entry);
     lang::ParseResult parsed = lang::parse(*source);
     if (stop_if_incomplete && parsed.incomplete) return false;
     if (history.record(entry) && !history.entries().empty()) reader->remember(history.entries().back());
+    if (entry.find_first_not_of(" \t\r\n") != std::string::npos) ++entry_number;
     lang::run(session, source, parsed.statements, out);
     return true;
   };
@@ -70,7 +82,14 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
         entry.clear();
         continue;
       case ReadResult::Status::end:
-        // An entry left open is run as it is, so that its error shows.
+        if (!entry.empty() && reader->resumes_after_end()) {
+          // Ctrl-D under "... " cancels the entry, as Ctrl-C does; on an empty first line it leaves.
+          entry.clear();
+          std::fputs("\n", stdout);
+          std::fflush(stdout);
+          continue;
+        }
+        // At the end of a stream an entry left open is run as it is, so that its error shows.
         if (!entry.empty()) run_entry(entry, false);
         std::fputs("\n", stdout);
         std::fflush(stdout);

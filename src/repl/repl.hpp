@@ -2,7 +2,8 @@
 // open under a secondary prompt, and runs each complete entry against the one Session, so that
 // no error loses a variable. On a terminal, lines come from GNU readline (editing, Tab completion,
 // recall of the entries of past sessions); otherwise from a plain stream. Ctrl-C cancels the entry
-// being typed, or stops the one being evaluated; Ctrl-D on an empty line or :quit ends the session.
+// being typed, or stops the one being evaluated; Ctrl-D cancels a continued entry, and on an empty
+// first line, like :quit, ends the session.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,7 @@ struct Options {
   bool color = false;        // bold prompts (and colored diagnostics if stderr is a terminal)
   std::string history_file;  // empty: default_history_path() (repl/history.hpp)
   std::size_t history_size = 1000;  // entries kept in the file and for recall
+  std::string banner;               // a line shown before the first prompt (none if empty)
 };
 
 // Returns the exit status: 0 (errors in a session are reported, not fatal). A SIGTERM, SIGHUP or

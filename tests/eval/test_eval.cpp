@@ -82,7 +82,8 @@ TEST_CASE("tuples take their meaning from their items", "[eval]") {
 }
 
 TEST_CASE("type errors name both kinds", "[eval]") {
-  CHECK(eval1("[1, 0, 0] × i") == "error: × needs two vectors, got a vector and a quaternion");
+  CHECK(eval1("[1, 0, 0] × (1 + i)") == "error: × needs two vectors or pure quaternions (0, v), got a quaternion whose scalar part is not 0");
+  CHECK(eval1("2 × [1, 0, 0]") == "error: × needs two vectors or pure quaternions (0, v), got a scalar");
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: the argument must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: the axis must be a vector, got a scalar");
   CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
@@ -123,9 +124,13 @@ TEST_CASE("statements: assignment, ans, functions, recovery", "[eval]") {
   eval_in(s, "g(1, 2)", &errors);
   REQUIRE(errors.size() == 1);
   CHECK(errors[0] == "1:1: error: g takes 1 argument, got 2");
+  // the error, then "called here" for the two innermost calls and the outermost one (in line 2)
   eval_in(s, "h(x) = h(x) + 1\nh(1)\n", &errors);
-  REQUIRE(errors.size() == 1);
-  CHECK(errors[0].find("calls nested too deeply (limit 100)") != std::string::npos);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0] == "1:8: error: in h(x): calls nested too deeply (limit 100)");
+  CHECK(errors[1] == "1:8: note: called here");
+  CHECK(errors[2] == "1:8: note: called here");
+  CHECK(errors[3] == "2:1: note: called here");
 }
 
 TEST_CASE("commands change settings and report bad arguments", "[eval]") {
@@ -163,4 +168,64 @@ TEST_CASE("every built-in's :help example prints its stated result", "[eval][hel
   }
   CHECK(qc::lang::help_text("nonsense").empty());
   CHECK(qc::lang::help_text("").find("Topics") != std::string::npos);
+}
+
+TEST_CASE("comparisons print true or false, and compare only what promotion can bring together", "[eval][compare]") {
+  CHECK(eval1("1/2 == 0.5") == "true");             // both exact: 0.5 is read as 1/2
+  CHECK(eval1("√2 * √2 == 2") == "true");
+  CHECK(eval1("sin(π/6) != 1/2") == "false");
+  CHECK(eval1("(1, 0, 0, [3, 1, 0]) == point([3, 1, 0])") == "true");
+  CHECK(eval1("k == (k, 0)") == "true");            // a quaternion is the dual quaternion (q, 0)
+  CHECK(eval1("[[1, 0], [0, 1]] == [[1, 0], [0, 1]]") == "true");
+  CHECK(eval1("[[1, 0], [0, 1]] == [[1, 0, 0], [0, 1, 0]]") == "false");
+  CHECK(eval1("(1 == 1) == (2 == 2)") == "true");
+  CHECK(eval1("\"ZYX\" == \"ZYX\"") == "true");
+  CHECK(eval1("\"ZYX\" == 1") == "error: cannot compare a string and a scalar");
+  CHECK(eval1("[[1]] == 1") == "error: cannot compare a matrix and a scalar");
+  CHECK(eval1("(1 == 1) == 1") == "error: cannot compare a truth value and a scalar");
+  CHECK(eval1("(1 == 1) + 1") == "error: cannot add a truth value and a scalar");
+  CHECK(eval1("-1 ~= 1") == "true");
+  CHECK(eval1("trans([1, 2, 3]) ~= -trans([1, 2, 3])") == "true");
+  CHECK(eval1("[1, 0, 0] ~= [1, 0, 0]") ==
+        "error: ~= compares rotations (quaternions or dual quaternions), got a vector and a vector");
+  CHECK(eval1("a == b == c") == "error: comparisons do not chain: '==' after '==' needs parentheses");
+}
+
+TEST_CASE("components by name: v.x, q.w, record fields", "[eval][member]") {
+  CHECK(eval1("[4, 5, 6].z") == "6");
+  CHECK(eval1("(1, (2, 3, 4)).x") == "2");
+  CHECK(eval1("(1 + 2i + 3j + 4k).w") == "1");
+  CHECK(eval1("√[4, 9, 16].y") == "3");      // the component binds tighter than √
+  CHECK(eval1("[90, 0, 0].x°") == "π/2");    // and tighter than °
+  CHECK(eval1("screw(trans([0, 0, 2])).angle") == "0");
+  CHECK(eval1("screw(trans([0, 0, 2])).pitch") ==
+        "error: this record has the fields axis, angle, displacement, moment, not 'pitch'");
+  CHECK(eval1("(1 + i).v") == "error: a quaternion (w, x, y, z) has the components w, x, y and z, not 'v'");
+  CHECK(eval1("trans([1, 2, 3]).x") ==
+        "error: a dual quaternion has no component 'x': take real(q̌).x or dual(q̌).x");
+  CHECK(eval1("2.5.x") == "error: malformed number '2.5.x'");
+  CHECK(eval1("x = 3; x.x") == "error: '.x' takes a vector, a quaternion or a record, got a scalar");
+}
+
+TEST_CASE("an error in a user function's body names the call, and a note points at it", "[eval]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  eval_in(s, "f(x, y) = x/y\ng(t) = 2 * f(t, 0)\ng(7)\n", &errors);
+  REQUIRE(errors.size() == 3);
+  CHECK(errors[0] == "1:13: error: in f(t, 0): division by zero");
+  CHECK(errors[1] == "2:12: note: called here");
+  CHECK(errors[2] == "3:1: note: called here");
+}
+
+TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take pure quaternions", "[eval]") {
+  CHECK(eval1("[180, -90, 30]°") == "(π, -π/2, π/6)");
+  CHECK(eval1("i°") == "error: ° takes a scalar angle or a vector of angles, got a quaternion");
+  CHECK(eval1("(0, 0)") == "(0, (0, 0, 0))");
+  CHECK(eval1("(2, 1)") ==
+        "error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v) with a scalar and a vector (0 for the zero "
+        "vector), (x, y, z), (w, x, y, z), (a, v, aε, vε), (q, qε) with two quaternions, or eight scalars");
+  CHECK(eval1("k × i") == "(0, (0, 1, 0))");
+  CHECK(eval1("cross(j, k)") == "(0, (1, 0, 0))");
+  CHECK(eval1("[0, 1, 0] × [0, 0, 1]") == "(1, 0, 0)");  // vectors stay vectors
+  CHECK(eval1("dot(j, [0, 5, 0])") == "5");
 }

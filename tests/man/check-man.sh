@@ -184,9 +184,8 @@ EOF
     in_list "$f" "$tmp/functions" || fail "FUNCTIONS documents $f, which :help functions does not list"
   done <"$tmp/functions.page"
 
-  # constants: ":help constants" prints "  name<TAB>summary" a line
-  tab=$(printf '\t')
-  "$qc" -e ':help constants' </dev/null | sed -n "s/^  \\([^$tab ]*\\)$tab.*/\\1/p" >"$tmp/constants"
+  # constants: ":help constants" prints "  name   summary" a line, aligned with spaces
+  "$qc" -e ':help constants' </dev/null | sed -n 's/^  \([^ ]*\)  .*/\1/p' >"$tmp/constants"
   [ -s "$tmp/constants" ] || fail "found no constants in :help constants"
   tag_words CONSTANTS >"$tmp/constants.page"
   while IFS= read -r c; do

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "repl/completion.hpp"
 
@@ -115,7 +117,56 @@ TEST_CASE("completion: :commands after a leading ':', and :help's topics", "[rep
   CHECK(at_end(session, ":help fun", 6).matches == Names{"functions"});
   CHECK(at_end(session, ":help mo", 6).matches == Names{"mode"});
   CHECK(at_end(session, ":help rot x", 10).matches.empty());  // :help takes one topic
-  CHECK(at_end(session, ":mode ex", 6).matches.empty());
+  CHECK(at_end(session, ":vars x", 6).matches.empty());  // :vars takes no argument
+}
+
+TEST_CASE("completion: the values of :mode, :format, :notation and :rationalize", "[repl][completion]") {
+  qc::lang::Session session;
+  CHECK(at_end(session, ":mode ex", 6).matches == Names{"exact"});
+  CHECK(at_end(session, ":mode ", 6).matches == Names{"approx", "exact"});
+  CHECK(at_end(session, ":format ", 8).matches == Names{"ascii", "json", "latex", "unicode"});
+  CHECK(at_end(session, ":format la", 8).matches == Names{"latex"});
+  CHECK(at_end(session, ":notation s", 10).matches == Names{"sum"});
+  CHECK(at_end(session, ":rationalize o", 13).matches == Names{"off", "on"});
+  CHECK(at_end(session, ":mode exact ", 12).matches.empty());  // one argument only
+  CHECK(at_end(session, ":digits 1", 8).matches.empty());
+  // every value offered is one the command accepts
+  for (const auto& c : qc::lang::commands()) {
+    for (std::string_view v : c.values) {
+      qc::lang::Session s;
+      INFO(":" << c.name << " " << v);
+      std::string line(1, ':');
+      line.append(c.name).append(1, ' ').append(v);
+      run(s, line);
+    }
+  }
+}
+
+TEST_CASE("completion: the axis sequence of euler and fromeuler, inside its quotes", "[repl][completion]") {
+  qc::lang::Session session;
+  std::string line = "euler(q, \"ZY";
+  Completion c = at_end(session, line, line.size() - 2);
+  CHECK(c.matches == Names{"ZYX", "ZYZ"});
+  line = "fromeuler(\"zx";
+  c = at_end(session, line, line.size() - 2);
+  CHECK(c.matches == Names{"zxy", "zxz"});
+  line = "euler(rot([0, 0, 1], 1), \"XYZ";
+  c = at_end(session, line, line.size() - 3);
+  CHECK(c.matches == Names{"XYZ"});
+  CHECK(c.append == '"');
+  line = "euler(q, \"";
+  CHECK(at_end(session, line, line.size()).matches.size() == 24);
+  // a string of another function, or text after the opening quote, gets nothing
+  line = "rot(\"ZY";
+  CHECK(at_end(session, line, line.size() - 2).matches.empty());
+  // each sequence offered is one euler accepts
+  for (std::string_view seq : qc::lang::euler_sequences()) {
+    qc::lang::Session s;
+    INFO(seq);
+    std::string call = "euler(rot([1, 2, 3], 1), \"";
+    call.append(seq).append("\")");
+    run(s, call);
+  }
 }
 
 TEST_CASE("completion: the word break characters", "[repl][completion]") {

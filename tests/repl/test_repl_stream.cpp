@@ -25,7 +25,8 @@ TEST_CASE("the plain stream (--interactive): prompts, continuation, values on st
   Completed r = interactive(home, "x = 2\n(x +\n[1,\n2, 3])\nfoo\nx\n");
   CHECK(r.status == 0);
   CHECK(r.out == "> > ... ... (2, (1, 2, 3))\n> > 2\n> \n");
-  CHECK(r.err == "<stdin>:1:1: error: unknown name 'foo'\nfoo\n^~~\n");
+  // diagnostics name the entry: foo is the third
+  CHECK(r.err == "[3]:1:1: error: unknown name 'foo'\nfoo\n^~~\n");
   CHECK(!std::filesystem::exists(home.path() + "/state"));  // the plain stream keeps no history
 }
 
@@ -50,11 +51,26 @@ TEST_CASE("the plain stream (--interactive): end of input inside a bracket repor
   Completed r = interactive(home, "(1 +\n");
   CHECK(r.status == 0);
   CHECK(r.out == "> ... \n");
-  CHECK(r.err.find("<stdin>:1:5: error: expected") != std::string::npos);
+  CHECK(r.err.find("[1]:1:5: error: expected") != std::string::npos);
   r = interactive(home, "1 + 1");
   CHECK(r.out == "> 2\n> \n");
   r = interactive(home, "");
   CHECK(r.out == "> \n");
+}
+
+TEST_CASE("the plain stream (--interactive): a line ending in an operator continues, a blank entry has no number",
+          "[repl][stream]") {
+  TempDir home;
+  Completed r = interactive(home, "\n2 *\n\n  3\nnope\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "> > ... ... 6\n> > \n");
+  CHECK(r.err == "[2]:1:1: error: unknown name 'nope'\nnope\n^~~~\n");
+}
+
+TEST_CASE("the plain stream (--interactive): no banner when standard input is not a terminal", "[repl][stream]") {
+  TempDir home;
+  Completed r = interactive(home, "1\n");
+  CHECK(r.out == "> 1\n> \n");
 }
 
 TEST_CASE("the plain stream (--interactive): :quit ends the session and the rest is not read", "[repl][stream]") {

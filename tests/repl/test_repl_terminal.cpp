@@ -82,7 +82,7 @@ TEST_CASE("an error shows its caret and the session keeps its variables", "[repl
   repl.enter("y = 4");
   repl.terminal.expect("> ");
   repl.enter("1/0 + y");
-  repl.terminal.expect("<stdin>:1:3: error: division by zero\r\n1/0 + y\r\n  ^\r\n> ");
+  repl.terminal.expect("[2]:1:3: error: division by zero\r\n1/0 + y\r\n  ^\r\n> ");
   repl.enter("y + 1");
   repl.terminal.expect("5\r\n> ");
 }
@@ -285,12 +285,19 @@ TEST_CASE("Ctrl-D on an empty line and :quit end the session with status 0", "[r
     repl.terminal.send("\x04");
     CHECK(repl.terminal.wait_exit() == 0);
   }
-  SECTION("Ctrl-D under the continuation prompt reports the open bracket") {
+  SECTION("Ctrl-D under the continuation prompt cancels the entry, and the session goes on") {
     Repl repl(home);
-    repl.enter("(1 +");
+    repl.enter("v = 9");
+    repl.terminal.expect("> ");
+    repl.enter("(v +");
     repl.terminal.expect("... ");
     repl.terminal.send("\x04");
-    repl.terminal.expect("error: expected");
+    repl.terminal.expect("\r\n> ");  // a fresh primary prompt
+    repl.enter("v");
+    repl.terminal.expect("9\r\n> ");
+    CHECK(repl.terminal.screen().find("error") == std::string::npos);
+    CHECK(read_text(history_path(home)) == "v = 9\nv\n");
+    repl.terminal.send("\x04");  // on an empty first line it leaves
     CHECK(repl.terminal.wait_exit() == 0);
   }
   SECTION(":quit, after an error") {
@@ -349,4 +356,108 @@ TEST_CASE("the plain stream on a terminal (--interactive): Ctrl-C discards a con
   repl.terminal.send("\x04");
   CHECK(repl.terminal.wait_exit() == 0);
   CHECK(!std::filesystem::exists(home.path() + "/state"));
+}
+
+TEST_CASE("a one-line banner names the version, :help and :quit; scripts print none", "[repl][terminal]") {
+  TempDir home;
+  Terminal t(qc::test::quatcalc_path(), {}, home.path());
+  t.expect("quatcalc 0.1.0, exact quaternions. :help for help, :quit or Ctrl-D to leave.\r\n> ");
+  CHECK(t.screen().find("quatcalc") == 0);
+  auto script = qc::test::run_process(qc::test::quatcalc_path(), {"-e", "1"}, {}, {"NO_COLOR=1"});
+  CHECK(script.out == "1\n");
+  CHECK(script.err.empty());
+}
+
+TEST_CASE("help, quit and exit without the ':' get a hint, and the session goes on", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("w = 5");
+  repl.terminal.expect("> ");
+  for (std::string word : {"help", "quit", "exit"}) {
+    repl.enter(word);
+    repl.terminal.expect("error: unknown name '" + word + "'; commands start with ':' (:help, :quit)\r\n");
+    repl.terminal.expect("> ");
+  }
+  repl.enter("exit()");
+  repl.terminal.expect("error: unknown function 'exit'; commands start with ':' (:help, :quit)\r\n");
+  repl.enter("w");
+  repl.terminal.expect("5\r\n> ");
+  // in a script the hint is an error like any other
+  auto script = qc::test::run_process(qc::test::quatcalc_path(), {"-e", "quit"}, {}, {"NO_COLOR=1"});
+  CHECK(script.status == 1);
+  CHECK(script.err == "-e:1:1: error: unknown name 'quit'; commands start with ':' (:help, :quit)\nquit\n^~~~\n");
+}
+
+TEST_CASE("a line ending in a binary operator continues under '... '", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("1 +");
+  repl.terminal.expect("... ");
+  repl.enter("2 *");
+  repl.terminal.expect("... ");
+  repl.enter("3");
+  repl.terminal.expect("7\r\n> ");
+  repl.enter("i ==");
+  repl.terminal.expect("... ");
+  repl.enter("rot([1, 0, 0], π)");
+  repl.terminal.expect("true\r\n> ");
+  CHECK(read_text(history_path(home)) == "1 +\\n2 *\\n3\ni ==\\nrot([1, 0, 0], π)\n");
+}
+
+TEST_CASE("diagnostics name the entry, and an error in a function names the call", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("f(x, y) = x/y");
+  repl.terminal.expect("> ");
+  repl.enter("f(1, 2)");
+  repl.terminal.expect("1/2\r\n> ");
+  repl.enter("f(1, 0)");
+  // the error is in entry 1, where the body is; the call in entry 3 is a note
+  repl.terminal.expect("[1]:1:13: error: in f(1, 0): division by zero\r\nf(x, y) = x/y\r\n            ^\r\n");
+  repl.terminal.expect("[3]:1:1: note: called here\r\nf(1, 0)\r\n^~~~~~~\r\n> ");
+}
+
+TEST_CASE("Tab completes the values of :commands and the sequence of euler", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home);
+  SECTION(":format") {
+    repl.terminal.send(":format la\t");
+    repl.terminal.expect(":format latex");
+    repl.terminal.send("\r");
+    repl.terminal.expect("\r\n> ");
+    repl.enter("1/2");
+    repl.terminal.expect("\\frac{1}{2}\r\n> ");
+  }
+  SECTION(":mode") {
+    repl.terminal.send(":mode ap\t");
+    repl.terminal.expect(":mode approx");
+    repl.terminal.send("\r");
+    repl.terminal.expect("\r\n> ");
+    repl.enter("1/4");
+    repl.terminal.expect("0.25\r\n> ");
+  }
+  SECTION("euler's sequence, closed with its quote") {
+    repl.terminal.send("euler(rot([0, 0, 1], π/2), \"zx\t\t");
+    repl.terminal.expect("zxy");
+    repl.terminal.expect("zxz");
+    repl.terminal.send("y\t");
+    repl.terminal.expect("zxy\"");
+    repl.enter(")");
+    repl.terminal.expect("(π/2, 0, 0)\r\n> ");
+  }
+}
+
+TEST_CASE("a help text longer than the screen goes through $PAGER; a short one does not", "[repl][terminal]") {
+  TempDir home;
+  Repl repl(home, {}, {"PAGER=sed s/^/paged:/"});
+  repl.enter(":help functions");
+  repl.terminal.expect("paged:Rotations:\r\n");
+  repl.terminal.expect("paged:  rot(axis, θ)");
+  repl.terminal.expect("> ");
+  repl.enter(":help rot");
+  repl.terminal.expect("rot(axis, θ) — ");
+  repl.terminal.expect("> ");
+  CHECK(repl.terminal.screen().find("paged:rot(axis") == std::string::npos);
+  repl.enter(":quit");
+  CHECK(repl.terminal.wait_exit() == 0);
 }

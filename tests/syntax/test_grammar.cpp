@@ -121,8 +121,8 @@ std::vector<std::string> lines_of(const std::map<std::string, std::string>& rule
 TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
   CHECK(grammar().problems == std::vector<std::string>{});
   CHECK(names(grammar().rules.at("syntax")) ==
-        std::vector<std::string>{"assignment", "bracket", "call", "command", "expression", "function_def", "group",
-                                 "implicit_factor", "postfix", "power", "prefix", "primary", "program", "separator",
+        std::vector<std::string>{"assignment", "bracket", "call", "command", "comparison", "expression",
+                                 "function_def", "group", "implicit_factor", "member", "postfix", "power", "prefix", "primary", "program", "separator",
                                  "statement", "sum", "term", "unary"});
   CHECK(names(grammar().rules.at("lexical")) ==
         std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "string",

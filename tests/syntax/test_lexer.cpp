@@ -31,6 +31,10 @@ std::string kind_name(TokenKind kind) {
     case TokenKind::degree: return "degree";
     case TokenKind::sqrt: return "sqrt";
     case TokenKind::equals: return "equals";
+    case TokenKind::equal_equal: return "equal_equal";
+    case TokenKind::not_equal: return "not_equal";
+    case TokenKind::tilde_equal: return "tilde_equal";
+    case TokenKind::period: return "period";
     case TokenKind::comma: return "comma";
     case TokenKind::semicolon: return "semicolon";
     case TokenKind::colon: return "colon";
@@ -67,9 +71,10 @@ std::vector<Span> spans(const Source& source) {
 }  // namespace
 
 TEST_CASE("lexer: every operator", "[lexer]") {
-  CHECK(tokens("+ - * · / × ^ ° √ = , ; ( ) [ ]") ==
+  CHECK(tokens("+ - * · / × ^ ° √ = , ; ( ) [ ] == != ~= .") ==
         "plus:+ minus:- star:* middle_dot:· slash:/ cross:× caret:^ degree:° sqrt:√ equals:= comma:, "
-        "semicolon:; left_paren:( right_paren:) left_bracket:[ right_bracket:]");
+        "semicolon:; left_paren:( right_paren:) left_bracket:[ right_bracket:] equal_equal:== not_equal:!= "
+        "tilde_equal:~= period:.");
   CHECK(tokens("x:") == "identifier:x colon::");
 }
 
@@ -106,8 +111,19 @@ TEST_CASE("lexer: a second decimal point makes a malformed number", "[lexer]") {
   CHECK(spans(source)[2] == Span{2, 7});
 }
 
-TEST_CASE("lexer: a point that starts no number is an unexpected character", "[lexer]") {
-  CHECK(tokens(". 5") == "error:unexpected character '.' number:5");
+TEST_CASE("lexer: a point that starts no number is the period of a component", "[lexer]") {
+  CHECK(tokens(". 5") == "period:. number:5");
+  CHECK(tokens("v.x") == "identifier:v period:. identifier:x");
+  CHECK(tokens("q.w+.5") == "identifier:q period:. identifier:w plus:+ number:.5");
+}
+
+TEST_CASE("lexer: '==' is one token, '= =' two, and '!' or '~' alone are unexpected", "[lexer]") {
+  CHECK(tokens("a==b!=c~=d") ==
+        "identifier:a equal_equal:== identifier:b not_equal:!= identifier:c tilde_equal:~= identifier:d");
+  CHECK(tokens("a = = b") == "identifier:a equals:= equals:= identifier:b");
+  CHECK(tokens("===") == "equal_equal:== equals:=");
+  CHECK(tokens("!x") == "error:unexpected character '!' identifier:x");
+  CHECK(tokens("~x") == "error:unexpected character '~' identifier:x");
 }
 
 TEST_CASE("lexer: names, including π and ε", "[lexer]") {

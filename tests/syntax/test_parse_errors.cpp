@@ -47,10 +47,14 @@ TEST_CASE("errors: a missing operand names the operator before it", "[errors]") 
         "t:1:5: error: expected an expression after '*', found end of input\n"
         "2 * \n"
         "    ^\n");
-  CHECK(first_error("2 *\n3") ==
-        "t:1:4: error: expected an expression after '*', found end of line\n"
+  CHECK(first_error("2 *\n") ==
+        "t:1:4: error: expected an expression after '*', found end of input\n"
         "2 *\n"
         "   ^\n");
+  CHECK(first_error("2 *\n)") ==
+        "t:2:1: error: expected an expression after '*', found ')'\n"
+        ")\n"
+        "^\n");
   CHECK(located("x = ") == "1:5 expected an expression after '=', found end of input");
   CHECK(located("2^") == "1:3 expected an expression after '^', found end of input");
   CHECK(located("-") == "1:2 expected an expression after '-', found end of input");
@@ -143,11 +147,11 @@ TEST_CASE("errors: locations on later lines, after CRLF and after comments", "[e
         "script.qc:2:5: error: expected an expression after '=', found ')'\n"
         "y = )\n"
         "    ^\n");
-  CHECK(first_error("1 +\r\n2") ==
-        "t:1:4: error: expected an expression after '+', found end of line\n"
+  CHECK(first_error("1 +\r\n") ==
+        "t:1:4: error: expected an expression after '+', found end of input\n"
         "1 +\n"
         "   ^\n");
-  CHECK(located("1 + # note\n") == "1:11 expected an expression after '+', found end of line");
+  CHECK(located("1 + # note\n") == "1:11 expected an expression after '+', found end of input");
   CHECK(located("\xEF\xBB\xBF)") == "1:1 unexpected ')'");
 }
 
@@ -193,9 +197,20 @@ TEST_CASE("errors: the end of input inside a bracket makes the parse incomplete"
   CHECK(incomplete("(\n"));
 }
 
-TEST_CASE("errors: other errors, and the end of input outside brackets, are not incomplete", "[errors][incomplete]") {
-  CHECK_FALSE(incomplete("1 +"));
-  CHECK_FALSE(incomplete("f(x) ="));
+TEST_CASE("errors: the end of input right after an operator makes the parse incomplete", "[errors][incomplete]") {
+  CHECK(incomplete("1 +"));
+  CHECK(incomplete("1 +\n"));
+  CHECK(incomplete("1 *\n\n"));
+  CHECK(incomplete("f(x) ="));
+  CHECK(incomplete("x =\n"));
+  CHECK(incomplete("p ==\n"));
+  CHECK(incomplete("2^"));
+  CHECK(incomplete("√"));
+}
+
+TEST_CASE("errors: other errors, and the end of input after a complete operand, are not incomplete", "[errors][incomplete]") {
+  CHECK_FALSE(incomplete("1 +\n)"));
+  CHECK_FALSE(incomplete("v."));
   CHECK_FALSE(incomplete("(1 2"));
   CHECK_FALSE(incomplete("(1]"));
   CHECK_FALSE(incomplete("(1;"));

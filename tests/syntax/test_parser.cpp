@@ -182,7 +182,14 @@ TEST_CASE("parser: newlines inside brackets are whitespace", "[parser][statement
   CHECK(dump_all("[\n1\n,\n2\n]") == "(bracket 1 2)");
   CHECK(dump_all("f(\nx\n)") == "(call f x)");
   CHECK(dump_all("(1\n+ 2)\n3") == "(+ 1 2) 3");
-  CHECK(dump_all("1 +\n2") == "(error \"expected an expression after '+', found end of line\") 2");
+}
+
+TEST_CASE("parser: a line ending in an operator goes on to the next", "[parser][statement]") {
+  CHECK(dump_all("1 +\n2") == "(+ 1 2)");
+  CHECK(dump_all("1 *\n\n  2\n3") == "(* 1 2) 3");
+  CHECK(dump_all("x =\n4") == "(= x 4)");
+  CHECK(dump_all("p ==\nq") == "(== p q)");
+  CHECK(dump_all("1\n+ 2") == "1 (plus 2)");  // an operator at the start of a line starts a statement
 }
 
 TEST_CASE("parser: assignment, function definition and expression", "[parser][statement]") {

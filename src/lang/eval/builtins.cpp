@@ -56,7 +56,8 @@ Value conj_fn(std::span<const Value> args, Session&) {
     case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw not_algebraic("conj", x);
 }
@@ -96,7 +97,8 @@ Value norm_fn(std::span<const Value> args, Session&) {
     }
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw not_algebraic("norm", x);
 }
@@ -110,7 +112,8 @@ Value norm2_fn(std::span<const Value> args, Session&) {
     case Kind::dual_quaternion:
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
 }
@@ -138,7 +141,8 @@ Value unit_fn(std::span<const Value> args, Session&) {
     }
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw not_algebraic("unit", x);
 }
@@ -476,9 +480,26 @@ const Constant k_constants[] = {
     {"deg", "one degree, π/180 (90deg = 90° = π/2)", make_deg},
 };
 
+const BuiltinGroup k_groups[] = {
+    {"Parts and conjugates", "re vec real dual conj qconj dconj"},
+    {"Norms, inverse and products", "norm norm2 unit inv dot cross"},
+    {"Rotations", "rot R axis angle rotvec fromrotvec euler fromeuler"},
+    {"Rigid motions and robot links", "trans point F screw dh"},
+    {"Matrices", "matrix frommatrix transpose det"},
+    {"Exponential and interpolation", "exp log slerp nlerp squad sclerp"},
+    {"Scalar functions", "sqrt sin cos tan asin acos atan atan2 approx"},
+};
+
+constexpr std::string_view k_euler_sequences[] = {
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+};
+
 }  // namespace
 
 std::span<const Builtin> builtins() { return k_builtins; }
+std::span<const BuiltinGroup> builtin_groups() { return k_groups; }
+std::span<const std::string_view> euler_sequences() { return k_euler_sequences; }
 std::span<const Constant> constants() { return k_constants; }
 
 const Builtin* find_builtin(std::string_view name) {

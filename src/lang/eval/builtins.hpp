@@ -30,7 +30,20 @@ struct Constant {
   Value (*make)(Session& session);
 };
 
+// The built-in functions by topic, for :help functions: a title and the names in it, separated by
+// spaces; every built-in is in exactly one group (a test checks it).
+struct BuiltinGroup {
+  std::string_view title;
+  std::string_view names;
+};
+
+// The axis sequences euler and fromeuler take: the twelve Tait–Bryan and proper Euler sequences,
+// upper case intrinsic, lower case extrinsic (for Tab completion; a test checks that each is
+// accepted).
+std::span<const std::string_view> euler_sequences();
+
 std::span<const Builtin> builtins();
+std::span<const BuiltinGroup> builtin_groups();
 std::span<const Constant> constants();
 const Builtin* find_builtin(std::string_view name);
 const Constant* find_constant(std::string_view name);

@@ -85,16 +85,22 @@ void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) 
   s.settings.rationalize = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":rationalize on|off");
 }
 
+constexpr std::string_view k_mode_values[] = {"exact", "approx"};
+constexpr std::string_view k_notation_values[] = {"pair", "sum"};
+constexpr std::string_view k_format_values[] = {"unicode", "ascii", "latex", "json"};
+constexpr std::string_view k_on_off[] = {"on", "off"};
+
 const CommandSpec k_commands[] = {
-    {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", cmd_help},
-    {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", cmd_quit},
-    {"vars", ":vars", "list the variables and user functions with their values", cmd_vars},
-    {"clear", ":clear", "forget every variable, user function and ans", cmd_clear},
-    {"mode", ":mode exact|approx", "compute exactly (the default) or in double precision", cmd_mode},
-    {"digits", ":digits N", "significant digits of decimals (1 to 1000; doubles show at most 17)", cmd_digits},
-    {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", cmd_notation},
-    {"format", ":format unicode|ascii|latex|json", "the output format", cmd_format},
-    {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", cmd_rationalize},
+    {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, cmd_help},
+    {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", {}, cmd_quit},
+    {"vars", ":vars", "list the variables and user functions with their values", {}, cmd_vars},
+    {"clear", ":clear", "forget every variable, user function and ans", {}, cmd_clear},
+    {"mode", ":mode exact|approx", "compute exactly (the default) or in double precision", k_mode_values, cmd_mode},
+    {"digits", ":digits N", "significant digits of decimals (1 to 1000; doubles show at most 17)", {}, cmd_digits},
+    {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k",
+     k_notation_values, cmd_notation},
+    {"format", ":format unicode|ascii|latex|json", "the output format", k_format_values, cmd_format},
+    {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
 };
 
 const char* k_overview =
@@ -110,13 +116,16 @@ const char* k_overview =
 
 const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
-    "Operators, loosest first: + -; * · / × (and implicit multiplication right after a number:\n"
-    "2i, 3√2, 2(1+i), 90deg; 4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1);\n"
-    "postfix °; prefix √. p / q is right division p·q⁻¹.\n"
-    "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (w, x, y, z) or a + b i + c j + d k;\n"
+    "Operators, loosest first: == != ~= (true or false; q ~= p: the same rotation, q = ±p);\n"
+    "+ -; * · / × (and implicit multiplication right after a number: 2i, 3√2, 2(1+i), 90deg;\n"
+    "4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1); postfix ° (of a vector\n"
+    "too: [90, 0, 45]°); prefix √; components v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle.\n"
+    "p / q is right division p·q⁻¹; v × u takes vectors or pure quaternions (i × j = k).\n"
+    "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (a, 0), (w, x, y, z) or a + b i + c j + d k;\n"
     "dual quaternions (a, v, aε, vε) (a 0 in a vector slot is the zero vector), (q, qε), eight\n"
     "scalars, or q + ε*p.\n"
-    "Statements end at ';' or a newline outside brackets; inside ( ) and [ ] a newline is a space.\n"
+    "Statements end at ';' or a newline outside brackets; inside ( ) and [ ], and after an\n"
+    "operator (1 + at a line's end), a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
     "# starts a comment; a line starting with ':' is a command.\n";
 
@@ -126,7 +135,7 @@ const char* k_types =
     "Promotion: a scalar is the real quaternion (s, 0); a vector becomes the pure quaternion (0, v)\n"
     "when it meets a quaternion (and vector*vector is the product of pure quaternions); a\n"
     "quaternion becomes the dual quaternion (q, 0) when it meets a dual quaternion. A scalar times\n"
-    "anything scales it.\n";
+    "anything scales it. A comparison gives a truth value, true or false.\n";
 
 const char* k_conventions =
     "Hamilton's product: i j = k, j k = i, k i = j, i² = j² = k² = −1;\n"
@@ -155,6 +164,26 @@ constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "func
 
 std::span<const std::string_view> help_topics() { return k_topics; }
 
+namespace {
+
+// The column the summaries of :help commands and :help constants start in.
+constexpr std::size_t k_column = 34;
+
+// What a terminal shows: code points, less combining marks (the ̌ of q̌).
+std::size_t display_width(std::string_view text) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    auto c = static_cast<unsigned char>(text[i]);
+    bool continuation = (c & 0xC0) == 0x80;
+    bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
+                                   static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
+    if (!continuation && !combining) ++w;
+  }
+  return w;
+}
+
+}  // namespace
+
 std::string help_text(std::string_view topic) {
   if (!topic.empty() && topic[0] == ':') topic.remove_prefix(1);
   if (topic.empty()) return k_overview;
@@ -162,35 +191,38 @@ std::string help_text(std::string_view topic) {
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
   if (topic == "functions") {
-    // columns by what a terminal shows: code points, less combining marks (the ̌ of q̌)
-    auto width = [](std::string_view text) {
-      std::size_t w = 0;
-      for (std::size_t i = 0; i < text.size(); ++i) {
-        auto c = static_cast<unsigned char>(text[i]);
-        bool continuation = (c & 0xC0) == 0x80;
-        bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
-                                       static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
-        if (!continuation && !combining) ++w;
-      }
-      return w;
-    };
+    // by topic, the columns aligned by what a terminal shows
     std::size_t column = 0;
-    for (const auto& b : builtins()) column = std::max(column, width(b.signature) + 2);
+    for (const auto& b : builtins()) column = std::max(column, display_width(b.signature) + 2);
     std::string s;
-    for (const auto& b : builtins())
-      s += "  " + std::string(b.signature) + std::string(column - width(b.signature), ' ') + std::string(b.summary) + "\n";
+    for (const BuiltinGroup& g : builtin_groups()) {
+      if (!s.empty()) s += '\n';
+      s.append(g.title).append(":\n");
+      for (std::string_view names = g.names; !names.empty();) {
+        std::string_view name = names.substr(0, names.find(' '));
+        names.remove_prefix(std::min(names.size(), name.size() + 1));
+        const Builtin* b = find_builtin(name);
+        if (b == nullptr) continue;
+        s += "  " + std::string(b->signature) + std::string(column - display_width(b->signature), ' ') +
+             std::string(b->summary) + "\n";
+      }
+    }
     return s;
   }
   if (topic == "constants") {
+    std::size_t column = 5;  // "ans" and two spaces
+    for (const auto& c : constants()) column = std::max(column, display_width(c.name) + 2);
     std::string s;
-    for (const auto& c : constants()) s += "  " + std::string(c.name) + "\t" + std::string(c.summary) + "\n";
-    return s + "  ans\tthe value of the last expression\n";
+    for (const auto& c : constants())
+      s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + std::string(c.summary) + "\n";
+    return s + "  ans" + std::string(column - 3, ' ') + "the value of the last expression\n";
   }
   if (topic == "commands") {
     std::string s;
     for (const auto& c : k_commands) {
       std::string usage(c.usage);
-      s += "  " + usage + std::string(usage.size() < 34 ? 34 - usage.size() : 1, ' ') + std::string(c.summary) + "\n";
+      s += "  " + usage + std::string(usage.size() < k_column ? k_column - usage.size() : 1, ' ') +
+           std::string(c.summary) + "\n";
     }
     return s;
   }

@@ -23,6 +23,8 @@ struct CommandSpec {
   std::string_view name;
   std::string_view usage;    // ":digits N"
   std::string_view summary;  // one line
+  // The words its argument can be, for Tab completion (empty: any, or none).
+  std::span<const std::string_view> values;
   void (*run)(Session& session, const std::vector<std::string>& args, Output& out);
 };
 

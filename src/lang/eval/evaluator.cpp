@@ -12,10 +12,15 @@ namespace qc::lang {
 namespace {
 
 constexpr int k_max_call_depth = 100;
+constexpr std::size_t k_max_notes = 3;  // "called here" notes of one error
 
 const char* k_tuple_forms =
-    "a tuple is (a, v) with a scalar and a vector, (x, y, z), (w, x, y, z), (a, v, aε, vε), "
+    "a tuple is (a, v) with a scalar and a vector (0 for the zero vector), (x, y, z), (w, x, y, z), (a, v, aε, vε), "
     "(q, qε) with two quaternions, or eight scalars";
+
+// What a newcomer types for a command without its ':' (Python's REPL answers `exit` the same way).
+bool is_command_word(const std::string& name) { return name == "help" || name == "quit" || name == "exit"; }
+const char* k_command_hint = "; commands start with ':' (:help, :quit)";
 
 // Optimal-string-alignment distance: insertions, deletions, substitutions and swaps of two
 // neighbours each cost 1, so "cso" is one step from "cos".
@@ -84,6 +89,8 @@ Value Evaluator::eval(const Expr& expr) {
             return eval_binary(expr, node);
           } else if constexpr (std::is_same_v<T, Call>) {
             return eval_call(expr, node);
+          } else if constexpr (std::is_same_v<T, Member>) {
+            return eval_member(expr, node);
           } else if constexpr (std::is_same_v<T, Tuple>) {
             return eval_tuple(expr, node);
           } else {
@@ -112,6 +119,7 @@ Value Evaluator::eval_name(const Expr& expr, const Name& name) {
   }
   if (find_builtin(name.name) != nullptr || session_.functions.count(name.name) != 0)
     fail(expr.span, "'" + name.name + "' is a function; call it as " + name.name + "(…)");
+  if (is_command_word(name.name)) fail(expr.span, "unknown name '" + name.name + "'" + k_command_hint);
   std::string hint = suggest(session_, name.name, false);
   fail(expr.span, "unknown name '" + name.name + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
 }
@@ -125,9 +133,11 @@ Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
       if (kind_of(x) != Kind::scalar) fail(expr.span, "√ takes a scalar, got " + a_kind(x));
       return sqrt(std::get<Number>(x));
     case UnaryOp::degree: {
-      if (kind_of(x) != Kind::scalar) fail(expr.span, "° takes a scalar angle, got " + a_kind(x));
+      // a vector of angles, such as joint angles [17, -23, 41]°, is converted component by component
+      if (kind_of(x) != Kind::scalar && kind_of(x) != Kind::vector)
+        fail(expr.span, "° takes a scalar angle or a vector of angles, got " + a_kind(x));
       Number deg = Number::pi(session_.context) / Number::integer(session_.context, 180);
-      return std::get<Number>(x) * (session_.settings.approximate ? deg.to_approximate() : deg);
+      return multiply(Value(session_.settings.approximate ? deg.to_approximate() : deg), x);
     }
   }
   return x;
@@ -144,12 +154,27 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
       case BinaryOp::div: return divide(a, b);
       case BinaryOp::pow: return power(a, b);
       case BinaryOp::cross: return cross_product(a, b);
+      case BinaryOp::eq: return Boolean{compare_equal(a, b)};
+      case BinaryOp::ne: return Boolean{!compare_equal(a, b)};
+      case BinaryOp::same_rotation: return Boolean{same_rotation(a, b)};
     }
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
   }
   return a;
+}
+
+// The call as it is written, f(1, 0), on one line; a long one as f(…).
+std::string Evaluator::call_text(const Expr& expr, const Call& call) const {
+  std::string_view written = std::string_view(source_->text()).substr(expr.span.begin, expr.span.end - expr.span.begin);
+  std::string text;
+  for (char c : written) {
+    bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank) text += c;
+    else if (!text.empty() && text.back() != ' ') text += ' ';
+  }
+  return text.size() <= 40 ? text : call.callee + "(…)";
 }
 
 Value Evaluator::eval_call(const Expr& expr, const Call& call) {
@@ -172,15 +197,22 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     } catch (EvalError& e) {
       // Ctrl-C is reported where the user's call is, without the chain of calls it stopped in.
       if (e.interrupted) throw EvalError{source_, expr.span, e.message, true};
-      if (e.source == source_) throw;
-      // the error is inside the body: say so where the call is
-      fail(expr.span, "in " + call.callee + ": " + e.message);
+      // The error stays where it is in the body; it names the innermost call, and each call on
+      // the way out adds a note where it is made.
+      // A deep recursion keeps its innermost calls and, last, the outermost one.
+      if (e.notes.empty()) e.message = "in " + call_text(expr, call) + ": " + e.message;
+      EvalNote note{source_, expr.span, "called here"};
+      if (e.notes.size() < k_max_notes) e.notes.push_back(std::move(note));
+      else e.notes.back() = std::move(note);
+      throw;
     }
   }
   const Builtin* b = find_builtin(call.callee);
   if (b == nullptr) {
     if (session_.variables.count(call.callee) != 0 || find_constant(call.callee) != nullptr)
       fail(call.callee_span, "'" + call.callee + "' is not a function");
+    if (is_command_word(call.callee))
+      fail(call.callee_span, "unknown function '" + call.callee + "'" + k_command_hint);
     std::string hint = suggest(session_, call.callee, true);
     fail(call.callee_span,
          "unknown function '" + call.callee + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
@@ -194,6 +226,37 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   args.reserve(call.args.size());
   for (const auto& a : call.args) args.push_back(eval(*a));
   return b->call(args, session_);
+}
+
+// Components by name: x, y, z of a vector; w (the scalar part), x, y, z of a quaternion, as in the
+// tuple (w, x, y, z); and the fields of a record, screw(q̌).angle.
+Value Evaluator::eval_member(const Expr&, const Member& member) {
+  Value object = eval(*member.object);
+  const std::string& n = member.name;
+  auto axis = [&]() -> int { return n == "x" ? 0 : n == "y" ? 1 : n == "z" ? 2 : -1; };
+  switch (kind_of(object)) {
+    case Kind::vector:
+      if (axis() < 0) fail(member.name_span, "a vector has the components x, y and z, not '" + n + "'");
+      return std::get<Vector3>(object)(axis());
+    case Kind::quaternion: {
+      const Quaternion& q = std::get<Quaternion>(object);
+      if (n == "w") return q.scalar();
+      if (axis() < 0) fail(member.name_span, "a quaternion (w, x, y, z) has the components w, x, y and z, not '" + n + "'");
+      return q.vector()(axis());
+    }
+    case Kind::record: {
+      std::string names;
+      for (const Field& f : std::get<Record>(object).fields) {
+        if (f.name == n) return f.value;
+        names += (names.empty() ? "" : ", ") + f.name;
+      }
+      fail(member.name_span, "this record has the fields " + names + ", not '" + n + "'");
+    }
+    case Kind::dual_quaternion:
+      fail(member.name_span, "a dual quaternion has no component '" + n + "': take real(q̌)." + n + " or dual(q̌)." + n);
+    default: break;
+  }
+  fail(member.name_span, "'." + n + "' takes a vector, a quaternion or a record, got " + a_kind(object));
 }
 
 Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
@@ -222,8 +285,10 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
   };
   switch (items.size()) {
     case 2:
-      if (kind_of(items[0]) == Kind::scalar && kind_of(items[1]) == Kind::vector)
-        return Quaternion(scalar(0), std::get<Vector3>(items[1]));
+      if (kind_of(items[0]) == Kind::scalar && kind_of(items[1]) != Kind::quaternion) {
+        Vector3 v;
+        if (vector_slot(1, v)) return Quaternion(scalar(0), v);  // (a, 0) is (a, (0, 0, 0))
+      }
       if ((kind_of(items[0]) == Kind::quaternion || kind_of(items[1]) == Kind::quaternion) &&
           kind_of(items[0]) != Kind::dual_quaternion && kind_of(items[1]) != Kind::dual_quaternion &&
           kind_of(items[0]) != Kind::vector && kind_of(items[1]) != Kind::vector)

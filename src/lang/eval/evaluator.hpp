@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "diag/source.hpp"
 #include "lang/ast.hpp"
@@ -12,11 +13,19 @@
 
 namespace qc::lang {
 
+// Where an error inside a user function's body was reached from: one call a level, innermost first.
+struct EvalNote {
+  std::shared_ptr<const diag::Source> source;
+  diag::Span span;
+  std::string message;
+};
+
 struct EvalError {
   std::shared_ptr<const diag::Source> source;
   diag::Span span;
   std::string message;
   bool interrupted = false;  // stopped by Ctrl-C, not by the input
+  std::vector<EvalNote> notes = {};
 };
 
 class Evaluator {
@@ -30,6 +39,8 @@ class Evaluator {
   Value eval_unary(const Expr& expr, const Unary& unary);
   Value eval_binary(const Expr& expr, const Binary& binary);
   Value eval_call(const Expr& expr, const Call& call);
+  Value eval_member(const Expr& expr, const Member& member);
+  std::string call_text(const Expr& expr, const Call& call) const;
   Value eval_tuple(const Expr& expr, const Tuple& tuple);
   Value eval_bracket(const Expr& expr, const Bracket& bracket);
   Value eval_matrix(const Expr& expr, const Bracket& bracket);

@@ -24,6 +24,7 @@ class Runner {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
       report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
+      for (const EvalNote& n : e.notes) report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
     }
     for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, stmt.span, std::move(w));
     session_.warnings.clear();

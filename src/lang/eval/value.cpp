@@ -19,6 +19,7 @@ const char* kind_name(Kind k) {
     case Kind::matrix: return "matrix";
     case Kind::text: return "string";
     case Kind::record: return "record";
+    case Kind::boolean: return "truth value";
   }
   return "value";
 }
@@ -32,6 +33,7 @@ number::Context& context_of(const Value& v) {
         if constexpr (std::is_same_v<T, Number>) return x.context();
         else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return x(0).context();
         else if constexpr (std::is_same_v<T, Text>) throw std::logic_error("a string has no number context");
+        else if constexpr (std::is_same_v<T, Boolean>) throw std::logic_error("a truth value has no number context");
         else if constexpr (std::is_same_v<T, Record>) return context_of(x.fields.at(0).value);
         else return x.context();
       },
@@ -46,14 +48,16 @@ Quaternion to_quaternion(const Value& v) {
     case Kind::dual_quaternion:
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw TypeError(a_kind(v) + " is not a quaternion");
 }
 
 DualQuaternion to_dual_quaternion(const Value& v) {
   if (kind_of(v) == Kind::dual_quaternion) return std::get<DualQuaternion>(v);
-  if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text || kind_of(v) == Kind::record)
+  if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text || kind_of(v) == Kind::record ||
+      kind_of(v) == Kind::boolean)
     throw TypeError(a_kind(v) + " is not a dual quaternion");
   Quaternion q = to_quaternion(v);
   Quaternion zero = Quaternion::real(q.scalar().zero());
@@ -69,7 +73,7 @@ bool is_exact(const Value& v) {
           for (Eigen::Index i = 0; i < x.size(); ++i)
             if (!x(i).is_exact()) return false;
           return true;
-        } else if constexpr (std::is_same_v<T, Text>) return true;
+        } else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Boolean>) return true;
         else if constexpr (std::is_same_v<T, Record>) {
           for (const Field& f : x.fields)
             if (!is_exact(f.value)) return false;
@@ -92,6 +96,7 @@ Matrix approx(const Matrix& m) {
   return out;
 }
 Text approx(const Text& t) { return t; }
+Boolean approx(const Boolean& b) { return b; }
 Record approx(const Record& r) {
   Record out;
   for (const Field& f : r.fields) out.fields.push_back(Field{f.name, to_approximate(f.value)});
@@ -102,7 +107,8 @@ Record approx(const Record& r) {
 // anything.
 void check_combinable(const Value& a, const Value& b, const char* what) {
   Kind ka = kind_of(a), kb = kind_of(b);
-  bool text = ka == Kind::text || kb == Kind::text || ka == Kind::record || kb == Kind::record;
+  bool text = ka == Kind::text || kb == Kind::text || ka == Kind::record || kb == Kind::record ||
+              ka == Kind::boolean || kb == Kind::boolean;
   bool matrix = (ka == Kind::matrix) != (kb == Kind::matrix) && ka != Kind::scalar && kb != Kind::scalar;
   if (text || matrix) throw TypeError(std::string("cannot ") + what + " " + a_kind(a) + " and " + a_kind(b));
 }
@@ -182,7 +188,8 @@ Value negate(const Value& a) {
   return std::visit(
       [](const auto& x) -> Value {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record>) throw TypeError("cannot negate " + a_kind(Value(x)));
+        if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean>)
+          throw TypeError("cannot negate " + a_kind(Value(x)));
         else if constexpr (std::is_same_v<T, Matrix> || std::is_same_v<T, Vector3>) return T(-x);
         else return -x;
       },
@@ -201,7 +208,7 @@ Value scale(const Number& s, const Value& x) {
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
-        else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record>)
+        else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean>)
           throw TypeError("cannot multiply " + a_kind(Value(v)));
         else return s * v;
       },
@@ -219,7 +226,8 @@ Value inverse(const Value& b) {
     case Kind::dual_quaternion: return std::get<DualQuaternion>(b).inverse();
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean: break;
   }
   throw TypeError("cannot divide by " + a_kind(b));
 }
@@ -282,7 +290,8 @@ Value power(const Value& a, const Value& b) {
     if (kind_of(a) == Kind::dual_quaternion) return algebra::pow(std::get<DualQuaternion>(a), e);
     throw TypeError("a power of " + a_kind(a) + " needs an integer exponent");
   }
-  if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text || kind_of(a) == Kind::record)
+  if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text || kind_of(a) == Kind::record ||
+      kind_of(a) == Kind::boolean)
     throw TypeError("cannot raise " + a_kind(a) + " to a power");
   number::Context& ctx = context_of(a);
   if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
@@ -303,10 +312,96 @@ Value power(const Value& a, const Value& b) {
   return result;
 }
 
+namespace {
+
+// The vector of a vector or of a pure quaternion (0, v).
+bool vector_of(const Value& x, Vector3& out) {
+  if (kind_of(x) == Kind::vector) {
+    out = std::get<Vector3>(x);
+    return true;
+  }
+  if (kind_of(x) == Kind::quaternion && std::get<Quaternion>(x).scalar().is_zero()) {
+    out = std::get<Quaternion>(x).vector();
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 Value cross_product(const Value& a, const Value& b) {
-  if (kind_of(a) != Kind::vector || kind_of(b) != Kind::vector)
-    throw TypeError("× needs two vectors, got " + a_kind(a) + " and " + a_kind(b));
-  return algebra::cross(std::get<Vector3>(a), std::get<Vector3>(b));
+  Vector3 v, u;
+  if (!vector_of(a, v) || !vector_of(b, u)) {
+    auto describe = [](const Value& x) {
+      return kind_of(x) == Kind::quaternion ? std::string("a quaternion whose scalar part is not 0") : a_kind(x);
+    };
+    const Value& bad = vector_of(a, v) ? b : a;
+    throw TypeError("× needs two vectors or pure quaternions (0, v), got " + describe(bad));
+  }
+  Vector3 w = algebra::cross(v, u);
+  // the product keeps the operands' kind: [1, 0, 0] × [0, 1, 0] is a vector, i × j the quaternion k
+  if (kind_of(a) == Kind::vector && kind_of(b) == Kind::vector) return w;
+  return Quaternion::pure(std::move(w));
+}
+
+namespace {
+
+bool numbers_equal(const Number& x, const Number& y) { return number::compare(x, y) == 0; }
+
+bool vectors_equal(const Vector3& x, const Vector3& y) {
+  return numbers_equal(x(0), y(0)) && numbers_equal(x(1), y(1)) && numbers_equal(x(2), y(2));
+}
+
+bool quaternions_equal(const Quaternion& p, const Quaternion& q) {
+  return numbers_equal(p.scalar(), q.scalar()) && vectors_equal(p.vector(), q.vector());
+}
+
+bool duals_equal(const DualQuaternion& p, const DualQuaternion& q) {
+  return quaternions_equal(p.real(), q.real()) && quaternions_equal(p.dual(), q.dual());
+}
+
+}  // namespace
+
+bool compare_equal(const Value& a, const Value& b) {
+  Kind ka = kind_of(a), kb = kind_of(b);
+  if (ka == Kind::boolean || kb == Kind::boolean) {
+    if (ka != kb) throw TypeError("cannot compare " + a_kind(a) + " and " + a_kind(b));
+    return std::get<Boolean>(a).value == std::get<Boolean>(b).value;
+  }
+  if (ka == Kind::text || kb == Kind::text) {
+    if (ka != kb) throw TypeError("cannot compare " + a_kind(a) + " and " + a_kind(b));
+    return std::get<Text>(a).text == std::get<Text>(b).text;
+  }
+  if (ka == Kind::record || kb == Kind::record) {
+    if (ka != kb) throw TypeError("cannot compare " + a_kind(a) + " and " + a_kind(b));
+    const auto &x = std::get<Record>(a).fields, &y = std::get<Record>(b).fields;
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].name != y[i].name || !compare_equal(x[i].value, y[i].value)) return false;
+    return true;
+  }
+  if (ka == Kind::matrix || kb == Kind::matrix) {
+    if (ka != kb) throw TypeError("cannot compare " + a_kind(a) + " and " + a_kind(b));
+    const Matrix &x = std::get<Matrix>(a), &y = std::get<Matrix>(b);
+    if (x.rows() != y.rows() || x.cols() != y.cols()) return false;
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      if (!numbers_equal(x(i), y(i))) return false;
+    return true;
+  }
+  if (ka == Kind::scalar && kb == Kind::scalar) return numbers_equal(std::get<Number>(a), std::get<Number>(b));
+  if (ka == Kind::vector && kb == Kind::vector) return vectors_equal(std::get<Vector3>(a), std::get<Vector3>(b));
+  if (common_kind(a, b) == Kind::dual_quaternion) return duals_equal(to_dual_quaternion(a), to_dual_quaternion(b));
+  return quaternions_equal(to_quaternion(a), to_quaternion(b));
+}
+
+bool same_rotation(const Value& a, const Value& b) {
+  for (const Value* x : {&a, &b}) {
+    Kind k = kind_of(*x);
+    if (k != Kind::scalar && k != Kind::quaternion && k != Kind::dual_quaternion)
+      throw TypeError("~= compares rotations (quaternions or dual quaternions), got " + a_kind(a) + " and " +
+                      a_kind(b));
+  }
+  return compare_equal(a, b) || compare_equal(a, negate(b));
 }
 
 }  // namespace qc::lang

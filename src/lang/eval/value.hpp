@@ -36,17 +36,24 @@ struct Record {
   std::vector<Field> fields;
 };
 
-using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record>;
+// The result of a comparison (==, !=, ~=); it prints true or false and meets no operator.
+struct Boolean {
+  bool value;
+};
+
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record, Boolean>;
 
 struct Field {
   std::string name;
   Value value;
 };
 
-enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6 };
+enum class Kind {
+  scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6, boolean = 7
+};
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
-// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record"
+// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record", "truth value"
 const char* kind_name(Kind k);
 // With its article, for messages: "a scalar", "a dual quaternion".
 std::string a_kind(Kind k);
@@ -57,7 +64,7 @@ DualQuaternion to_dual_quaternion(const Value& v);  // any kind
 bool is_exact(const Value& v);
 Value to_approximate(const Value& v);
 bool equal(const Value& a, const Value& b);  // after promotion
-number::Context& context_of(const Value& v);  // not of a Text, which holds no number
+number::Context& context_of(const Value& v);  // not of a Text or Boolean, which hold no number
 
 // The language's operators, with its promotion rules; a type error throws TypeError.
 struct TypeError : std::runtime_error {
@@ -72,6 +79,14 @@ Value negate(const Value& a);
 // x^y: scalars any real power (number::pow); quaternions and dual quaternions an integer power
 // (negative means the inverse's power).
 Value power(const Value& a, const Value& b);
+// v × u of two vectors, or of two pure quaternions (0, v) × (0, u) = (0, v × u): the lecture
+// identifies i, j, k with the basis vectors, so i × j = k.
 Value cross_product(const Value& a, const Value& b);
+// a == b after promotion, component by component with number::compare (exact where the values are
+// exact); kinds that promotion cannot bring together are a type error.
+bool compare_equal(const Value& a, const Value& b);
+// a ~= b: the same rotation (or rigid motion), a = b or a = −b, for scalars, quaternions and dual
+// quaternions.
+bool same_rotation(const Value& a, const Value& b);
 
 }  // namespace qc::lang
