@@ -541,4 +541,13 @@ DualQuaternion dh(const Number& theta, const Number& d, const Number& a, const N
          DualQuaternion::rotation(axis_angle(basis(ctx, 0), alpha));
 }
 
+DualQuaternion mdh(const Number& alpha, const Number& a, const Number& theta, const Number& d) {
+  Context& ctx = theta.context();
+  Number zero = Number::integer(ctx, 0);
+  return DualQuaternion::rotation(axis_angle(basis(ctx, 0), alpha)) *
+         DualQuaternion::translation(make_vector(a, zero, zero)) *
+         DualQuaternion::rotation(axis_angle(basis(ctx, 2), theta)) *
+         DualQuaternion::translation(make_vector(zero, zero, d));
+}
+
 }  // namespace qc::algebra

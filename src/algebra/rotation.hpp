@@ -149,5 +149,10 @@ DualQuaternion sclerp(const DualQuaternion& d0, const DualQuaternion& d1, const 
 // frame of link i in the frame of link i − 1. A chain is the product dh(…) dh(…) … in base-first
 // order.
 DualQuaternion dh(const Number& theta, const Number& d, const Number& a, const Number& alpha);
+// The modified (proximal, Craig's) Denavit–Hartenberg link Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d),
+// with α and a those of the link before (α_{i−1}, a_{i−1}). Since Rot_x and Trans_x commute, a
+// standard chain dh(θ1, d1, a1, α1) … dh(θn, dn, an, αn) equals
+// mdh(0, 0, θ1, d1) mdh(α1, a1, θ2, d2) … mdh(αn−1, an−1, θn, dn) · Trans_x(an) Rot_x(αn).
+DualQuaternion mdh(const Number& alpha, const Number& a, const Number& theta, const Number& d);
 
 }  // namespace qc::algebra

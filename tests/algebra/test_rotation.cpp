@@ -693,3 +693,21 @@ TEST_CASE_METHOD(Rot, "Denavit–Hartenberg links", "[rotation][dh]") {
                   .vector();
   CHECK(algebra::equal(y, vec(0, 0, 4)));
 }
+
+TEST_CASE_METHOD(Rot, "modified Denavit–Hartenberg links", "[rotation][dh]") {
+  // Craig's matrix [[cθ, −sθ, 0, a], [sθ cα, cθ cα, −sα, −sα d], [sθ sα, cθ sα, cα, cα d], [0, 0, 0, 1]]
+  Number th = pi() / n(3), al = pi() / n(4), a = n(2), d = n(5);
+  Number ct = cos(th), st = sin(th), ca = cos(al), sa = sin(al);
+  Matrix4 want;
+  want << ct, -st, n(0), a, st * ca, ct * ca, -sa, -sa * d, st * sa, ct * sa, ca, ca * d, n(0), n(0), n(0), n(1);
+  CHECK(equal(algebra::homogeneous_matrix(algebra::mdh(al, a, th, d)), want));
+  // a standard chain is the modified chain of the same table moved down one row, times the last
+  // row's Trans_x(a) Rot_x(α): dh(θ1, d1, a1, α1) dh(θ2, d2, a2, α2) = mdh(0, 0, θ1, d1)
+  // mdh(α1, a1, θ2, d2) dh(0, 0, a2, α2)
+  Number t1 = pi() / n(6), t2 = -pi() / n(4), a1 = q(3, 10), a2 = q(1, 4), d1 = q(1, 2), d2 = n(0);
+  Number al1 = pi() / n(2), al2 = -pi() / n(3);
+  DualQuaternion standard = algebra::dh(t1, d1, a1, al1) * algebra::dh(t2, d2, a2, al2);
+  DualQuaternion modified = algebra::mdh(n(0), n(0), t1, d1) * algebra::mdh(al1, a1, t2, d2) *
+                            algebra::dh(n(0), n(0), a2, al2);
+  CHECK(equal(algebra::homogeneous_matrix(modified), algebra::homogeneous_matrix(standard)));
+}

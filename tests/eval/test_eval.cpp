@@ -2,6 +2,9 @@
 // their errors, through lang::run with a capturing Output.
 #include <catch2/catch.hpp>
 
+#include <map>
+#include <sstream>
+
 #include "capture.hpp"
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
@@ -228,4 +231,23 @@ TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take 
   CHECK(eval1("cross(j, k)") == "(0, (1, 0, 0))");
   CHECK(eval1("[0, 1, 0] × [0, 0, 1]") == "(1, 0, 0)");  // vectors stay vectors
   CHECK(eval1("dot(j, [0, 5, 0])") == "5");
+}
+
+TEST_CASE(":help functions lists every built-in once, under a topic", "[eval][help]") {
+  std::map<std::string, int> seen;
+  for (const auto& g : qc::lang::builtin_groups()) {
+    std::istringstream names{std::string(g.names)};
+    for (std::string name; names >> name;) {
+      INFO(name);
+      CHECK(qc::lang::find_builtin(name) != nullptr);
+      ++seen[name];
+    }
+  }
+  for (const auto& b : qc::lang::builtins()) {
+    INFO(b.name);
+    CHECK(seen[std::string(b.name)] == 1);
+  }
+  std::string text = qc::lang::help_text("functions");
+  CHECK(text.find("Rotations:\n  rot(axis, θ)") != std::string::npos);
+  CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
 }

@@ -366,6 +366,11 @@ Value dh_fn(std::span<const Value> args, Session&) {
                      scalar_arg(args, 3, "dh", "α"));
 }
 
+Value mdh_fn(std::span<const Value> args, Session&) {
+  return algebra::mdh(scalar_arg(args, 0, "mdh", "α"), scalar_arg(args, 1, "mdh", "a"), scalar_arg(args, 2, "mdh", "θ"),
+                      scalar_arg(args, 3, "mdh", "d"));
+}
+
 const Builtin k_builtins[] = {
     {"conj", 1, 1, "conj(x)", "conjugate; for a dual quaternion the document's combined conjugate",
      "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
@@ -455,6 +460,9 @@ const Builtin k_builtins[] = {
     {"dh", 4, 4, "dh(θ, d, a, α)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
      dh_fn},
+    {"mdh", 4, 4, "mdh(α, a, θ, d)", "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
+     "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
+     mdh_fn},
 };
 
 Value make_pi(Session& s) { return Number::pi(s.context); }
@@ -484,7 +492,7 @@ const BuiltinGroup k_groups[] = {
     {"Parts and conjugates", "re vec real dual conj qconj dconj"},
     {"Norms, inverse and products", "norm norm2 unit inv dot cross"},
     {"Rotations", "rot R axis angle rotvec fromrotvec euler fromeuler"},
-    {"Rigid motions and robot links", "trans point F screw dh"},
+    {"Rigid motions and robot links", "trans point F screw dh mdh"},
     {"Matrices", "matrix frommatrix transpose det"},
     {"Exponential and interpolation", "exp log slerp nlerp squad sclerp"},
     {"Scalar functions", "sqrt sin cos tan asin acos atan atan2 approx"},
