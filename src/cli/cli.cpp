@@ -29,6 +29,7 @@ struct Options {
   std::vector<std::string> files;
   std::string format = "unicode";
   std::string notation = "pair";
+  std::string angles = "rad";
   int digits = 15;
   bool approx = false;
   bool rationalize = false;
@@ -95,6 +96,9 @@ int run(int argc, char** argv) {
   app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
       ->check(CLI::IsMember({"pair", "sum"}))
       ->option_text("pair|sum");
+  app.add_option("--angles", opt.angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
+      ->check(CLI::IsMember({"rad", "deg"}))
+      ->option_text("rad|deg");
   app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
   app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
   app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
@@ -124,6 +128,7 @@ int run(int argc, char** argv) {
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
   session.settings.rationalize = opt.rationalize;
+  session.settings.degrees = opt.angles == "deg";
   session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
   session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii
                             : opt.format == "latex" ? lang::OutputFormat::latex

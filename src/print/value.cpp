@@ -32,6 +32,13 @@ class ValueWriter {
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
       case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
       case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::degrees: {
+        const auto& angle = std::get<lang::Degrees>(v).angle;
+        if (const Number* x = std::get_if<Number>(&angle)) return degrees(*x, 0.0);
+        const Vector3& x = std::get<Vector3>(angle);
+        double scale = magnitude({&x(0), &x(1), &x(2)});
+        return open() + degrees(x(0), scale) + ", " + degrees(x(1), scale) + ", " + degrees(x(2), scale) + close();
+      }
       case Kind::boolean: {
         const char* word = std::get<lang::Boolean>(v).value ? "true" : "false";
         return style_.flavour == Flavour::latex ? std::string("\\text{") + word + "}" : std::string(word);
@@ -70,6 +77,20 @@ class ValueWriter {
 
   std::string scalar(const Number& x, double scale) const {
     return format_scalar(form(x, scale), ScalarStyle{style_.flavour, style_.mark_approximate});
+  }
+
+  // An angle x in radians as x/(π/180) degrees: 30°, -45°, and (45/2)° where the number is more than
+  // a signed integer or decimal, so that the text reads back as the same angle.
+  std::string degrees(const Number& x, double scale) const {
+    number::Form f = is_noise(x, scale) ? number::Form::integer("0")
+                                        : (x / (Number::pi(x.context()) / Number::integer(x.context(), 180)))
+                                              .form(style_.digits, style_.rationalize);
+    const number::Form& body = f.kind == number::Form::Kind::neg ? f.args[0] : f;
+    bool simple = body.kind == number::Form::Kind::integer || body.kind == number::Form::Kind::decimal;
+    std::string text = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+    if (!simple) text = open() + text + close();
+    const char* mark = style_.flavour == Flavour::ascii ? "deg" : style_.flavour == Flavour::latex ? "^\\circ" : "°";
+    return text + mark;
   }
 
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
@@ -199,6 +220,7 @@ const char* json_type(Kind k) {
     case Kind::text: return "string";
     case Kind::record: return "record";
     case Kind::boolean: return "boolean";
+    case Kind::degrees: break;  // the type of the angle inside
   }
   return "";
 }
@@ -269,6 +291,11 @@ std::string format_json(const lang::Value& value, const Style& style) {
             numbers = json_string(x.text);
           } else if constexpr (std::is_same_v<T, lang::Boolean>) {
             numbers = x.value ? "true" : "false";
+          } else if constexpr (std::is_same_v<T, lang::Degrees>) {
+            // the numbers stay radians; "text" shows degrees
+            std::string inner = format_json(lang::decay(x), style);
+            numbers = inner.substr(inner.find("\"value\": ") + 9);
+            numbers.pop_back();
           } else if constexpr (std::is_same_v<T, lang::Record>) {
             // {"axis": {…the field's own object…}, …}
             for (const lang::Field& f : x.fields)
@@ -281,7 +308,7 @@ std::string format_json(const lang::Value& value, const Style& style) {
         }
       },
       value);
-  return std::string("{\"type\": \"") + json_type(lang::kind_of(value)) + "\", \"text\": " +
+  return std::string("{\"type\": \"") + json_type(lang::kind_of(lang::decay(value))) + "\", \"text\": " +
          json_string(format_value(value, text_style)) + ", \"exact\": " + (lang::is_exact(value) ? "true" : "false") +
          ", \"value\": " + numbers + "}";
 }

@@ -161,3 +161,24 @@ TEST_CASE("hostile input fails cleanly", "[cli][robust]") {
   CHECK(r.status == 1);
   CHECK(r.err.find("too large") != std::string::npos);
 }
+
+TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and screw in degrees, in every format", "[cli]") {
+  // fromeuler with 30°, 45°, 60° gives back exactly those angles; π/8 is 180/8 = 45/2 degrees
+  const std::string program =
+      "euler(fromeuler(\"ZYX\", 30°, 45°, 60°), \"ZYX\"); angle(rot([0, 0, 1], π/8)); "
+      "rotvec(rot([0, 0, 1], -π/2)); screw(rot([0, 0, 1], π/2) * trans([0, 0, 2])).angle; "
+      "angle(rot([0, 0, 1], π/8)) * 2";
+  auto r = quatcalc({"--angles", "deg", "-e", program});
+  CHECK(r.status == 0);
+  CHECK(r.out == "(30°, 45°, 60°)\n(45/2)°\n(0°, 0°, -90°)\n90°\nπ/4\n");
+  r = quatcalc({"--angles", "deg", "--format", "ascii", "-e", "angle(rot([0, 0, 1], π/8)); rotvec(rot([1, 0, 0], 90°))"});
+  CHECK(r.out == "(45/2)deg\n(90deg, 0deg, 0deg)\n");
+  r = quatcalc({"--angles", "deg", "--format", "latex", "-e", "angle(rot([0, 0, 1], π/8))"});
+  CHECK(r.out == "\\left(\\frac{45}{2}\\right)^\\circ\n");
+  r = quatcalc({"--angles", "deg", "--format", "json", "-e", "angle(rot([0, 0, 1], π/2))"});
+  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"90°\", \"exact\": true, \"value\": 1.5707963267948966}\n");
+  r = quatcalc({"--angles", "rad", "-e", "angle(rot([0, 0, 1], π/8))"});
+  CHECK(r.out == "π/8\n");
+  r = quatcalc({"--angles", "grad", "-e", "1"});
+  CHECK(r.status == 2);
+}

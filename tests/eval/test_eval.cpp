@@ -251,3 +251,17 @@ TEST_CASE(":help functions lists every built-in once, under a topic", "[eval][he
   CHECK(text.find("Rotations:\n  rot(axis, θ)") != std::string::npos);
   CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
 }
+
+TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians", "[eval][angles]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  auto values = eval_in(s,
+                        ":angles deg\ne = euler(fromeuler(\"zyx\", 10°, -20°, 30°), \"zyx\")\ne\ne.y\ne.y / deg\n"
+                        "e == [10°, -20°, 30°]\nscrew(trans([0, 0, 1]) * rot([0, 0, 1], 120°))\n:vars\n"
+                        ":angles rad\ne\nangle(rot([1, 0, 0], 3°))\n",
+                        &errors);
+  CHECK(errors.empty());
+  CHECK(values == std::vector<std::string>{"(10°, -20°, 30°)", "-20°", "-20", "true",
+                                           "(axis: (0, 0, 1), angle: 120°, displacement: 1, moment: (0, 0, 0))",
+                                           "e = (10°, -20°, 30°)", "(10°, -20°, 30°)", "π/60"});
+}

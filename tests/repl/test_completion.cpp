@@ -128,6 +128,7 @@ TEST_CASE("completion: the values of :mode, :format, :notation and :rationalize"
   CHECK(at_end(session, ":format la", 8).matches == Names{"latex"});
   CHECK(at_end(session, ":notation s", 10).matches == Names{"sum"});
   CHECK(at_end(session, ":rationalize o", 13).matches == Names{"off", "on"});
+  CHECK(at_end(session, ":angles d", 8).matches == Names{"deg"});
   CHECK(at_end(session, ":mode exact ", 12).matches.empty());  // one argument only
   CHECK(at_end(session, ":digits 1", 8).matches.empty());
   // every value offered is one the command accepts

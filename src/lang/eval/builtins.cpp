@@ -57,7 +57,8 @@ Value conj_fn(std::span<const Value> args, Session&) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("conj", x);
 }
@@ -98,7 +99,8 @@ Value norm_fn(std::span<const Value> args, Session&) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("norm", x);
 }
@@ -113,7 +115,8 @@ Value norm2_fn(std::span<const Value> args, Session&) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
 }
@@ -142,7 +145,8 @@ Value unit_fn(std::span<const Value> args, Session&) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("unit", x);
 }
@@ -300,8 +304,12 @@ Value det_fn(std::span<const Value> args, Session&) {
 }
 
 Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(quaternion_arg(args, 0, "axis", "q")); }
-Value angle_fn(std::span<const Value> args, Session&) { return algebra::angle(quaternion_arg(args, 0, "angle", "q")); }
-Value rotvec_fn(std::span<const Value> args, Session&) { return algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")); }
+Value angle_fn(std::span<const Value> args, Session& s) {
+  return angle_value(algebra::angle(quaternion_arg(args, 0, "angle", "q")), s.settings.degrees);
+}
+Value rotvec_fn(std::span<const Value> args, Session& s) {
+  return angle_value(algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")), s.settings.degrees);
+}
 Value fromrotvec_fn(std::span<const Value> args, Session&) {
   return algebra::from_rotvec(vector_arg(args, 0, "fromrotvec", "v"));
 }
@@ -312,7 +320,7 @@ Value euler_fn(std::span<const Value> args, Session& s) {
     s.warnings.push_back(
         "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
         "determined; the third angle is set to 0");
-  return algebra::make_vector(e.first, e.second, e.third);
+  return angle_value(algebra::make_vector(e.first, e.second, e.third), s.settings.degrees);
 }
 
 Value fromeuler_fn(std::span<const Value> args, Session&) {
@@ -356,9 +364,12 @@ Value sclerp_fn(std::span<const Value> args, Session&) {
                          scalar_arg(args, 2, "sclerp", "t"));
 }
 
-Value screw_fn(std::span<const Value> args, Session&) {
+Value screw_fn(std::span<const Value> args, Session& s) {
   algebra::Screw sc = algebra::screw(to_dual_quaternion(args[0]));
-  return Record{{{"axis", sc.axis}, {"angle", sc.angle}, {"displacement", sc.displacement}, {"moment", sc.moment}}};
+  return Record{{{"axis", sc.axis},
+                 {"angle", angle_value(sc.angle, s.settings.degrees)},
+                 {"displacement", sc.displacement},
+                 {"moment", sc.moment}}};
 }
 
 Value dh_fn(std::span<const Value> args, Session&) {

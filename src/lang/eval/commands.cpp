@@ -80,6 +80,11 @@ void cmd_format(Session& s, const std::vector<std::string>& args, Output&) {
       ":format unicode|ascii|latex|json");
 }
 
+void cmd_angles(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 1, 1, ":angles rad|deg");
+  s.settings.degrees = pick<bool>(args[0], {{"rad", false}, {"deg", true}}, ":angles rad|deg");
+}
+
 void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) {
   expect_args(args, 1, 1, ":rationalize on|off");
   s.settings.rationalize = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":rationalize on|off");
@@ -89,6 +94,7 @@ constexpr std::string_view k_mode_values[] = {"exact", "approx"};
 constexpr std::string_view k_notation_values[] = {"pair", "sum"};
 constexpr std::string_view k_format_values[] = {"unicode", "ascii", "latex", "json"};
 constexpr std::string_view k_on_off[] = {"on", "off"};
+constexpr std::string_view k_angle_values[] = {"rad", "deg"};
 
 const CommandSpec k_commands[] = {
     {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, cmd_help},
@@ -101,6 +107,8 @@ const CommandSpec k_commands[] = {
      k_notation_values, cmd_notation},
     {"format", ":format unicode|ascii|latex|json", "the output format", k_format_values, cmd_format},
     {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
+    {"angles", ":angles rad|deg", "print the angles of euler, angle, rotvec and screw in radians or degrees",
+     k_angle_values, cmd_angles},
 };
 
 const char* k_overview =

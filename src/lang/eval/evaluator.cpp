@@ -67,9 +67,11 @@ Evaluator::Evaluator(Session& session, std::shared_ptr<const diag::Source> sourc
 
 void Evaluator::fail(diag::Span span, std::string message) const { throw EvalError{source_, span, std::move(message)}; }
 
-Value Evaluator::evaluate(const Expr& expr) { return eval(expr); }
+Value Evaluator::evaluate(const Expr& expr) { return eval_marked(expr); }
 
-Value Evaluator::eval(const Expr& expr) {
+Value Evaluator::eval(const Expr& expr) { return decay(eval_marked(expr)); }
+
+Value Evaluator::eval_marked(const Expr& expr) {
   if (session_.interrupt != nullptr && session_.interrupt->load())
     throw EvalError{source_, expr.span, "interrupted", true};
   try {
@@ -231,7 +233,13 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
 // Components by name: x, y, z of a vector; w (the scalar part), x, y, z of a quaternion, as in the
 // tuple (w, x, y, z); and the fields of a record, screw(q̌).angle.
 Value Evaluator::eval_member(const Expr&, const Member& member) {
-  Value object = eval(*member.object);
+  Value object = eval_marked(*member.object);
+  // a component of angles in degrees is an angle in degrees
+  if (std::holds_alternative<Degrees>(object)) return angle_value(eval_member_of(decay(object), member), true);
+  return eval_member_of(std::move(object), member);
+}
+
+Value Evaluator::eval_member_of(Value object, const Member& member) {
   const std::string& n = member.name;
   auto axis = [&]() -> int { return n == "x" ? 0 : n == "y" ? 1 : n == "z" ? 2 : -1; };
   switch (kind_of(object)) {

@@ -31,15 +31,20 @@ struct EvalError {
 class Evaluator {
  public:
   Evaluator(Session& session, std::shared_ptr<const diag::Source> source);
+  // The value of a statement's expression; under :angles deg an angle from euler, angle, rotvec or
+  // screw keeps its mark, to print in degrees.
   Value evaluate(const Expr& expr);
 
  private:
+  // An operand's value: without Degrees marks, which only a statement's own value keeps.
   Value eval(const Expr& expr);
+  Value eval_marked(const Expr& expr);
   Value eval_name(const Expr& expr, const Name& name);
   Value eval_unary(const Expr& expr, const Unary& unary);
   Value eval_binary(const Expr& expr, const Binary& binary);
   Value eval_call(const Expr& expr, const Call& call);
   Value eval_member(const Expr& expr, const Member& member);
+  Value eval_member_of(Value object, const Member& member);
   std::string call_text(const Expr& expr, const Call& call) const;
   Value eval_tuple(const Expr& expr, const Tuple& tuple);
   Value eval_bracket(const Expr& expr, const Bracket& bracket);

@@ -24,6 +24,7 @@ struct Settings {
   Notation notation = Notation::pair;
   OutputFormat format = OutputFormat::unicode;
   bool rationalize = false;  // √2/2 rather than the document's 1/√2
+  bool degrees = false;      // :angles deg — euler, angle, rotvec, screw print their angles in degrees
 };
 
 struct UserFunction {

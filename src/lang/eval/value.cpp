@@ -20,6 +20,7 @@ const char* kind_name(Kind k) {
     case Kind::text: return "string";
     case Kind::record: return "record";
     case Kind::boolean: return "truth value";
+    case Kind::degrees: return "angle";
   }
   return "value";
 }
@@ -34,6 +35,7 @@ number::Context& context_of(const Value& v) {
         else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return x(0).context();
         else if constexpr (std::is_same_v<T, Text>) throw std::logic_error("a string has no number context");
         else if constexpr (std::is_same_v<T, Boolean>) throw std::logic_error("a truth value has no number context");
+        else if constexpr (std::is_same_v<T, Degrees>) return std::visit([](const auto& a) -> number::Context& { return context_of(Value(a)); }, x.angle);
         else if constexpr (std::is_same_v<T, Record>) return context_of(x.fields.at(0).value);
         else return x.context();
       },
@@ -49,7 +51,8 @@ Quaternion to_quaternion(const Value& v) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw TypeError(a_kind(v) + " is not a quaternion");
 }
@@ -57,7 +60,7 @@ Quaternion to_quaternion(const Value& v) {
 DualQuaternion to_dual_quaternion(const Value& v) {
   if (kind_of(v) == Kind::dual_quaternion) return std::get<DualQuaternion>(v);
   if (kind_of(v) == Kind::matrix || kind_of(v) == Kind::text || kind_of(v) == Kind::record ||
-      kind_of(v) == Kind::boolean)
+      kind_of(v) == Kind::boolean || kind_of(v) == Kind::degrees)
     throw TypeError(a_kind(v) + " is not a dual quaternion");
   Quaternion q = to_quaternion(v);
   Quaternion zero = Quaternion::real(q.scalar().zero());
@@ -74,6 +77,7 @@ bool is_exact(const Value& v) {
             if (!x(i).is_exact()) return false;
           return true;
         } else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Boolean>) return true;
+        else if constexpr (std::is_same_v<T, Degrees>) return std::visit([](const auto& a) { return is_exact(Value(a)); }, x.angle);
         else if constexpr (std::is_same_v<T, Record>) {
           for (const Field& f : x.fields)
             if (!is_exact(f.value)) return false;
@@ -97,6 +101,7 @@ Matrix approx(const Matrix& m) {
 }
 Text approx(const Text& t) { return t; }
 Boolean approx(const Boolean& b) { return b; }
+Value approx(const Degrees& d) { return to_approximate(decay(d)); }
 Record approx(const Record& r) {
   Record out;
   for (const Field& f : r.fields) out.fields.push_back(Field{f.name, to_approximate(f.value)});
@@ -108,7 +113,7 @@ Record approx(const Record& r) {
 void check_combinable(const Value& a, const Value& b, const char* what) {
   Kind ka = kind_of(a), kb = kind_of(b);
   bool text = ka == Kind::text || kb == Kind::text || ka == Kind::record || kb == Kind::record ||
-              ka == Kind::boolean || kb == Kind::boolean;
+              ka == Kind::boolean || kb == Kind::boolean || ka == Kind::degrees || kb == Kind::degrees;
   bool matrix = (ka == Kind::matrix) != (kb == Kind::matrix) && ka != Kind::scalar && kb != Kind::scalar;
   if (text || matrix) throw TypeError(std::string("cannot ") + what + " " + a_kind(a) + " and " + a_kind(b));
 }
@@ -136,6 +141,20 @@ Value promoted(const Value& a, const Value& b, QuatOp quat_op, DualOp dual_op) {
 }
 
 }  // namespace
+
+Value decay(Value v) {
+  if (auto* d = std::get_if<Degrees>(&v)) return std::visit([](auto& a) -> Value { return std::move(a); }, d->angle);
+  if (auto* r = std::get_if<Record>(&v))
+    for (Field& f : r->fields) f.value = decay(std::move(f.value));
+  return v;
+}
+
+Value angle_value(const Value& angle, bool degrees) {
+  if (!degrees) return angle;
+  if (kind_of(angle) == Kind::scalar) return Degrees{std::get<Number>(angle)};
+  if (kind_of(angle) == Kind::vector) return Degrees{std::get<Vector3>(angle)};
+  return angle;
+}
 
 Value to_approximate(const Value& v) {
   return std::visit(
@@ -188,7 +207,8 @@ Value negate(const Value& a) {
   return std::visit(
       [](const auto& x) -> Value {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean>)
+        if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean> ||
+                      std::is_same_v<T, Degrees>)
           throw TypeError("cannot negate " + a_kind(Value(x)));
         else if constexpr (std::is_same_v<T, Matrix> || std::is_same_v<T, Vector3>) return T(-x);
         else return -x;
@@ -208,7 +228,8 @@ Value scale(const Number& s, const Value& x) {
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
-        else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean>)
+        else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean> ||
+                           std::is_same_v<T, Degrees>)
           throw TypeError("cannot multiply " + a_kind(Value(v)));
         else return s * v;
       },
@@ -227,7 +248,8 @@ Value inverse(const Value& b) {
     case Kind::matrix:
     case Kind::text:
     case Kind::record:
-    case Kind::boolean: break;
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw TypeError("cannot divide by " + a_kind(b));
 }
@@ -291,7 +313,7 @@ Value power(const Value& a, const Value& b) {
     throw TypeError("a power of " + a_kind(a) + " needs an integer exponent");
   }
   if (kind_of(a) == Kind::matrix || kind_of(a) == Kind::text || kind_of(a) == Kind::record ||
-      kind_of(a) == Kind::boolean)
+      kind_of(a) == Kind::boolean || kind_of(a) == Kind::degrees)
     throw TypeError("cannot raise " + a_kind(a) + " to a power");
   number::Context& ctx = context_of(a);
   if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
@@ -362,7 +384,8 @@ bool duals_equal(const DualQuaternion& p, const DualQuaternion& q) {
 
 }  // namespace
 
-bool compare_equal(const Value& a, const Value& b) {
+bool compare_equal(const Value& a_marked, const Value& b_marked) {
+  Value a = decay(a_marked), b = decay(b_marked);
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::boolean || kb == Kind::boolean) {
     if (ka != kb) throw TypeError("cannot compare " + a_kind(a) + " and " + a_kind(b));

@@ -41,7 +41,14 @@ struct Boolean {
   bool value;
 };
 
-using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record, Boolean>;
+// An angle (or a vector of angles) that euler, angle, rotvec and screw return under :angles deg:
+// the value is in radians as ever, and it prints in degrees, (30°, 45°, 60°). It exists only to be
+// printed: the evaluator strips it (decay) before any operator or function sees the value.
+struct Degrees {
+  std::variant<Number, Vector3> angle;
+};
+
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record, Boolean, Degrees>;
 
 struct Field {
   std::string name;
@@ -49,7 +56,8 @@ struct Field {
 };
 
 enum class Kind {
-  scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6, boolean = 7
+  scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6, boolean = 7,
+  degrees = 8
 };
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
@@ -58,6 +66,11 @@ const char* kind_name(Kind k);
 // With its article, for messages: "a scalar", "a dual quaternion".
 std::string a_kind(Kind k);
 inline std::string a_kind(const Value& v) { return a_kind(kind_of(v)); }
+
+// The value without its Degrees marks (also inside a record's fields).
+Value decay(Value v);
+// `angle` marked to print in degrees when the session's :angles is deg.
+Value angle_value(const Value& angle, bool degrees);
 
 Quaternion to_quaternion(const Value& v);          // scalar, vector or quaternion
 DualQuaternion to_dual_quaternion(const Value& v);  // any kind
