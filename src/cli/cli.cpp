@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -51,6 +54,11 @@ bool read_file(const std::string& path, std::string& text) {
     s << std::cin.rdbuf();
     text = s.str();
     return true;
+  }
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    errno = EISDIR;
+    return false;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -170,8 +178,13 @@ int run(int argc, char** argv) {
   for (auto& f : opt.files) {
     if (session.quit_requested) break;
     std::string text;
+    errno = 0;
     if (!read_file(f, text)) {
-      std::cerr << "quatcalc: cannot read '" << f << "'\n";
+      // the system's reason, as cat and bc give it: "No such file or directory"
+      int reason = errno;
+      std::cerr << "quatcalc: cannot read '" << f << "'";
+      if (reason != 0) std::cerr << ": " << std::strerror(reason);
+      std::cerr << "\n";
       return k_exit_usage;
     }
     execute(f == "-" ? "<stdin>" : f, std::move(text));

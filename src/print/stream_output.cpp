@@ -38,7 +38,7 @@ void StreamOutput::diagnostic(const diag::Source& source, const diag::Diagnostic
     const char* severity = d.severity == diag::Severity::error     ? "error"
                            : d.severity == diag::Severity::warning ? "warning"
                                                                    : "note";
-    write(out_, format_json_diagnostic(severity, d.message, at.line, at.column) + "\n");
+    write(out_, format_json_diagnostic(severity, d.message, source.name(), at.line, at.column) + "\n");
     return;
   }
   write(err_, diag::render(source, d, color_));

@@ -31,7 +31,9 @@ class ValueWriter {
       case Kind::quaternion: return quaternion(std::get<Quaternion>(v));
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
       case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
-      case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::text:
+        if (style_.flavour == Flavour::latex) return "\\text{" + latex_text(std::get<lang::Text>(v).text) + "}";
+        return "\"" + std::get<lang::Text>(v).text + "\"";
       case Kind::degrees: {
         const auto& angle = std::get<lang::Degrees>(v).angle;
         if (const Number* x = std::get_if<Number>(&angle)) return degrees(*x, 0.0);
@@ -47,7 +49,7 @@ class ValueWriter {
         // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
         std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          fields += (fields.empty() ? "" : ", ") + f.name + ": " + value(f.value);
+          fields += (fields.empty() ? "" : ", ") + field_name(f.name) + ": " + value(f.value);
         return open() + fields + close();
       }
     }
@@ -77,6 +79,29 @@ class ValueWriter {
 
   std::string scalar(const Number& x, double scale) const {
     return format_scalar(form(x, scale), ScalarStyle{style_.flavour, style_.mark_approximate});
+  }
+
+  // A record's field name: upright text in LaTeX, not a product of italic variables.
+  std::string field_name(const std::string& name) const {
+    return style_.flavour == Flavour::latex ? "\\text{" + latex_text(name) + "}" : name;
+  }
+
+  // Text inside \text{…}: LaTeX's special characters escaped.
+  static std::string latex_text(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+      switch (c) {
+        case '\\': out += "\\textbackslash{}"; break;
+        case '~': out += "\\textasciitilde{}"; break;
+        case '^': out += "\\textasciicircum{}"; break;
+        case '#': case '$': case '%': case '&': case '_': case '{': case '}':
+          out += '\\';
+          out += c;
+          break;
+        default: out += c;
+      }
+    }
+    return out;
   }
 
   // An angle x in radians as x/(π/180) degrees: 30°, -45°, and (45/2)° where the number is more than
@@ -160,19 +185,24 @@ class ValueWriter {
     static const char* units[] = {"", "i", "j", "k"};
     auto c = q.components();
     std::string out;
+    // LaTeX marks a rounded sum once, in front, not each coefficient inside it
+    const bool mark_once = style_.flavour == Flavour::latex && style_.mark_approximate;
+    const ScalarStyle term_style{style_.flavour, style_.mark_approximate && !mark_once};
+    bool any_approximate = false;
     for (int n = 0; n < 4; ++n) {
       if (is_zero(c[n], scale)) continue;
       number::Form f = form(c[n], scale);
+      any_approximate = any_approximate || rounded(f);
       bool negative = f.is_negative();
       if (negative) f = negated(std::move(f));
       std::string term;
       bool unit_coefficient = f.kind == number::Form::Kind::integer && f.text == "1";
       if (n == 0) {
-        term = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+        term = format_scalar(f, term_style);
       } else if (unit_coefficient) {
         term = units[n];
       } else {
-        std::string coefficient = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+        std::string coefficient = format_scalar(f, term_style);
         // a coefficient that is itself a sum needs parentheses to stay one factor
         if (f.kind == number::Form::Kind::add) coefficient = open() + coefficient + close();
         // "1/√2 i" reads back by implicit multiplication after a number; "π i" would not
@@ -188,7 +218,15 @@ class ValueWriter {
       else
         out += (negative ? " - " : " + ") + term;
     }
-    return out.empty() ? "0" : out;
+    if (out.empty()) return "0";
+    return mark_once && any_approximate ? "\\approx " + out : out;
+  }
+
+  static bool rounded(const number::Form& f) {
+    if (f.approximate) return true;
+    for (const number::Form& a : f.args)
+      if (rounded(a)) return true;
+    return false;
   }
 
   static number::Form negated(number::Form f) {
@@ -313,8 +351,10 @@ std::string format_json(const lang::Value& value, const Style& style) {
          ", \"value\": " + numbers + "}";
 }
 
-std::string format_json_diagnostic(std::string_view severity, std::string_view message, int line, int column) {
-  return std::string("{").append(json_string(severity)) + ": " + json_string(message) + ", \"line\": " + std::to_string(line) +
+std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,
+                                   int line, int column) {
+  return std::string("{").append(json_string(severity)) + ": " + json_string(message) +
+         ", \"source\": " + json_string(source) + ", \"line\": " + std::to_string(line) +
          ", \"column\": " + std::to_string(column) + "}";
 }
 

@@ -30,8 +30,10 @@ std::string format_value(const lang::Value& value, const Style& style);
 
 // {"type": …, "text": …, "exact": …, "value": …}, no newline.
 std::string format_json(const lang::Value& value, const Style& style);
-// {"error": …, "line": L, "column": C}, no newline; `severity` is "error", "warning" or "note".
-std::string format_json_diagnostic(std::string_view severity, std::string_view message, int line, int column);
+// {"error": …, "source": NAME, "line": L, "column": C}, no newline; `severity` is "error",
+// "warning" or "note"; the source is "-e", a FILE, "<stdin>" or a REPL entry "[N]".
+std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,
+                                   int line, int column);
 // A JSON string literal, quotes included.
 std::string json_string(std::string_view text);
 

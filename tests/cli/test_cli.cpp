@@ -79,11 +79,11 @@ TEST_CASE("exit status 2 for usage errors", "[cli]") {
   CHECK(quatcalc({"-e"}).status == 2);
   auto r = quatcalc({"/nonexistent/file.qc"});
   CHECK(r.status == 2);
-  CHECK(r.err == "quatcalc: cannot read '/nonexistent/file.qc'\n");
+  CHECK(r.err == "quatcalc: cannot read '/nonexistent/file.qc': No such file or directory\n");
   // after --, a name that looks like an option is a file
   r = quatcalc({"--", "--version"});
   CHECK(r.status == 2);
-  CHECK(r.err == "quatcalc: cannot read '--version'\n");
+  CHECK(r.err == "quatcalc: cannot read '--version': No such file or directory\n");
 }
 
 TEST_CASE("help and version flags", "[cli]") {
@@ -106,7 +106,7 @@ TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {
         "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0]}\n"
         "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, 1, 0]}\n"
         "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977}\n"
-        "{\"error\": \"division by zero\", \"line\": 1, \"column\": 48}\n");
+        "{\"error\": \"division by zero\", \"source\": \"-e\", \"line\": 1, \"column\": 48}\n");
   CHECK(r.err.empty());
   r = quatcalc({"--format", "json", "-e", "cos(π/4)"});
   CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757}\n");
@@ -181,4 +181,34 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
   CHECK(r.out == "π/8\n");
   r = quatcalc({"--angles", "grad", "-e", "1"});
   CHECK(r.status == 2);
+}
+
+TEST_CASE("LaTeX: record fields and strings are upright text, and a rounded sum is marked once", "[cli]") {
+  auto r = quatcalc({"--format", "latex", "-e", "screw(trans([0, 0, 1])); \"Z_Y\""});
+  CHECK(r.out ==
+        "\\left(\\text{axis}: \\left(0, 0, 1\\right), \\text{angle}: 0, \\text{displacement}: 1, "
+        "\\text{moment}: \\left(0, 0, 0\\right)\\right)\n"
+        "\\text{Z\\_Y}\n");
+  r = quatcalc({"--format", "latex", "--notation", "sum", "-e", "approx(1/4 + k/2); 1/3 + √2 i"});
+  CHECK(r.out == "\\approx 0.25 + 0.5 k\n\\frac{1}{3} + \\sqrt{2} i\n");
+}
+
+TEST_CASE("an unreadable FILE is named with the system's reason", "[cli]") {
+  auto r = quatcalc({"/tmp"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot read '/tmp': Is a directory\n");
+}
+
+TEST_CASE("JSON diagnostics name their source; a warning comes before the value it concerns", "[cli]") {
+  std::string f = temp_file("second.qc", "\n1/0\n");
+  auto r = quatcalc({"--format", "json", "-e", "1/0", f});
+  CHECK(r.status == 1);
+  CHECK(r.out == "{\"error\": \"division by zero\", \"source\": \"-e\", \"line\": 1, \"column\": 3}\n"
+                 "{\"error\": \"division by zero\", \"source\": \"" + f + "\", \"line\": 2, \"column\": 3}\n");
+  std::remove(f.c_str());
+  // euler at gimbal lock warns; the warning is first in JSON and on stderr before the value on stdout
+  r = quatcalc({"--format", "json", "-e", "euler(rot([0, 1, 0], π/2), \"ZYX\")"});
+  REQUIRE(r.out.find('\n') != std::string::npos);
+  CHECK(r.out.substr(0, r.out.find('\n')).starts_with("{\"warning\": \"gimbal lock"));
+  CHECK(r.out.find("{\"type\": \"vector\"") > r.out.find("{\"warning\""));
 }

@@ -265,3 +265,14 @@ TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians
                                            "(axis: (0, 0, 1), angle: 120°, displacement: 1, moment: (0, 0, 0))",
                                            "e = (10°, -20°, 30°)", "(10°, -20°, 30°)", "π/60"});
 }
+
+TEST_CASE(":help NAME keeps a matrix example's rows aligned; :help constants is aligned with spaces", "[eval][help]") {
+  CHECK(qc::lang::help_text("matrix").find("  example:    matrix(rot([0, 0, 1], π/2))\n"
+                                           "              [[0, -1, 0],\n"
+                                           "               [1, 0, 0],\n"
+                                           "               [0, 0, 1]]\n") != std::string::npos);
+  std::string constants = qc::lang::help_text("constants");
+  CHECK(constants.find('\t') == std::string::npos);
+  CHECK(constants.find("  pi   π, exact\n") == 0);
+  CHECK(constants.find("\n  ans  the value of the last expression\n") != std::string::npos);
+}

@@ -235,9 +235,15 @@ std::string help_text(std::string_view topic) {
     return s;
   }
   if (const Builtin* b = find_builtin(topic)) {
+    // a result of several lines (a matrix) keeps its rows under its first one
+    const std::string indent(14, ' ');
+    std::string result;
+    for (char c : b->result) {
+      result += c;
+      if (c == '\n') result += indent;
+    }
     return std::string(b->signature) + " — " + std::string(b->summary) + "\n  definition: " +
-           std::string(b->definition) + "\n  example:    " + std::string(b->example) + "\n              " +
-           std::string(b->result) + "\n";
+           std::string(b->definition) + "\n  example:    " + std::string(b->example) + "\n" + indent + result + "\n";
   }
   if (const Constant* c = find_constant(topic)) return std::string(c->name) + " — " + std::string(c->summary) + "\n";
   if (topic == "ans") return "ans — the value of the last expression statement\n";

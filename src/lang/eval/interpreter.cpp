@@ -26,25 +26,32 @@ class Runner {
       report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
       for (const EvalNote& n : e.notes) report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
     }
-    for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, stmt.span, std::move(w));
+    report_warnings(stmt.span);
+  }
+
+ private:
+  // The warnings raised while the statement ran; an expression statement reports them before its
+  // value, so that they come first in every format and on both streams.
+  void report_warnings(diag::Span span) {
+    for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, span, std::move(w));
     session_.warnings.clear();
     if (session_.context.numeric_decisions > 0) {
-      report(*source_, diag::Severity::warning, stmt.span,
-             "Calcium could not decide whether a value is zero; quatcalc took it as zero because it is "
-             "below 2^-512 in magnitude");
+      report(*source_, diag::Severity::warning, span,
+             "exact arithmetic could not decide whether a value is zero; quatcalc took it as zero because "
+             "it is below 2^-512 in magnitude");
       session_.context.numeric_decisions = 0;
     }
   }
 
- private:
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
     out_.diagnostic(source, diag::Diagnostic{severity, span, std::move(message)});
     if (severity == diag::Severity::error) ++errors;
   }
 
-  void run(Stmt&, ExprStmt& s) {
+  void run(Stmt& stmt, ExprStmt& s) {
     Value v = Evaluator(session_, source_).evaluate(*s.expr);
     session_.ans = v;
+    report_warnings(stmt.span);
     out_.value(v);
   }
 
