@@ -212,3 +212,11 @@ TEST_CASE("JSON diagnostics name their source; a warning comes before the value 
   CHECK(r.out.substr(0, r.out.find('\n')).starts_with("{\"warning\": \"gimbal lock"));
   CHECK(r.out.find("{\"type\": \"vector\"") > r.out.find("{\"warning\""));
 }
+
+TEST_CASE("option --format ascii: :help is ASCII only", "[cli]") {
+  auto r = quatcalc({"--format", "ascii", "-e", ":help sqrt"});
+  CHECK(r.out == "sqrt(x) - square root of a scalar x >= 0 (also written sqrt(x))\n"
+                 "  definition: sqrt(x)\n"
+                 "  example:    sqrt(8)\n"
+                 "              2sqrt(2)\n");
+}

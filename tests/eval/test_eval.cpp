@@ -2,6 +2,7 @@
 // their errors, through lang::run with a capturing Output.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -275,4 +276,30 @@ TEST_CASE(":help NAME keeps a matrix example's rows aligned; :help constants is 
   CHECK(constants.find('\t') == std::string::npos);
   CHECK(constants.find("  pi   π, exact\n") == 0);
   CHECK(constants.find("\n  ans  the value of the last expression\n") != std::string::npos);
+}
+
+TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character left unspelt", "[eval][help]") {
+  std::vector<std::string> topics{"", "syntax", "types", "conventions", "functions", "constants", "commands", "ans"};
+  for (const auto& b : qc::lang::builtins()) topics.emplace_back(b.name);
+  for (const auto& c : qc::lang::constants()) topics.emplace_back(c.name);
+  for (const auto& c : qc::lang::commands()) topics.emplace_back(c.name);
+  for (const std::string& t : topics) {
+    INFO(":help " << t);
+    std::string unicode = qc::lang::help_text(t), ascii = qc::lang::help_text(t, true);
+    REQUIRE(!ascii.empty());
+    CHECK(std::all_of(ascii.begin(), ascii.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; }));
+    CHECK(std::count(ascii.begin(), ascii.end(), '?') == std::count(unicode.begin(), unicode.end(), '?'));
+  }
+  CHECK(qc::lang::help_text("rot", true) ==
+        "rot(axis, theta) - the unit quaternion rotating by theta about axis (normalised)\n"
+        "  definition: q = (cos theta/2, sin theta/2 v^)\n"
+        "  example:    rot([0, 0, 1], pi/2)\n"
+        "              (1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
+  // the columns of a table stay aligned after spelling: rot's summary starts where re's does
+  std::string functions = qc::lang::help_text("functions", true);
+  auto column = [&](const std::string& head) {
+    std::size_t line = functions.find("\n  " + head);
+    return functions.find_first_not_of(' ', functions.find(' ', line + 3 + head.size())) - line;
+  };
+  CHECK(column("rot(axis, theta)") == column("re(q)"));
 }

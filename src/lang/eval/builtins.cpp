@@ -399,7 +399,7 @@ const Builtin k_builtins[] = {
      "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
     {"dot", 2, 2, "dot(a, b)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
      "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
-    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors (also written a × b)", "v × u",
+    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors or pure quaternions (also written a × b)", "v × u",
      "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
     {"rot", 2, 2, "rot(axis, θ)", "the unit quaternion rotating by θ about axis (normalised)",
      "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},

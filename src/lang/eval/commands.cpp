@@ -2,6 +2,8 @@
 #include "lang/eval/commands.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <utility>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
@@ -16,9 +18,9 @@ void expect_args(const std::vector<std::string>& args, std::size_t min, std::siz
     throw CommandError("usage: " + std::string(usage), args.size() > max ? static_cast<int>(max) : -1);
 }
 
-void cmd_help(Session&, const std::vector<std::string>& args, Output& out) {
+void cmd_help(Session& s, const std::vector<std::string>& args, Output& out) {
   expect_args(args, 0, 1, ":help [TOPIC]");
-  std::string text = help_text(args.empty() ? "" : args[0]);
+  std::string text = help_text(args.empty() ? "" : args[0], s.settings.format == OutputFormat::ascii);
   if (text.empty()) throw CommandError("no help for '" + args[0] + "'; :help lists the topics", 0);
   out.text(text);
 }
@@ -172,6 +174,61 @@ constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "func
 
 std::span<const std::string_view> help_topics() { return k_topics; }
 
+std::string ascii_text(std::string_view text) {
+  // longest spellings first: "⁻¹" before "⁻", "ℝ³" before "ℝ"
+  static const std::pair<std::string_view, std::string_view> spellings[] = {
+      {"⁻¹", "^-1"}, {"ℝ³", "R^3"}, {"°", "deg"},   {"±", "+-"},     {"²", "^2"},  {"³", "^3"},  {"·", "*"},
+      {"¹", "1"},    {"×", "x"},    {"\u0302", "^"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
+      {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
+      {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
+      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},
+  };
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += text[i++];
+      continue;
+    }
+    std::string_view rest = text.substr(i);
+    if (rest.starts_with("√")) {
+      // √x is sqrt(x); √(…) is sqrt(…)
+      i += std::string_view("√").size();
+      out += "sqrt";
+      if (i < text.size() && text[i] == '(') continue;
+      std::string operand;
+      while (i < text.size()) {
+        std::string_view r = text.substr(i);
+        if (r.starts_with("π")) {
+          operand += "pi";
+          i += std::string_view("π").size();
+        } else if (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '.') {
+          operand += text[i++];
+        } else {
+          break;
+        }
+      }
+      out += "(" + operand + ")";
+      continue;
+    }
+    bool found = false;
+    for (const auto& [glyph, ascii] : spellings) {
+      if (rest.starts_with(glyph)) {
+        out += ascii;
+        i += glyph.size();
+        found = true;
+        break;
+      }
+    }
+    if (found) continue;
+    out += '?';
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
+
 namespace {
 
 // The column the summaries of :help commands and :help constants start in.
@@ -192,8 +249,15 @@ std::size_t display_width(std::string_view text) {
 
 }  // namespace
 
-std::string help_text(std::string_view topic) {
+std::string help_text(std::string_view topic, bool ascii) {
+  // the cells of the tables are spelt first, so that their columns line up in ASCII too
+  auto spelt = [&](std::string_view text) { return ascii ? ascii_text(text) : std::string(text); };
   if (!topic.empty() && topic[0] == ':') topic.remove_prefix(1);
+  if (ascii) {
+    std::string text = help_text(topic, false);
+    bool table = topic == "functions" || topic == "constants" || topic == "commands";
+    if (!table) return ascii_text(text);
+  }
   if (topic.empty()) return k_overview;
   if (topic == "syntax") return k_syntax;
   if (topic == "types") return k_types;
@@ -201,7 +265,7 @@ std::string help_text(std::string_view topic) {
   if (topic == "functions") {
     // by topic, the columns aligned by what a terminal shows
     std::size_t column = 0;
-    for (const auto& b : builtins()) column = std::max(column, display_width(b.signature) + 2);
+    for (const auto& b : builtins()) column = std::max(column, display_width(spelt(b.signature)) + 2);
     std::string s;
     for (const BuiltinGroup& g : builtin_groups()) {
       if (!s.empty()) s += '\n';
@@ -211,8 +275,8 @@ std::string help_text(std::string_view topic) {
         names.remove_prefix(std::min(names.size(), name.size() + 1));
         const Builtin* b = find_builtin(name);
         if (b == nullptr) continue;
-        s += "  " + std::string(b->signature) + std::string(column - display_width(b->signature), ' ') +
-             std::string(b->summary) + "\n";
+        std::string signature = spelt(b->signature);
+        s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b->summary) + "\n";
       }
     }
     return s;
@@ -221,8 +285,10 @@ std::string help_text(std::string_view topic) {
     std::size_t column = 5;  // "ans" and two spaces
     for (const auto& c : constants()) column = std::max(column, display_width(c.name) + 2);
     std::string s;
-    for (const auto& c : constants())
-      s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + std::string(c.summary) + "\n";
+    for (const auto& c : constants()) {
+      if (ascii && spelt(c.name) != c.name) continue;  // π and ε: pi and eps are listed
+      s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + spelt(c.summary) + "\n";
+    }
     return s + "  ans" + std::string(column - 3, ' ') + "the value of the last expression\n";
   }
   if (topic == "commands") {
@@ -230,7 +296,7 @@ std::string help_text(std::string_view topic) {
     for (const auto& c : k_commands) {
       std::string usage(c.usage);
       s += "  " + usage + std::string(usage.size() < k_column ? k_column - usage.size() : 1, ' ') +
-           std::string(c.summary) + "\n";
+           spelt(c.summary) + "\n";
     }
     return s;
   }

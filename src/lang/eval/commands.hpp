@@ -34,7 +34,12 @@ const CommandSpec* find_command(std::string_view name);
 // The :help topics that are not the name of a function, constant or command.
 std::span<const std::string_view> help_topics();
 
-// The text of :help TOPIC (empty topic: the overview); empty if there is no such topic.
-std::string help_text(std::string_view topic);
+// The text of :help TOPIC (empty topic: the overview); empty if there is no such topic. With
+// `ascii`, in ASCII only (--format ascii), the tables' columns still aligned.
+std::string help_text(std::string_view topic, bool ascii = false);
+
+// Text in ASCII only: √x as sqrt(x), π as pi, ε as eps, θ as theta, ⁻¹ as ^-1, − and — as -, ⟨ ⟩
+// as < >, and so on; a character without a spelling becomes '?'.
+std::string ascii_text(std::string_view text);
 
 }  // namespace qc::lang
