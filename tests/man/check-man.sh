@@ -17,7 +17,9 @@
 #       "$ " line or .EE, must be exactly what it writes to stdout and stderr together. Lines
 #       "> ENTRY" (continued by "... " lines) are the entries of one session: the block's entries
 #       run as one -e program and the other lines are its whole output. Blocks with neither are
-#       not examples (the JSON schema, the diagnostic layout).
+#       not examples (the JSON schema, the diagnostic layout). An example in the prose ("π + 1
+#       prints 1 + π") is checked by a roff comment under it, '.\" prints: ENTRY => OUTPUT': the
+#       entry run as a -e program must print exactly that one line.
 #
 # Exit status 0 when the check passes, 1 when it fails, 77 (CTest's SKIP_RETURN_CODE) when lint
 # finds no groff. POSIX sh, sed and awk only: a fresh Debian machine may have no python3.
@@ -220,6 +222,14 @@ extract_examples() {
       printf "" > (file ".exp"); printf "" > (file ".cmd")
     }
     function emit(what, text) { printf "%s\n", text > (file what) }
+    /^\.\\" prints: / {                                  # a claim of the prose, checked
+      line = $0; sub(/^\.\\" prints: /, "", line)
+      p = index(line, " => ")
+      if (p == 0) { fail("a \"prints:\" comment without \" => \": " line); next }
+      if (index(line, "\\") > 0) { fail("unknown escape in a \"prints:\" comment: " line); next }
+      gsub(bs, "\\", line)
+      start("session"); emit(".cmd", substr(line, 1, p - 1)); emit(".exp", substr(line, p + 4)); next
+    }
     /^\.EX/ { inside = 1; block = ""; continued = 0; next }
     /^\.EE/ { inside = 0; next }
     !inside { next }
