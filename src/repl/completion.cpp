@@ -96,12 +96,10 @@ Completion complete(const lang::Session& session, std::string_view line, std::si
     command = command.substr(0, command.find_first_of(" \t"));
     if (before.find_first_not_of(" \t", first + 1 + command.size()) != std::string_view::npos) return result;
     const lang::CommandSpec* spec = lang::find_command(command);
-    if (spec != nullptr && !spec->values.empty()) {
+    if (command != "help") {
+      if (spec == nullptr || spec->values.empty()) return result;
       for (std::string_view v : spec->values) names.emplace(v, Kind::topic);
-    } else if (command != "help") {
-      return result;
-    }
-    if (command == "help") {
+    } else {
       for (const auto& b : lang::builtins())
         if (is_ascii_name(b.name)) names.emplace(b.name, Kind::topic);
       for (const auto& c : lang::constants())

@@ -1,6 +1,7 @@
 // Tab completion, apart from readline so that it can be tested as a function: given the line and
 // the word being completed, the names that fit, read from the same registries the evaluator uses
-// (built-in functions and constants, :commands) and from the session (variables, user functions).
+// (built-in functions and constants, :commands, the words a :command takes, euler's sequences) and
+// from the session (variables, user functions).
 //
 // Only ASCII names are offered: π and ε are one keystroke's worth of text that no ASCII prefix
 // leads to, and their spellings pi and eps are in the list.
