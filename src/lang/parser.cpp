@@ -134,6 +134,7 @@ class Parser {
 
   Stmt statement_or_invalid(bool& incomplete) {
     const std::size_t first = pos_;
+    statement_first_ = first;
     depth_ = 0;
     previous_ = nullptr;
     try {
@@ -240,8 +241,16 @@ class Parser {
       case TokenKind::right_bracket: fail(next.span, "unexpected '" + std::string(next.text) + "'");
       case TokenKind::equals:
         fail(next.span, "unexpected '=': only a name or a function head f(x, ...) can be assigned");
-      default: expected("an operator or end of statement", next);
+      default: expected("an operator or end of statement", next, command_hint());
     }
+  }
+
+  // "help rot", "quit now": a :command typed without its ':'.
+  std::string_view command_hint() {
+    const Token& first = tokens_.at(statement_first_);
+    const bool command_word =
+        first.kind == TokenKind::identifier && (first.text == "help" || first.text == "quit" || first.text == "exit");
+    return command_word ? "; commands start with ':' (:help, :quit)" : "";
   }
 
   // Skips the rest of a failed statement, up to ';', a newline outside brackets or the end.
@@ -530,6 +539,7 @@ class Parser {
   const diag::Source& source_;
   TokenStream tokens_;
   std::size_t pos_ = 0;
+  std::size_t statement_first_ = 0;  // the current statement's first token
   int depth_ = 0;                    // brackets open in the current statement
   int nesting_ = 0;                  // see max_nesting
   const Token* previous_ = nullptr;  // the last token the current statement consumed

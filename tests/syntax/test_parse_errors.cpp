@@ -252,3 +252,11 @@ TEST_CASE("errors: trees are limited to 1000 levels of operations", "[errors][li
   // A chain over many lines inside brackets: no line is long, the tree would be.
   CHECK(located(std::string("(1").append(repeat("\n+1", 5000)).append(")")) == "1001:1 expression too complex (more than 1000 nested operations)");
 }
+
+TEST_CASE("errors: a :command typed without its ':' gets a hint", "[errors]") {
+  CHECK(located("help rot") ==
+        "1:6 expected an operator or end of statement, found name 'rot'; commands start with ':' (:help, :quit)");
+  CHECK(located("x = 1; exit now") ==
+        "1:13 expected an operator or end of statement, found name 'now'; commands start with ':' (:help, :quit)");
+  CHECK(located("helpme rot") == "1:8 expected an operator or end of statement, found name 'rot'");
+}
