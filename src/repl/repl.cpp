@@ -51,11 +51,8 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
   std::unique_ptr<LineReader> reader =
       options.line_editing ? make_readline_reader(signals, session, history, options.history_size, options.color)
                            : make_plain_reader(signals, options.color);
-  if (!options.banner.empty()) {
-    std::fputs(options.banner.c_str(), stdout);
-    std::fputs("\n", stdout);
-    std::fflush(stdout);
-  }
+  // as text of the session's format: with --format json a {"text": …} line like :help's
+  if (!options.banner.empty()) out.text(options.banner + "\n");
   int entry_number = 1;  // of the entry being read; blank entries are not counted
   // An entry still inside an open bracket runs nothing yet (false): the loop reads another line.
   auto run_entry = [&](const std::string& entry, bool stop_if_incomplete) {
