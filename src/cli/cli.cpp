@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -22,12 +25,14 @@ namespace qc::cli {
 namespace {
 
 constexpr int k_exit_usage = 2;
+constexpr const char* k_version = "0.1.0";
 
 struct Options {
   std::vector<std::string> expressions;
   std::vector<std::string> files;
   std::string format = "unicode";
   std::string notation = "pair";
+  std::string angles = "rad";
   int digits = 15;
   std::string exact = "budget";
   bool approx = false;
@@ -50,6 +55,11 @@ bool read_file(const std::string& path, std::string& text) {
     s << std::cin.rdbuf();
     text = s.str();
     return true;
+  }
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    errno = EISDIR;
+    return false;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -79,7 +89,7 @@ int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
 int run(int argc, char** argv) {
   Options opt;
   CLI::App app{"quatcalc — an exact calculator for quaternions and dual quaternions", "quatcalc"};
-  app.set_version_flag("--version", std::string("quatcalc 0.1.0 (") + number::engine_version() + ")");
+  app.set_version_flag("--version", std::string("quatcalc ") + k_version + " (" + number::engine_version() + ")");
   app.add_option("-e,--expression", opt.expressions, "evaluate STMTS (repeatable; run before FILEs)")
       ->type_name("STMTS")
       ->allow_extra_args(false);
@@ -98,6 +108,9 @@ int run(int argc, char** argv) {
   app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
       ->check(CLI::IsMember({"pair", "sum"}))
       ->option_text("pair|sum");
+  app.add_option("--angles", opt.angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
+      ->check(CLI::IsMember({"rad", "deg"}))
+      ->option_text("rad|deg");
   app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
   app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
   app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
@@ -129,6 +142,7 @@ int run(int argc, char** argv) {
   session.context.set_digits(opt.digits);
   session.context.limits.strict = opt.exact == "strict";
   session.settings.rationalize = opt.rationalize;
+  session.settings.degrees = opt.angles == "deg";
   session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
   session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii
                             : opt.format == "latex" ? lang::OutputFormat::latex
@@ -154,6 +168,8 @@ int run(int argc, char** argv) {
       ro.history = !opt.no_history && !opt.interactive;
       ro.line_editing = stdin_terminal && !opt.interactive;
       ro.color = color_wanted(STDOUT_FILENO);
+      if (stdin_terminal)
+        ro.banner = std::string("quatcalc ") + k_version + ", exact quaternions. :help for help, :quit or Ctrl-D to leave.";
       return repl::run(session, ro);
     }
     std::string text;
@@ -168,8 +184,13 @@ int run(int argc, char** argv) {
   for (auto& f : opt.files) {
     if (session.quit_requested) break;
     std::string text;
+    errno = 0;
     if (!read_file(f, text)) {
-      std::cerr << "quatcalc: cannot read '" << f << "'\n";
+      // the system's reason, as cat and bc give it: "No such file or directory"
+      int reason = errno;
+      std::cerr << "quatcalc: cannot read '" << f << "'";
+      if (reason != 0) std::cerr << ": " << std::strerror(reason);
+      std::cerr << "\n";
       return k_exit_usage;
     }
     execute(f == "-" ? "<stdin>" : f, std::move(text));

@@ -46,6 +46,9 @@ bool wants_operand(TokenKind kind) {
     case TokenKind::caret:
     case TokenKind::sqrt:
     case TokenKind::equals:
+    case TokenKind::equal_equal:
+    case TokenKind::not_equal:
+    case TokenKind::tilde_equal:
     case TokenKind::comma: return true;
     default: return false;
   }
@@ -70,6 +73,15 @@ std::string describe(const Token& token) {
     case TokenKind::newline: return "end of line";
     case TokenKind::end_of_input: return "end of input";
     default: return "'" + std::string(token.text) + "'";
+  }
+}
+
+std::optional<BinaryOp> comparison_op(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::equal_equal: return BinaryOp::eq;
+    case TokenKind::not_equal: return BinaryOp::ne;
+    case TokenKind::tilde_equal: return BinaryOp::same_rotation;
+    default: return std::nullopt;
   }
 }
 
@@ -122,6 +134,7 @@ class Parser {
 
   Stmt statement_or_invalid(bool& incomplete) {
     const std::size_t first = pos_;
+    statement_first_ = first;
     depth_ = 0;
     previous_ = nullptr;
     try {
@@ -228,8 +241,16 @@ class Parser {
       case TokenKind::right_bracket: fail(next.span, "unexpected '" + std::string(next.text) + "'");
       case TokenKind::equals:
         fail(next.span, "unexpected '=': only a name or a function head f(x, ...) can be assigned");
-      default: expected("an operator or end of statement", next);
+      default: expected("an operator or end of statement", next, command_hint());
     }
+  }
+
+  // "help rot", "quit now": a :command typed without its ':'.
+  std::string_view command_hint() {
+    const Token& first = tokens_.at(statement_first_);
+    const bool command_word =
+        first.kind == TokenKind::identifier && (first.text == "help" || first.text == "quit" || first.text == "exit");
+    return command_word ? "; commands start with ':' (:help, :quit)" : "";
   }
 
   // Skips the rest of a failed statement, up to ';', a newline outside brackets or the end.
@@ -251,8 +272,25 @@ class Parser {
   }
 
   Parsed expression() {
-    // grammar: expression ::= sum
-    return sum();
+    // grammar: expression ::= comparison
+    return comparison();
+  }
+
+  Parsed comparison() {
+    // grammar: comparison ::= sum [ ( '==' | '!=' | '~=' ) sum ]
+    // Not associative: a == b == c would compare a truth value with c.
+    Parsed lhs = sum();
+    const Token& op = peek();
+    const std::optional<BinaryOp> kind = comparison_op(op.kind);
+    if (!kind) return lhs;
+    advance();
+    Parsed rhs = sum();
+    const Token& next = peek();
+    if (comparison_op(next.kind)) {
+      fail(next.span, "comparisons do not chain: '" + std::string(next.text) + "' after '" + std::string(op.text) +
+                          "' needs parentheses");
+    }
+    return binary(*kind, std::move(lhs), std::move(rhs), op);
   }
 
   Parsed sum() {
@@ -334,14 +372,28 @@ class Parser {
   }
 
   Parsed prefix() {
-    // grammar: prefix ::= '√' prefix | primary
+    // grammar: prefix ::= '√' prefix | member
     const Token& op = peek();
-    if (op.kind != TokenKind::sqrt) return primary();
+    if (op.kind != TokenKind::sqrt) return member();
     advance();
     const Nesting nesting(*this, op);
     Parsed operand = prefix();
     const diag::Span span = join(op.span, operand.expr->span);
     return make(span, Unary{UnaryOp::sqrt, std::move(operand.expr)}, operand.height, op);
+  }
+
+  Parsed member() {
+    // grammar: member ::= primary { '.' identifier }
+    Parsed object = primary();
+    while (peek().kind == TokenKind::period) {
+      advance();
+      const Token& name = peek();
+      if (name.kind != TokenKind::identifier) expected("a component name after '.' (x, y, z, w or a field)", name);
+      advance();
+      const diag::Span span = join(object.expr->span, name.span);
+      object = make(span, Member{std::move(object.expr), std::string(name.text), name.span}, object.height, name);
+    }
+    return object;
   }
 
   Parsed primary() {
@@ -446,10 +498,15 @@ class Parser {
     return make(span, Binary{op, std::move(lhs.expr), std::move(rhs.expr), implicit}, height, at);
   }
 
-  // The current token; inside brackets a newline is whitespace and is stepped over. An error token
-  // becomes the statement's diagnostic here, so every lexer error is reported where it stands.
+  // Whether the statement so far ends in an operator that wants an operand ("1 +", "x ="): the
+  // statement goes on past a line break, as inside a bracket.
+  bool continues() const { return previous_ != nullptr && wants_operand(previous_->kind); }
+
+  // The current token; inside brackets and after an operator a newline is whitespace and is stepped
+  // over. An error token becomes the statement's diagnostic here, so every lexer error is reported
+  // where it stands.
   const Token& peek() {
-    while (depth_ > 0 && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
+    while ((depth_ > 0 || continues()) && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
     const Token& token = tokens_.at(pos_);
     if (token.kind == TokenKind::error) fail(token.span, token.message);
     return token;
@@ -472,7 +529,7 @@ class Parser {
     const bool at_end = found.kind == TokenKind::newline || found.kind == TokenKind::end_of_input;
     const diag::Span span = at_end ? diag::Span{found.span.begin, found.span.begin} : found.span;
     throw SyntaxError{{diag::Severity::error, span, "expected " + what + ", found " + describe(found) + std::string(hint)},
-                      found.kind == TokenKind::end_of_input && depth_ > 0};
+                      found.kind == TokenKind::end_of_input && (depth_ > 0 || continues())};
   }
 
   [[noreturn]] void fail(diag::Span span, std::string message) {
@@ -482,6 +539,7 @@ class Parser {
   const diag::Source& source_;
   TokenStream tokens_;
   std::size_t pos_ = 0;
+  std::size_t statement_first_ = 0;  // the current statement's first token
   int depth_ = 0;                    // brackets open in the current statement
   int nesting_ = 0;                  // see max_nesting
   const Token* previous_ = nullptr;  // the last token the current statement consumed

@@ -31,12 +31,24 @@ class ValueWriter {
       case Kind::quaternion: return quaternion(std::get<Quaternion>(v));
       case Kind::dual_quaternion: return dual_quaternion(std::get<DualQuaternion>(v));
       case Kind::matrix: return matrix(std::get<lang::Matrix>(v));
-      case Kind::text: return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::text:
+        if (style_.flavour == Flavour::latex) return "\\text{" + latex_text(std::get<lang::Text>(v).text) + "}";
+        return "\"" + std::get<lang::Text>(v).text + "\"";
+      case Kind::degrees: {
+        const auto& angle = std::get<lang::Degrees>(v).angle;
+        if (const Number* x = std::get_if<Number>(&angle)) return degrees(*x);
+        const Vector3& x = std::get<Vector3>(angle);
+        return open() + degrees(x(0)) + ", " + degrees(x(1)) + ", " + degrees(x(2)) + close();
+      }
+      case Kind::boolean: {
+        const char* word = std::get<lang::Boolean>(v).value ? "true" : "false";
+        return style_.flavour == Flavour::latex ? std::string("\\text{") + word + "}" : std::string(word);
+      }
       case Kind::record: {
         // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
         std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          fields += (fields.empty() ? "" : ", ") + f.name + ": " + value(f.value);
+          fields += (fields.empty() ? "" : ", ") + field_name(f.name) + ": " + value(f.value);
         return open() + fields + close();
       }
     }
@@ -59,6 +71,41 @@ class ValueWriter {
     return format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
   }
   std::string scalar(const Number& x) const { return text(form(x)); }
+
+  // A record's field name: upright text in LaTeX, not a product of italic variables.
+  std::string field_name(const std::string& name) const {
+    return style_.flavour == Flavour::latex ? "\\text{" + latex_text(name) + "}" : name;
+  }
+
+  // Text inside \text{…}: LaTeX's special characters escaped.
+  static std::string latex_text(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+      switch (c) {
+        case '\\': out += "\\textbackslash{}"; break;
+        case '~': out += "\\textasciitilde{}"; break;
+        case '^': out += "\\textasciicircum{}"; break;
+        case '#': case '$': case '%': case '&': case '_': case '{': case '}':
+          out += '\\';
+          out += c;
+          break;
+        default: out += c;
+      }
+    }
+    return out;
+  }
+
+  // An angle x in radians as x/(π/180) degrees: 30°, -45°, and (45/2)° where the number is more than
+  // a signed integer or decimal, so that the text reads back as the same angle.
+  std::string degrees(const Number& x) const {
+    number::Form f = (x / (Number::pi(x.context()) / Number::integer(x.context(), 180))).form(style_.digits, style_.rationalize);
+    const number::Form& body = f.kind == number::Form::Kind::neg ? f.args[0] : f;
+    bool simple = body.kind == number::Form::Kind::integer || body.kind == number::Form::Kind::decimal;
+    std::string text = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+    if (!simple) text = open() + text + close();
+    const char* mark = style_.flavour == Flavour::ascii ? "deg" : style_.flavour == Flavour::latex ? "^\\circ" : "°";
+    return text + mark;
+  }
 
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
@@ -130,19 +177,24 @@ class ValueWriter {
     auto c = q.components();
     auto all = forms(q);
     std::string out;
+    // LaTeX marks a rounded sum once, in front, not each coefficient inside it
+    const bool mark_once = style_.flavour == Flavour::latex && style_.mark_approximate;
+    const ScalarStyle term_style{style_.flavour, style_.mark_approximate && !mark_once};
+    bool any_approximate = false;
     for (int n = 0; n < 4; ++n) {
       if (is_zero(c[n])) continue;
       number::Form f = all[static_cast<std::size_t>(n)];
+      any_approximate = any_approximate || rounded(f);
       bool negative = f.is_negative();
       if (negative) f = negated(std::move(f));
       std::string term;
       bool unit_coefficient = f.kind == number::Form::Kind::integer && f.text == "1";
       if (n == 0) {
-        term = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+        term = format_scalar(f, term_style);
       } else if (unit_coefficient) {
         term = units[n];
       } else {
-        std::string coefficient = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
+        std::string coefficient = format_scalar(f, term_style);
         // a coefficient that is itself a sum needs parentheses to stay one factor
         if (f.kind == number::Form::Kind::add) coefficient = open() + coefficient + close();
         // "1/√2 i" reads back by implicit multiplication after a number; "π i" would not
@@ -158,7 +210,15 @@ class ValueWriter {
       else
         out += (negative ? " - " : " + ") + term;
     }
-    return out.empty() ? "0" : out;
+    if (out.empty()) return "0";
+    return mark_once && any_approximate ? "\\approx " + out : out;
+  }
+
+  static bool rounded(const number::Form& f) {
+    if (f.approximate) return true;
+    for (const number::Form& a : f.args)
+      if (rounded(a)) return true;
+    return false;
   }
 
   static number::Form negated(number::Form f) {
@@ -189,6 +249,8 @@ const char* json_type(Kind k) {
     case Kind::matrix: return "matrix";
     case Kind::text: return "string";
     case Kind::record: return "record";
+    case Kind::boolean: return "boolean";
+    case Kind::degrees: break;  // the type of the angle inside
   }
   return "";
 }
@@ -257,6 +319,13 @@ std::string format_json(const lang::Value& value, const Style& style) {
             numbers = "[" + items + "]";
           } else if constexpr (std::is_same_v<T, lang::Text>) {
             numbers = json_string(x.text);
+          } else if constexpr (std::is_same_v<T, lang::Boolean>) {
+            numbers = x.value ? "true" : "false";
+          } else if constexpr (std::is_same_v<T, lang::Degrees>) {
+            // the numbers stay radians; "text" shows degrees
+            std::string inner = format_json(lang::decay(x), style);
+            numbers = inner.substr(inner.find("\"value\": ") + 9);
+            numbers.pop_back();
           } else if constexpr (std::is_same_v<T, lang::Record>) {
             // {"axis": {…the field's own object…}, …}
             for (const lang::Field& f : x.fields)
@@ -273,13 +342,15 @@ std::string format_json(const lang::Value& value, const Style& style) {
   // closed form prints as a ≈ decimal; in exact mode every approximate value is marked ≈)
   std::string text = format_value(value, text_style);
   bool exact = lang::is_exact(value) && text.find("≈") == std::string::npos;
-  return std::string("{\"type\": \"") + json_type(lang::kind_of(value)) + "\", \"text\": " +
+  return std::string("{\"type\": \"") + json_type(lang::kind_of(lang::decay(value))) + "\", \"text\": " +
          json_string(text) + ", \"exact\": " + (exact ? "true" : "false") +
          ", \"value\": " + numbers + "}";
 }
 
-std::string format_json_diagnostic(std::string_view severity, std::string_view message, int line, int column) {
-  return std::string("{").append(json_string(severity)) + ": " + json_string(message) + ", \"line\": " + std::to_string(line) +
+std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,
+                                   int line, int column) {
+  return std::string("{").append(json_string(severity)) + ": " + json_string(message) +
+         ", \"source\": " + json_string(source) + ", \"line\": " + std::to_string(line) +
          ", \"column\": " + std::to_string(column) + "}";
 }
 

@@ -2,6 +2,10 @@
 // their errors, through lang::run with a capturing Output.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <map>
+#include <sstream>
+
 #include "capture.hpp"
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
@@ -82,7 +86,8 @@ TEST_CASE("tuples take their meaning from their items", "[eval]") {
 }
 
 TEST_CASE("type errors name both kinds", "[eval]") {
-  CHECK(eval1("[1, 0, 0] × i") == "error: × needs two vectors, got a vector and a quaternion");
+  CHECK(eval1("[1, 0, 0] × (1 + i)") == "error: × needs two vectors or pure quaternions (0, v), got a quaternion whose scalar part is not 0");
+  CHECK(eval1("2 × [1, 0, 0]") == "error: × needs two vectors or pure quaternions (0, v), got a scalar");
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: the argument must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: the axis must be a vector, got a scalar");
   CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
@@ -123,9 +128,13 @@ TEST_CASE("statements: assignment, ans, functions, recovery", "[eval]") {
   eval_in(s, "g(1, 2)", &errors);
   REQUIRE(errors.size() == 1);
   CHECK(errors[0] == "1:1: error: g takes 1 argument, got 2");
+  // the error, then "called here" for the two innermost calls and the outermost one (in line 2)
   eval_in(s, "h(x) = h(x) + 1\nh(1)\n", &errors);
-  REQUIRE(errors.size() == 1);
-  CHECK(errors[0].find("calls nested too deeply (limit 100)") != std::string::npos);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0] == "1:8: error: in h(x): calls nested too deeply (limit 100)");
+  CHECK(errors[1] == "1:8: note: called here");
+  CHECK(errors[2] == "1:8: note: called here");
+  CHECK(errors[3] == "2:1: note: called here");
 }
 
 TEST_CASE("commands change settings and report bad arguments", "[eval]") {
@@ -163,4 +172,134 @@ TEST_CASE("every built-in's :help example prints its stated result", "[eval][hel
   }
   CHECK(qc::lang::help_text("nonsense").empty());
   CHECK(qc::lang::help_text("").find("Topics") != std::string::npos);
+}
+
+TEST_CASE("comparisons print true or false, and compare only what promotion can bring together", "[eval][compare]") {
+  CHECK(eval1("1/2 == 0.5") == "true");             // both exact: 0.5 is read as 1/2
+  CHECK(eval1("√2 * √2 == 2") == "true");
+  CHECK(eval1("sin(π/6) != 1/2") == "false");
+  CHECK(eval1("(1, 0, 0, [3, 1, 0]) == point([3, 1, 0])") == "true");
+  CHECK(eval1("k == (k, 0)") == "true");            // a quaternion is the dual quaternion (q, 0)
+  CHECK(eval1("[[1, 0], [0, 1]] == [[1, 0], [0, 1]]") == "true");
+  CHECK(eval1("[[1, 0], [0, 1]] == [[1, 0, 0], [0, 1, 0]]") == "false");
+  CHECK(eval1("(1 == 1) == (2 == 2)") == "true");
+  CHECK(eval1("\"ZYX\" == \"ZYX\"") == "true");
+  CHECK(eval1("\"ZYX\" == 1") == "error: cannot compare a string and a scalar");
+  CHECK(eval1("[[1]] == 1") == "error: cannot compare a matrix and a scalar");
+  CHECK(eval1("(1 == 1) == 1") == "error: cannot compare a truth value and a scalar");
+  CHECK(eval1("(1 == 1) + 1") == "error: cannot add a truth value and a scalar");
+  CHECK(eval1("-1 ~= 1") == "true");
+  CHECK(eval1("trans([1, 2, 3]) ~= -trans([1, 2, 3])") == "true");
+  CHECK(eval1("[1, 0, 0] ~= [1, 0, 0]") ==
+        "error: ~= compares rotations (quaternions or dual quaternions), got a vector and a vector");
+  CHECK(eval1("a == b == c") == "error: comparisons do not chain: '==' after '==' needs parentheses");
+}
+
+TEST_CASE("components by name: v.x, q.w, record fields", "[eval][member]") {
+  CHECK(eval1("[4, 5, 6].z") == "6");
+  CHECK(eval1("(1, (2, 3, 4)).x") == "2");
+  CHECK(eval1("(1 + 2i + 3j + 4k).w") == "1");
+  CHECK(eval1("√[4, 9, 16].y") == "3");      // the component binds tighter than √
+  CHECK(eval1("[90, 0, 0].x°") == "π/2");    // and tighter than °
+  CHECK(eval1("screw(trans([0, 0, 2])).angle") == "0");
+  CHECK(eval1("screw(trans([0, 0, 2])).pitch") ==
+        "error: this record has the fields axis, angle, displacement, moment, not 'pitch'");
+  CHECK(eval1("(1 + i).v") == "error: a quaternion (w, x, y, z) has the components w, x, y and z, not 'v'");
+  CHECK(eval1("trans([1, 2, 3]).x") ==
+        "error: a dual quaternion has no component 'x': take real(q̌).x or dual(q̌).x");
+  CHECK(eval1("2.5.x") == "error: malformed number '2.5.x'");
+  CHECK(eval1("x = 3; x.x") == "error: '.x' takes a vector, a quaternion or a record, got a scalar");
+}
+
+TEST_CASE("an error in a user function's body names the call, and a note points at it", "[eval]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  eval_in(s, "f(x, y) = x/y\ng(t) = 2 * f(t, 0)\ng(7)\n", &errors);
+  REQUIRE(errors.size() == 3);
+  CHECK(errors[0] == "1:13: error: in f(t, 0): division by zero");
+  CHECK(errors[1] == "2:12: note: called here");
+  CHECK(errors[2] == "3:1: note: called here");
+}
+
+TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take pure quaternions", "[eval]") {
+  CHECK(eval1("[180, -90, 30]°") == "(π, -π/2, π/6)");
+  CHECK(eval1("i°") == "error: ° takes a scalar angle or a vector of angles, got a quaternion");
+  CHECK(eval1("(0, 0)") == "(0, (0, 0, 0))");
+  CHECK(eval1("(2, 1)") ==
+        "error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v) with a scalar and a vector (0 for the zero "
+        "vector), (x, y, z), (w, x, y, z), (a, v, aε, vε), (q, qε) with two quaternions, or eight scalars");
+  CHECK(eval1("k × i") == "(0, (0, 1, 0))");
+  CHECK(eval1("cross(j, k)") == "(0, (1, 0, 0))");
+  CHECK(eval1("[0, 1, 0] × [0, 0, 1]") == "(1, 0, 0)");  // vectors stay vectors
+  CHECK(eval1("dot(j, [0, 5, 0])") == "5");
+}
+
+TEST_CASE(":help functions lists every built-in once, under a topic", "[eval][help]") {
+  std::map<std::string, int> seen;
+  for (const auto& g : qc::lang::builtin_groups()) {
+    std::istringstream names{std::string(g.names)};
+    for (std::string name; names >> name;) {
+      INFO(name);
+      CHECK(qc::lang::find_builtin(name) != nullptr);
+      ++seen[name];
+    }
+  }
+  for (const auto& b : qc::lang::builtins()) {
+    INFO(b.name);
+    CHECK(seen[std::string(b.name)] == 1);
+  }
+  std::string text = qc::lang::help_text("functions");
+  CHECK(text.find("Rotations:\n  rot(axis, θ)") != std::string::npos);
+  CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
+}
+
+TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians", "[eval][angles]") {
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  auto values = eval_in(s,
+                        ":angles deg\ne = euler(fromeuler(\"zyx\", 10°, -20°, 30°), \"zyx\")\ne\ne.y\ne.y / deg\n"
+                        "e == [10°, -20°, 30°]\nscrew(trans([0, 0, 1]) * rot([0, 0, 1], 120°))\n:vars\n"
+                        ":angles rad\ne\nangle(rot([1, 0, 0], 3°))\n",
+                        &errors);
+  CHECK(errors.empty());
+  CHECK(values == std::vector<std::string>{"(10°, -20°, 30°)", "-20°", "-20", "true",
+                                           "(axis: (0, 0, 1), angle: 120°, displacement: 1, moment: (0, 0, 0))",
+                                           "e = (10°, -20°, 30°)", "(10°, -20°, 30°)", "π/60"});
+}
+
+TEST_CASE(":help NAME keeps a matrix example's rows aligned; :help constants is aligned with spaces", "[eval][help]") {
+  CHECK(qc::lang::help_text("matrix").find("  example:    matrix(rot([0, 0, 1], π/2))\n"
+                                           "              [[0, -1, 0],\n"
+                                           "               [1, 0, 0],\n"
+                                           "               [0, 0, 1]]\n") != std::string::npos);
+  std::string constants = qc::lang::help_text("constants");
+  CHECK(constants.find('\t') == std::string::npos);
+  CHECK(constants.find("  pi   π, exact\n") == 0);
+  CHECK(constants.find("\n  ans  the value of the last expression\n") != std::string::npos);
+}
+
+TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character left unspelt", "[eval][help]") {
+  std::vector<std::string> topics{"", "syntax", "types", "conventions", "functions", "constants", "commands", "ans"};
+  for (const auto& b : qc::lang::builtins()) topics.emplace_back(b.name);
+  for (const auto& c : qc::lang::constants()) topics.emplace_back(c.name);
+  for (const auto& c : qc::lang::commands()) topics.emplace_back(c.name);
+  for (const std::string& t : topics) {
+    INFO(":help " << t);
+    std::string unicode = qc::lang::help_text(t), ascii = qc::lang::help_text(t, true);
+    REQUIRE(!ascii.empty());
+    CHECK(std::all_of(ascii.begin(), ascii.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; }));
+    CHECK(std::count(ascii.begin(), ascii.end(), '?') == std::count(unicode.begin(), unicode.end(), '?'));
+  }
+  CHECK(qc::lang::help_text("rot", true) ==
+        "rot(axis, theta) - the unit quaternion rotating by theta about axis (normalised)\n"
+        "  definition: q = (cos theta/2, sin theta/2 v^)\n"
+        "  example:    rot([0, 0, 1], pi/2)\n"
+        "              (1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
+  // the columns of a table stay aligned after spelling: rot's summary starts where re's does
+  std::string functions = qc::lang::help_text("functions", true);
+  auto column = [&](const std::string& head) {
+    std::size_t line = functions.find("\n  " + head);
+    return functions.find_first_not_of(' ', functions.find(' ', line + 3 + head.size())) - line;
+  };
+  CHECK(column("rot(axis, theta)") == column("re(q)"));
 }

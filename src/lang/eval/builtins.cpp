@@ -57,7 +57,9 @@ Value conj_fn(std::span<const Value> args, Session&) {
     case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("conj", x);
 }
@@ -97,7 +99,9 @@ Value norm_fn(std::span<const Value> args, Session&) {
     }
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("norm", x);
 }
@@ -111,7 +115,9 @@ Value norm2_fn(std::span<const Value> args, Session&) {
     case Kind::dual_quaternion:
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
 }
@@ -139,7 +145,9 @@ Value unit_fn(std::span<const Value> args, Session&) {
     }
     case Kind::matrix:
     case Kind::text:
-    case Kind::record: break;
+    case Kind::record:
+    case Kind::boolean:
+    case Kind::degrees: break;
   }
   throw not_algebraic("unit", x);
 }
@@ -310,8 +318,12 @@ Value det_fn(std::span<const Value> args, Session&) {
 }
 
 Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(quaternion_arg(args, 0, "axis", "q")); }
-Value angle_fn(std::span<const Value> args, Session&) { return algebra::angle(quaternion_arg(args, 0, "angle", "q")); }
-Value rotvec_fn(std::span<const Value> args, Session&) { return algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")); }
+Value angle_fn(std::span<const Value> args, Session& s) {
+  return angle_value(algebra::angle(quaternion_arg(args, 0, "angle", "q")), s.settings.degrees);
+}
+Value rotvec_fn(std::span<const Value> args, Session& s) {
+  return angle_value(algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")), s.settings.degrees);
+}
 Value fromrotvec_fn(std::span<const Value> args, Session&) {
   return algebra::from_rotvec(vector_arg(args, 0, "fromrotvec", "v"));
 }
@@ -322,7 +334,7 @@ Value euler_fn(std::span<const Value> args, Session& s) {
     s.warnings.push_back(
         "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
         "determined; the third angle is set to 0");
-  return algebra::make_vector(e.first, e.second, e.third);
+  return angle_value(algebra::make_vector(e.first, e.second, e.third), s.settings.degrees);
 }
 
 Value fromeuler_fn(std::span<const Value> args, Session&) {
@@ -368,14 +380,22 @@ Value sclerp_fn(std::span<const Value> args, Session&) {
 
 Value pow_fn(std::span<const Value> args, Session&) { return power(args[0], args[1]); }
 
-Value screw_fn(std::span<const Value> args, Session&) {
+Value screw_fn(std::span<const Value> args, Session& s) {
   algebra::Screw sc = algebra::screw(to_dual_quaternion(args[0]));
-  return Record{{{"axis", sc.axis}, {"angle", sc.angle}, {"displacement", sc.displacement}, {"moment", sc.moment}}};
+  return Record{{{"axis", sc.axis},
+                 {"angle", angle_value(sc.angle, s.settings.degrees)},
+                 {"displacement", sc.displacement},
+                 {"moment", sc.moment}}};
 }
 
 Value dh_fn(std::span<const Value> args, Session&) {
   return algebra::dh(scalar_arg(args, 0, "dh", "θ"), scalar_arg(args, 1, "dh", "d"), scalar_arg(args, 2, "dh", "a"),
                      scalar_arg(args, 3, "dh", "α"));
+}
+
+Value mdh_fn(std::span<const Value> args, Session&) {
+  return algebra::mdh(scalar_arg(args, 0, "mdh", "α"), scalar_arg(args, 1, "mdh", "a"), scalar_arg(args, 2, "mdh", "θ"),
+                      scalar_arg(args, 3, "mdh", "d"));
 }
 
 const Builtin k_builtins[] = {
@@ -395,7 +415,7 @@ const Builtin k_builtins[] = {
      "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
     {"dot", 2, 2, "dot(a, b)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
      "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
-    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors (also written a × b)", "v × u",
+    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors or pure quaternions (also written a × b)", "v × u",
      "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
     {"rot", 2, 2, "rot(axis, θ)", "the unit quaternion rotating by θ about axis (normalised)",
      "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
@@ -469,6 +489,9 @@ const Builtin k_builtins[] = {
     {"dh", 4, 4, "dh(θ, d, a, α)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
      dh_fn},
+    {"mdh", 4, 4, "mdh(α, a, θ, d)", "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
+     "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
+     mdh_fn},
 };
 
 Value make_pi(Session& s) { return Number::pi(s.context); }
@@ -494,9 +517,26 @@ const Constant k_constants[] = {
     {"deg", "one degree, π/180 (90deg = 90° = π/2)", make_deg},
 };
 
+const BuiltinGroup k_groups[] = {
+    {"Parts and conjugates", "re vec real dual conj qconj dconj"},
+    {"Norms, inverse and products", "norm norm2 unit inv dot cross"},
+    {"Rotations", "rot R axis angle rotvec fromrotvec euler fromeuler"},
+    {"Rigid motions and robot links", "trans point F screw dh mdh"},
+    {"Matrices", "matrix frommatrix transpose det"},
+    {"Exponential and interpolation", "exp log pow slerp nlerp squad sclerp"},
+    {"Scalar functions", "sqrt sin cos tan asin acos atan atan2 approx"},
+};
+
+constexpr std::string_view k_euler_sequences[] = {
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+};
+
 }  // namespace
 
 std::span<const Builtin> builtins() { return k_builtins; }
+std::span<const BuiltinGroup> builtin_groups() { return k_groups; }
+std::span<const std::string_view> euler_sequences() { return k_euler_sequences; }
 std::span<const Constant> constants() { return k_constants; }
 
 const Builtin* find_builtin(std::string_view name) {

@@ -2,6 +2,8 @@
 #include "lang/eval/commands.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <utility>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
@@ -16,9 +18,9 @@ void expect_args(const std::vector<std::string>& args, std::size_t min, std::siz
     throw CommandError("usage: " + std::string(usage), args.size() > max ? static_cast<int>(max) : -1);
 }
 
-void cmd_help(Session&, const std::vector<std::string>& args, Output& out) {
+void cmd_help(Session& s, const std::vector<std::string>& args, Output& out) {
   expect_args(args, 0, 1, ":help [TOPIC]");
-  std::string text = help_text(args.empty() ? "" : args[0]);
+  std::string text = help_text(args.empty() ? "" : args[0], s.settings.format == OutputFormat::ascii);
   if (text.empty()) throw CommandError("no help for '" + args[0] + "'; :help lists the topics", 0);
   out.text(text);
 }
@@ -86,23 +88,39 @@ void cmd_format(Session& s, const std::vector<std::string>& args, Output&) {
       ":format unicode|ascii|latex|json");
 }
 
+void cmd_angles(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 1, 1, ":angles rad|deg");
+  s.settings.degrees = pick<bool>(args[0], {{"rad", false}, {"deg", true}}, ":angles rad|deg");
+}
+
 void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) {
   expect_args(args, 1, 1, ":rationalize on|off");
   s.settings.rationalize = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":rationalize on|off");
 }
 
+constexpr std::string_view k_mode_values[] = {"exact", "approx"};
+constexpr std::string_view k_exact_values[] = {"budget", "strict"};
+constexpr std::string_view k_notation_values[] = {"pair", "sum"};
+constexpr std::string_view k_format_values[] = {"unicode", "ascii", "latex", "json"};
+constexpr std::string_view k_on_off[] = {"on", "off"};
+constexpr std::string_view k_angle_values[] = {"rad", "deg"};
+
 const CommandSpec k_commands[] = {
-    {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", cmd_help},
-    {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", cmd_quit},
-    {"vars", ":vars", "list the variables and user functions with their values", cmd_vars},
-    {"clear", ":clear", "forget every variable, user function and ans", cmd_clear},
-    {"mode", ":mode exact|approx", "compute exactly where it is cheap (the default), or in balls throughout", cmd_mode},
+    {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, cmd_help},
+    {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", {}, cmd_quit},
+    {"vars", ":vars", "list the variables and user functions with their values", {}, cmd_vars},
+    {"clear", ":clear", "forget every variable, user function and ans", {}, cmd_clear},
+    {"mode", ":mode exact|approx", "compute exactly where it is cheap (the default), or in balls throughout",
+     k_mode_values, cmd_mode},
     {"exact", ":exact budget|strict", "keep exact work within the budget (the default), or exact however long it takes",
-     cmd_exact},
-    {"digits", ":digits N", "significant digits of decimals, all of them correct (1 to 1000)", cmd_digits},
-    {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", cmd_notation},
-    {"format", ":format unicode|ascii|latex|json", "the output format", cmd_format},
-    {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", cmd_rationalize},
+     k_exact_values, cmd_exact},
+    {"digits", ":digits N", "significant digits of decimals, all of them correct (1 to 1000)", {}, cmd_digits},
+    {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k",
+     k_notation_values, cmd_notation},
+    {"format", ":format unicode|ascii|latex|json", "the output format", k_format_values, cmd_format},
+    {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
+    {"angles", ":angles rad|deg", "print the angles of euler, angle, rotvec and screw in radians or degrees",
+     k_angle_values, cmd_angles},
 };
 
 const char* k_overview =
@@ -119,13 +137,16 @@ const char* k_overview =
 
 const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
-    "Operators, loosest first: + -; * · / × (and implicit multiplication right after a number:\n"
-    "2i, 3√2, 2(1+i), 90deg; 4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1);\n"
-    "postfix °; prefix √. p / q is right division p·q⁻¹.\n"
-    "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (w, x, y, z) or a + b i + c j + d k;\n"
+    "Operators, loosest first: == != ~= (true or false; q ~= p: the same rotation, q = ±p);\n"
+    "+ -; * · / × (and implicit multiplication right after a number: 2i, 3√2, 2(1+i), 90deg;\n"
+    "4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1); postfix ° (of a vector\n"
+    "too: [90, 0, 45]°); prefix √; components v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle.\n"
+    "p / q is right division p·q⁻¹; v × u takes vectors or pure quaternions (i × j = k).\n"
+    "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (a, 0), (w, x, y, z) or a + b i + c j + d k;\n"
     "dual quaternions (a, v, aε, vε) (a 0 in a vector slot is the zero vector), (q, qε), eight\n"
     "scalars, or q + ε*p.\n"
-    "Statements end at ';' or a newline outside brackets; inside ( ) and [ ] a newline is a space.\n"
+    "Statements end at ';' or a newline outside brackets; inside ( ) and [ ], and after an\n"
+    "operator (1 + at a line's end), a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
     "# starts a comment; a line starting with ':' is a command.\n";
 
@@ -135,7 +156,7 @@ const char* k_types =
     "Promotion: a scalar is the real quaternion (s, 0); a vector becomes the pure quaternion (0, v)\n"
     "when it meets a quaternion (and vector*vector is the product of pure quaternions); a\n"
     "quaternion becomes the dual quaternion (q, 0) when it meets a dual quaternion. A scalar times\n"
-    "anything scales it.\n";
+    "anything scales it. A comparison gives a truth value, true or false.\n";
 
 const char* k_conventions =
     "Hamilton's product: i j = k, j k = i, k i = j, i² = j² = k² = −1;\n"
@@ -184,50 +205,143 @@ constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exac
 
 std::span<const std::string_view> help_topics() { return k_topics; }
 
-std::string help_text(std::string_view topic) {
+std::string ascii_text(std::string_view text) {
+  // longest spellings first: "⁻¹" before "⁻", "ℝ³" before "ℝ"
+  static const std::pair<std::string_view, std::string_view> spellings[] = {
+      {"⁻¹", "^-1"}, {"ℝ³", "R^3"}, {"°", "deg"},   {"±", "+-"},     {"²", "^2"},  {"³", "^3"},  {"·", "*"},
+      {"¹", "1"},    {"×", "x"},    {"\u0302", "^"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
+      {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
+      {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
+      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"},
+  };
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += text[i++];
+      continue;
+    }
+    std::string_view rest = text.substr(i);
+    if (rest.starts_with("√")) {
+      // √x is sqrt(x); √(…) is sqrt(…)
+      i += std::string_view("√").size();
+      out += "sqrt";
+      if (i < text.size() && text[i] == '(') continue;
+      std::string operand;
+      while (i < text.size()) {
+        std::string_view r = text.substr(i);
+        if (r.starts_with("π")) {
+          operand += "pi";
+          i += std::string_view("π").size();
+        } else if (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '.') {
+          operand += text[i++];
+        } else {
+          break;
+        }
+      }
+      out += "(" + operand + ")";
+      continue;
+    }
+    bool found = false;
+    for (const auto& [glyph, ascii] : spellings) {
+      if (rest.starts_with(glyph)) {
+        out += ascii;
+        i += glyph.size();
+        found = true;
+        break;
+      }
+    }
+    if (found) continue;
+    out += '?';
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
+
+namespace {
+
+// The column the summaries of :help commands and :help constants start in.
+constexpr std::size_t k_column = 34;
+
+// What a terminal shows: code points, less combining marks (the ̌ of q̌).
+std::size_t display_width(std::string_view text) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    auto c = static_cast<unsigned char>(text[i]);
+    bool continuation = (c & 0xC0) == 0x80;
+    bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
+                                   static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
+    if (!continuation && !combining) ++w;
+  }
+  return w;
+}
+
+}  // namespace
+
+std::string help_text(std::string_view topic, bool ascii) {
+  // the cells of the tables are spelt first, so that their columns line up in ASCII too
+  auto spelt = [&](std::string_view text) { return ascii ? ascii_text(text) : std::string(text); };
   if (!topic.empty() && topic[0] == ':') topic.remove_prefix(1);
+  if (ascii) {
+    std::string text = help_text(topic, false);
+    bool table = topic == "functions" || topic == "constants" || topic == "commands";
+    if (!table) return ascii_text(text);
+  }
   if (topic.empty()) return k_overview;
   if (topic == "syntax") return k_syntax;
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
   if (topic == "exact") return k_exact;
   if (topic == "functions") {
-    // columns by what a terminal shows: code points, less combining marks (the ̌ of q̌)
-    auto width = [](std::string_view text) {
-      std::size_t w = 0;
-      for (std::size_t i = 0; i < text.size(); ++i) {
-        auto c = static_cast<unsigned char>(text[i]);
-        bool continuation = (c & 0xC0) == 0x80;
-        bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
-                                       static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
-        if (!continuation && !combining) ++w;
-      }
-      return w;
-    };
+    // by topic, the columns aligned by what a terminal shows
     std::size_t column = 0;
-    for (const auto& b : builtins()) column = std::max(column, width(b.signature) + 2);
+    for (const auto& b : builtins()) column = std::max(column, display_width(spelt(b.signature)) + 2);
     std::string s;
-    for (const auto& b : builtins())
-      s += "  " + std::string(b.signature) + std::string(column - width(b.signature), ' ') + std::string(b.summary) + "\n";
+    for (const BuiltinGroup& g : builtin_groups()) {
+      if (!s.empty()) s += '\n';
+      s.append(g.title).append(":\n");
+      for (std::string_view names = g.names; !names.empty();) {
+        std::string_view name = names.substr(0, names.find(' '));
+        names.remove_prefix(std::min(names.size(), name.size() + 1));
+        const Builtin* b = find_builtin(name);
+        if (b == nullptr) continue;
+        std::string signature = spelt(b->signature);
+        s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b->summary) + "\n";
+      }
+    }
     return s;
   }
   if (topic == "constants") {
+    std::size_t column = 5;  // "ans" and two spaces
+    for (const auto& c : constants()) column = std::max(column, display_width(c.name) + 2);
     std::string s;
-    for (const auto& c : constants()) s += "  " + std::string(c.name) + "\t" + std::string(c.summary) + "\n";
-    return s + "  ans\tthe value of the last expression\n";
+    for (const auto& c : constants()) {
+      if (ascii && spelt(c.name) != c.name) continue;  // π and ε: pi and eps are listed
+      s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + spelt(c.summary) + "\n";
+    }
+    return s + "  ans" + std::string(column - 3, ' ') + "the value of the last expression\n";
   }
   if (topic == "commands") {
     std::string s;
     for (const auto& c : k_commands) {
       std::string usage(c.usage);
-      s += "  " + usage + std::string(usage.size() < 34 ? 34 - usage.size() : 1, ' ') + std::string(c.summary) + "\n";
+      s += "  " + usage + std::string(usage.size() < k_column ? k_column - usage.size() : 1, ' ') +
+           spelt(c.summary) + "\n";
     }
     return s;
   }
   if (const Builtin* b = find_builtin(topic)) {
+    // a result of several lines (a matrix) keeps its rows under its first one
+    const std::string indent(14, ' ');
+    std::string result;
+    for (char c : b->result) {
+      result += c;
+      if (c == '\n') result += indent;
+    }
     return std::string(b->signature) + " — " + std::string(b->summary) + "\n  definition: " +
-           std::string(b->definition) + "\n  example:    " + std::string(b->example) + "\n              " +
-           std::string(b->result) + "\n";
+           std::string(b->definition) + "\n  example:    " + std::string(b->example) + "\n" + indent + result + "\n";
   }
   if (const Constant* c = find_constant(topic)) return std::string(c->name) + " — " + std::string(c->summary) + "\n";
   if (topic == "ans") return "ans — the value of the last expression statement\n";

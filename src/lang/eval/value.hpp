@@ -37,21 +37,41 @@ struct Record {
   std::vector<Field> fields;
 };
 
-using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record>;
+// The result of a comparison (==, !=, ~=); it prints true or false and meets no operator.
+struct Boolean {
+  bool value;
+};
+
+// An angle (or a vector of angles) that euler, angle, rotvec and screw return under :angles deg:
+// the value is in radians as ever, and it prints in degrees, (30°, 45°, 60°). It exists only to be
+// printed: the evaluator strips it (decay) before any operator or function sees the value.
+struct Degrees {
+  std::variant<Number, Vector3> angle;
+};
+
+using Value = std::variant<Number, Vector3, Quaternion, DualQuaternion, Matrix, Text, Record, Boolean, Degrees>;
 
 struct Field {
   std::string name;
   Value value;
 };
 
-enum class Kind { scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6 };
+enum class Kind {
+  scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6, boolean = 7,
+  degrees = 8
+};
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
-// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record"
+// "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record", "truth value"
 const char* kind_name(Kind k);
 // With its article, for messages: "a scalar", "a dual quaternion".
 std::string a_kind(Kind k);
 inline std::string a_kind(const Value& v) { return a_kind(kind_of(v)); }
+
+// The value without its Degrees marks (also inside a record's fields).
+Value decay(Value v);
+// `angle` marked to print in degrees when the session's :angles is deg.
+Value angle_value(const Value& angle, bool degrees);
 
 Quaternion to_quaternion(const Value& v);          // scalar, vector or quaternion
 DualQuaternion to_dual_quaternion(const Value& v);  // any kind
@@ -61,7 +81,7 @@ Value to_approximate(const Value& v);
 // exact all the same (unit(sin(1)) = 1, approx(q)^0 = 1) is made a ball too.
 Value carry_approximation(Value result, std::initializer_list<const Value*> operands);
 bool equal(const Value& a, const Value& b);  // after promotion
-number::Context& context_of(const Value& v);  // not of a Text, which holds no number
+number::Context& context_of(const Value& v);  // not of a Text or Boolean, which hold no number
 
 // The language's operators, with its promotion rules; a type error throws TypeError.
 struct TypeError : std::runtime_error {
@@ -76,6 +96,14 @@ Value negate(const Value& a);
 // x^y: scalars any real power (number::pow); quaternions and dual quaternions an integer power
 // (negative means the inverse's power).
 Value power(const Value& a, const Value& b);
+// v × u of two vectors, or of two pure quaternions (0, v) × (0, u) = (0, v × u): the lecture
+// identifies i, j, k with the basis vectors, so i × j = k.
 Value cross_product(const Value& a, const Value& b);
+// a == b after promotion, component by component with number::compare (exact where the values are
+// exact); kinds that promotion cannot bring together are a type error.
+bool compare_equal(const Value& a, const Value& b);
+// a ~= b: the same rotation (or rigid motion), a = b or a = −b, for scalars, quaternions and dual
+// quaternions.
+bool same_rotation(const Value& a, const Value& b);
 
 }  // namespace qc::lang
