@@ -7,11 +7,11 @@
 // statements only outside brackets, and ';' always ends one.
 #include "lang/lexer.hpp"
 
-#include <deque>
-#include <memory>
-
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <deque>
+#include <memory>
 
 namespace qc::lang {
 namespace {
@@ -129,13 +129,26 @@ class Lexer {
 
   void string() {
     // grammar: string ::= '"' { character - ( '"' | LF ) } '"'
+    // A string is checked like the rest of the input: its first NUL byte or invalid UTF-8 byte is
+    // the error, with the caret on that byte, and the rest of the string is skipped.
     const std::size_t begin = pos_++;
+    std::size_t bad = std::string_view::npos;
     while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n') {
       if (text_[pos_] == '\r' && at(pos_ + 1) == '\n') break;
-      ++pos_;
+      const std::uint32_t length = text_[pos_] == '\0' ? 0 : decode(text_, pos_).length;
+      if (length == 0 && bad == std::string_view::npos) bad = pos_;
+      pos_ += length == 0 ? 1 : length;
     }
-    if (at(pos_) != '"') return error(begin, "unterminated string: a '\"' is missing before the end of the line");
+    if (at(pos_) != '"') {
+      // The statement ends with this line, as the message says, even inside brackets: the
+      // parser is told so through the token, and the lexer stops counting the brackets.
+      depth_ = 0;
+      error(begin, "unterminated string: a '\"' is missing before the end of the line");
+      tokens_.back().ends_statement = true;
+      return;
+    }
     ++pos_;
+    if (bad != std::string_view::npos) return bad_byte_at(bad);
     emit(TokenKind::string, begin);
   }
 
@@ -270,18 +283,25 @@ class Lexer {
   }
 
   bool bad_byte() {
-    const std::size_t begin = pos_;
-    if (text_[pos_] == '\0') {
-      ++pos_;
-      error(begin, "NUL byte in input");
-      return true;
-    }
-    if (decode(text_, pos_).length > 0) return false;
-    std::array<char, 8> hex{};
-    std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text_[pos_])));
-    ++pos_;
-    error(begin, std::string("invalid UTF-8 byte ") + hex.data());
+    if (text_[pos_] != '\0' && decode(text_, pos_).length > 0) return false;
+    const std::size_t end = pos_ + 1;
+    bad_byte_at(pos_);
+    pos_ = end;
     return true;
+  }
+
+  // The error token for the NUL or invalid UTF-8 byte at `at`, spanning that byte.
+  void bad_byte_at(std::size_t at) {
+    std::string message = "NUL byte in input";
+    if (text_[at] != '\0') {
+      std::array<char, 8> hex{};
+      std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text_[at])));
+      message = std::string("invalid UTF-8 byte ") + hex.data();
+    }
+    const std::size_t resume = pos_;
+    pos_ = at + 1;
+    error(at, std::move(message));
+    pos_ = std::max(resume, pos_);
   }
 
   void unexpected_character() {

@@ -451,7 +451,10 @@ class Parser {
   const Token& peek() {
     while (depth_ > 0 && tokens_.at(pos_).kind == TokenKind::newline) ++pos_;
     const Token& token = tokens_.at(pos_);
-    if (token.kind == TokenKind::error) fail(token.span, token.message);
+    if (token.kind == TokenKind::error) {
+      if (token.ends_statement) depth_ = 0;
+      fail(token.span, token.message);
+    }
     return token;
   }
 

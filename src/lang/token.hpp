@@ -41,6 +41,9 @@ struct Token {
   diag::Span span;
   std::string_view text;  // the bytes of span; a view into the Source, which must outlive the token
   std::string message;    // error tokens only, e.g. "NUL byte in input"
+  // Error tokens only: the statement ends at the line end after this token even inside brackets
+  // (an unterminated string, whose closing bracket is lost inside it).
+  bool ends_statement = false;
 };
 
 }  // namespace qc::lang

@@ -161,3 +161,23 @@ TEST_CASE("hostile input fails cleanly", "[cli][robust]") {
   CHECK(r.status == 1);
   CHECK(r.err.find("too large") != std::string::npos);
 }
+
+TEST_CASE("strings are checked for NUL bytes and invalid UTF-8 like the rest of the input", "[cli][robust]") {
+  auto r = quatcalc({}, std::string("\"a\0b\"\n1\n", 8));
+  CHECK(r.status == 1);
+  CHECK(r.out == "1\n");
+  CHECK(r.err.rfind("<stdin>:1:3: error: NUL byte in input\n", 0) == 0);
+  r = quatcalc({"--format", "json"}, "\"\xff\"\n");
+  CHECK(r.status == 1);
+  CHECK(r.out == "{\"error\": \"invalid UTF-8 byte 0xFF\", \"line\": 1, \"column\": 2}\n");
+}
+
+TEST_CASE("an unterminated string inside brackets ends its statement at its line", "[cli][robust]") {
+  auto r = quatcalc({"-e", "euler(k, \"ZYX)\n1+1\n2+2"});
+  CHECK(r.status == 1);
+  CHECK(r.out == "2\n4\n");
+  CHECK(r.err ==
+        "-e:1:10: error: unterminated string: a '\"' is missing before the end of the line\n"
+        "euler(k, \"ZYX)\n"
+        "         ^~~~~\n");
+}

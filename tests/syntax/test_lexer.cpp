@@ -214,3 +214,23 @@ TEST_CASE("lexer: command words reject what the rest of the input rejects", "[le
   CHECK(tokens(":a \xFF") == "colon:: identifier:a error:invalid UTF-8 byte 0xFF");
   CHECK(tokens(":a b\rc") == "colon:: identifier:a word:b error:unexpected character U+000D word:c");
 }
+
+TEST_CASE("lexer: a string is checked like the rest of the input", "[lexer]") {
+  // The first bad byte is the error, with the span on that byte; the rest of the string is skipped.
+  CHECK(tokens(std::string("\"a\0b\" 1", 7)) == "error:NUL byte in input number:1");
+  CHECK(tokens("\"\xFF\"") == "error:invalid UTF-8 byte 0xFF");
+  CHECK(tokens("\"Z\xC3(\xFF\" 2") == "error:invalid UTF-8 byte 0xC3 number:2");
+  CHECK(spans(Source("t", std::string("(\"ab\0\")", 7)))[1] == Span{4, 5});
+  CHECK(tokens("\"ZYX π\"") == "string:\"ZYX π\"");
+}
+
+TEST_CASE("lexer: an unterminated string ends its statement at the line end", "[lexer]") {
+  // Inside a bracket too: a ':' on the next line starts a command line again.
+  CHECK(tokens("f(\"ab\n:help") ==
+        "identifier:f left_paren:( error:unterminated string: a '\"' is missing before the end of the line "
+        "newline:\n colon:: identifier:help");
+  const std::vector<Token> result = lex(Source("t", "(\"a\n1"));
+  REQUIRE(result.size() == 5);
+  CHECK(result[1].ends_statement);
+  CHECK(!result[0].ends_statement);
+}

@@ -162,6 +162,17 @@ TEST_CASE("errors: an error ends its own statement only", "[errors][recovery]") 
   CHECK(dump_all("1 ) (\n2") == "(error \"unexpected ')'\")");
 }
 
+TEST_CASE("errors: an unterminated string ends its statement at its line, even inside brackets", "[errors][recovery]") {
+  // The closing quote and bracket are lost inside the string; the next lines are statements.
+  CHECK(dump_all("euler(k, \"ZYX)\n1+1\n2+2") ==
+        "(error \"unterminated string: a '\\\"' is missing before the end of the line\") (+ 1 1) (+ 2 2)");
+  CHECK(located("[1, \"a\n]") == "1:5 unterminated string: a '\"' is missing before the end of the line");
+  const ParseResult result = parse(Source("t", "f(\"ab\n:digits 20"));
+  REQUIRE(result.statements.size() == 2);
+  CHECK(std::holds_alternative<lang::Command>(result.statements[1].node));
+  CHECK(!result.incomplete);
+}
+
 TEST_CASE("errors: inside a bracket that never closes, the statement runs to the end", "[errors][recovery]") {
   CHECK(dump_all("x = 1\ny = (2 3\nz = 4") == "(= x 1) (error \"expected ')' to close '(' at 2:5, found number '3'\")");
   // ';' still ends it.
