@@ -28,6 +28,25 @@ std::string_view color_of(Severity severity) {
   return "\033[1;31m";
 }
 
+// The byte offset `count` code points before `at` in `line` (or 0), and after it (or the end).
+std::size_t back_code_points(std::string_view line, std::size_t at, int count) {
+  while (at > 0 && count > 0) {
+    --at;
+    if (!is_continuation_byte(line[at])) --count;
+  }
+  while (at > 0 && is_continuation_byte(line[at])) --at;
+  return at;
+}
+
+std::size_t forward_code_points(std::string_view line, std::size_t at, int count) {
+  while (at < line.size() && count > 0) {
+    ++at;
+    while (at < line.size() && is_continuation_byte(line[at])) ++at;
+    --count;
+  }
+  return at;
+}
+
 }  // namespace
 
 std::string render(const Source& source, const Diagnostic& diagnostic, bool color) {
@@ -41,9 +60,6 @@ std::string render(const Source& source, const Diagnostic& diagnostic, bool colo
   out += ' ';
   out += diagnostic.message;
   out += '\n';
-  out += line;
-  out += '\n';
-
   // Offsets of the span inside the line, clamped to it: a span may start in a byte order mark or
   // run past the end of its line.
   const auto line_begin = static_cast<long long>(line.data() - source.text().data());
@@ -52,9 +68,18 @@ std::string render(const Source& source, const Diagnostic& diagnostic, bool colo
         std::clamp(static_cast<long long>(byte) - line_begin, 0LL, static_cast<long long>(line.size())));
   };
   const std::size_t caret = clamp(diagnostic.span.begin);
-  const std::size_t stop = std::max(caret, clamp(diagnostic.span.end));
+  const std::size_t from = back_code_points(line, caret, excerpt_radius);
+  const std::size_t to = forward_code_points(line, caret, excerpt_radius);
+  const std::size_t stop = std::clamp(clamp(diagnostic.span.end), caret, to);
 
-  for (const char c : line.substr(0, caret)) {
+  const std::string_view ellipsis = "…";
+  if (from > 0) out += ellipsis;
+  out += line.substr(from, to - from);
+  if (to < line.size()) out += ellipsis;
+  out += '\n';
+
+  if (from > 0) out += ' ';
+  for (const char c : line.substr(from, caret - from)) {
     if (!is_continuation_byte(c)) out += c == '\t' ? '\t' : ' ';
   }
   out += '^';

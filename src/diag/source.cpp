@@ -40,7 +40,18 @@ Location Source::locate(std::uint32_t byte) const {
   const std::string_view content = line_text(line);
   const std::uint32_t start = line_starts_[line - 1];
   const std::uint32_t stop = std::min(byte, start + static_cast<std::uint32_t>(content.size()));
-  return {line, 1 + count_code_points(content.substr(0, stop - start))};
+  const std::string_view text(text_);
+  int column = 0;
+  if (memo_.line != line) {
+    column = 1 + count_code_points(content.substr(0, stop - start));
+  } else if (stop >= memo_.byte) {
+    // from the memo forwards or backwards: the bytes between, not the line up to `stop`
+    column = memo_.column + count_code_points(text.substr(memo_.byte, stop - memo_.byte));
+  } else {
+    column = memo_.column - count_code_points(text.substr(stop, memo_.byte - stop));
+  }
+  memo_ = {stop, line, column};
+  return {line, column};
 }
 
 std::string_view Source::line_text(int line) const {

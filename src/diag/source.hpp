@@ -36,6 +36,8 @@ class Source {
   // line's last character; the end of a text that ends with a newline is on that newline's line.
   // A leading UTF-8 byte order mark is not part of line 1.
   Location locate(std::uint32_t byte) const;
+  // Counts code points from the last location asked for when it is on the same line, so that
+  // the diagnostics of many statements on one long line cost time linear in the line's length.
   // Without the newline and without a trailing '\r'; empty for a line that does not exist.
   std::string_view line_text(int line) const;
   int line_count() const { return static_cast<int>(line_starts_.size()); }
@@ -45,6 +47,13 @@ class Source {
   std::string text_;
   // Byte offset where each line begins; a final newline does not begin another line.
   std::vector<std::uint32_t> line_starts_;
+  // The last location computed by locate(): a byte (at most its line's end), its line and column.
+  struct Memo {
+    std::uint32_t byte = 0;
+    int line = 0;
+    int column = 0;
+  };
+  mutable Memo memo_;
 };
 
 }  // namespace qc::diag

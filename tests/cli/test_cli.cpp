@@ -2,6 +2,7 @@
 // diagnostics with caret lines, usage errors.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -180,4 +181,23 @@ TEST_CASE("an unterminated string inside brackets ends its statement at its line
         "-e:1:10: error: unterminated string: a '\"' is missing before the end of the line\n"
         "euler(k, \"ZYX)\n"
         "         ^~~~~\n");
+}
+
+TEST_CASE("a line of many errors gives a short report, quickly", "[cli][robust]") {
+  // 100 KB of ");" made 7.5 GB of diagnostics: each echoed the whole line and a caret line as long.
+  std::string line;
+  for (int i = 0; i < 50000; ++i) line += ");";
+  const auto start = std::chrono::steady_clock::now();
+  auto r = quatcalc({}, line + "\n2\n");
+  const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(r.status == 1);
+  CHECK(r.out == "2\n");
+  CHECK(seconds < 20);
+  // 10 errors and a note, each with an excerpt of at most 161 characters and its caret line
+  CHECK(r.err.size() < 4000);
+  // the caret's character and the 79 after it, and up to 80 before it
+  CHECK(r.err.rfind("<stdin>:1:1: error: unexpected ')'\n" + line.substr(0, 80) + "…\n^\n", 0) == 0);
+  CHECK(r.err.find("<stdin>:1:21: note: more than 10 errors on this line; the rest are not shown\n" +
+                   line.substr(0, 100) + "…\n" + std::string(20, ' ') + "^\n") != std::string::npos);
+  CHECK(r.err.find("<stdin>:1:23:") == std::string::npos);
 }

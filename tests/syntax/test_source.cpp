@@ -124,3 +124,35 @@ TEST_CASE("render labels each severity, in color only when asked", "[render]") {
   CHECK(render(source, {Severity::warning, {0, 1}, "m"}, true) == "t:1:1: \033[1;35mwarning:\033[0m m\nx\n^\n");
   CHECK(render(source, {Severity::note, {0, 1}, "m"}, true) == "t:1:1: \033[1;36mnote:\033[0m m\nx\n^\n");
 }
+
+TEST_CASE("render echoes an excerpt of 80 characters either side of the caret of a long line", "[render]") {
+  // Line: 100 'a', then "+ )", then 100 'b'; the caret on ')' at column 103.
+  const std::string line = std::string(100, 'a') + "+ )" + std::string(100, 'b');
+  const std::string out = render(Source("t", line), {Severity::error, {102, 103}, "m"}, false);
+  const std::string excerpt = "…" + std::string(78, 'a') + "+ )" + std::string(79, 'b') + "…";
+  CHECK(out == "t:1:103: error: m\n" + excerpt + "\n" + std::string(81, ' ') + "^\n");
+  // A short side is not cut; the tildes stop where the excerpt does.
+  const std::string tail(300, 'x');
+  CHECK(render(Source("t", "π" + tail), {Severity::error, {0, 302}, "m"}, false) ==
+        "t:1:1: error: m\nπ" + std::string(79, 'x') + "…\n^" + std::string(79, '~') + "\n");
+  // Cut inside multibyte characters only at their first byte.
+  std::string pis;
+  for (int i = 0; i < 200; ++i) pis += "π";
+  const std::string rendered = render(Source("t", pis), {Severity::error, {200, 202}, "m"}, false);
+  std::string shown;
+  for (int i = 0; i < 160; ++i) shown += "π";
+  CHECK(rendered == "t:1:101: error: m\n…" + shown + "…\n" + std::string(81, ' ') + "^\n");
+}
+
+TEST_CASE("locate is the same forwards, backwards and across lines", "[source]") {
+  const Source source("t", "π×x\nab√c d");
+  // bytes: π 0-1, × 2-3, x 4, newline 5, a 6, b 7, √ 8-10, c 11, space 12, d 13
+  CHECK(source.locate(5) == Location{1, 4});
+  CHECK(source.locate(2) == Location{1, 2});
+  CHECK(source.locate(0) == Location{1, 1});
+  CHECK(source.locate(4) == Location{1, 3});
+  CHECK(source.locate(11) == Location{2, 4});
+  CHECK(source.locate(6) == Location{2, 1});
+  CHECK(source.locate(13) == Location{2, 6});
+  CHECK(source.locate(8) == Location{2, 3});
+}

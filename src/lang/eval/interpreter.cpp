@@ -37,8 +37,26 @@ class Runner {
 
  private:
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
-    out_.diagnostic(source, diag::Diagnostic{severity, span, std::move(message)});
-    if (severity == diag::Severity::error) ++errors;
+    show(source, diag::Diagnostic{severity, span, std::move(message)});
+  }
+
+  // Shows a diagnostic unless its line has had max_errors_per_line errors already.
+  void show(const diag::Source& source, const diag::Diagnostic& d) {
+    if (d.severity == diag::Severity::error) ++errors;
+    const int line = source.locate(d.span.begin).line;
+    if (&source != line_source_ || line != line_) {
+      line_source_ = &source;
+      line_ = line;
+      line_errors_ = 0;
+    }
+    if (line_errors_ > max_errors_per_line) return;
+    if (d.severity == diag::Severity::error && ++line_errors_ > max_errors_per_line) {
+      out_.diagnostic(source, diag::Diagnostic{diag::Severity::note, d.span,
+                                               "more than " + std::to_string(max_errors_per_line) +
+                                                   " errors on this line; the rest are not shown"});
+      return;
+    }
+    out_.diagnostic(source, d);
   }
 
   void run(Stmt&, ExprStmt& s) {
@@ -91,14 +109,15 @@ class Runner {
     }
   }
 
-  void run(Stmt&, Invalid& s) {
-    out_.diagnostic(*source_, s.diagnostic);
-    ++errors;
-  }
+  void run(Stmt&, Invalid& s) { show(*source_, s.diagnostic); }
 
   Session& session_;
   std::shared_ptr<const diag::Source> source_;
   Output& out_;
+  // the line of the last diagnostic shown, and how many errors it has had
+  const diag::Source* line_source_ = nullptr;
+  int line_ = 0;
+  int line_errors_ = 0;
 };
 
 }  // namespace

@@ -28,6 +28,11 @@ class Output {
   virtual void diagnostic(const diag::Source& source, const diag::Diagnostic& d) = 0;
 };
 
+// Errors shown for one line of a source; the line's later errors are counted (and make the run
+// fail) but not shown, after one note saying so. A line of a thousand broken statements would
+// otherwise print a thousand diagnostics.
+inline constexpr int max_errors_per_line = 10;
+
 struct RunResult {
   int errors = 0;
 };
