@@ -1,11 +1,15 @@
-// How many of one line's errors are shown: the rest still count, and the next line has its own.
+// What one statement may spend (evaluation depth through user functions, evaluation steps) and how
+// many of one line's errors are shown: every limit ends its statement with an error that names it,
+// the next statement runs, and the session keeps its state.
 #include <catch2/catch.hpp>
 
 #include <string>
 
 #include "capture.hpp"
+#include "lang/eval/evaluator.hpp"
 
 using qc::test::Capture;
+using qc::test::eval_in;
 
 namespace {
 
@@ -16,6 +20,43 @@ std::string repeat(std::string_view part, int times) {
 }
 
 }  // namespace
+
+TEST_CASE("limits: depth is bounded through the calls of user functions", "[eval][limits]") {
+  // 100 calls (the call limit) of a body 36 levels tall (the height limit is 1000): 3600 levels,
+  // which used to exhaust the stack (SIGSEGV) before either limit was reached.
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  auto values = eval_in(s, std::string("f(x) = f(x)").append(repeat("+1", 35)).append("\nf(1)\n7\n"), &errors);
+  CHECK(values == std::vector<std::string>{"7"});
+  REQUIRE(errors.size() == 1);
+  // reported where the statement calls f, not somewhere inside the body
+  CHECK(errors[0] ==
+        "2:1: error: evaluation nested too deeply (at most 2000 levels, counted through the calls of user functions, "
+        "and what the stack holds)");
+  // a tall tree alone, and recursion that ends in time, still work
+  values = eval_in(s, std::string("1").append(repeat("+1", 999)), &errors);
+  CHECK(errors.empty());
+  CHECK(values == std::vector<std::string>{"1000"});
+}
+
+TEST_CASE("limits: the steps of one statement are bounded", "[eval][limits]") {
+  // f_n doubles the work of f_(n-1): f30(1) is 2^31 calls, which ran for minutes.
+  std::string program = "f0(x) = x\n";
+  // (appended piece by piece: g++ 12 warns falsely on "literal" + std::string temporaries)
+  for (int n = 1; n <= 30; ++n) {
+    std::string prev = "f";
+    prev.append(std::to_string(n - 1)).append("(x)");
+    program.append("f").append(std::to_string(n)).append("(x) = ").append(prev).append(" + ").append(prev).append("\n");
+  }
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  // 2^15 = 32768 and 2^18: far below the limit, exact
+  auto values = eval_in(s, program + "f15(1)\nf18(1)\nf30(1)\nf3(1)\n", &errors);
+  CHECK(values == std::vector<std::string>{"32768", "262144", "8"});
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0] == "34:1: error: evaluation takes more than 10000000 steps (the limit for one statement)");
+  CHECK(qc::lang::max_eval_steps == 10'000'000);
+}
 
 TEST_CASE("limits: a line shows at most 10 errors, and counts them all", "[eval][limits]") {
   qc::lang::Session s;

@@ -47,10 +47,12 @@ struct Repl {
   Terminal terminal;
 };
 
-// a_n(x) = 4^n x, computed by 4^n calls of a0: a20(1) takes far longer than any test. Every line
-// fits the 80 columns of the terminal, where readline echoes it as typed.
+// a_n(x) = 4^n x, computed by 4^n calls of a0. a20 of a 3×3 matrix of square roots reaches the
+// statement's step limit (max_eval_steps) only after seconds of work (4 s in a Release build),
+// far longer than a test takes to press Ctrl-C. Every line fits the 80 columns of the terminal,
+// where readline echoes it as typed.
 std::vector<std::string> slow_definitions() {
-  std::vector<std::string> lines{"a0(x) = x"};
+  std::vector<std::string> lines{"m = [[√2, √3, √5], [√7, √11, √13], [√17, √19, √23]]", "a0(x) = x"};
   for (int n = 1; n <= 20; ++n) {
     std::string line = "a";
     line.append(std::to_string(n)).append("(x) = ");
@@ -266,10 +268,10 @@ TEST_CASE("Ctrl-C during an evaluation stops it with 'interrupted' and the sessi
     repl.enter(line);
     repl.terminal.expect("> ");
   }
-  repl.enter("a20(1)");
-  repl.terminal.expect_canonical_mode();  // readline has handed the line over: a20(1) is running
+  repl.enter("a20(m)");
+  repl.terminal.expect_canonical_mode();  // readline has handed the line over: a20(m) is running
   repl.terminal.send("\x03");
-  repl.terminal.expect("interrupted\r\na20(1)\r\n^~~~~~\r\n> ");
+  repl.terminal.expect("interrupted\r\na20(m)\r\n^~~~~~\r\n> ");
   repl.enter("a3(1)");
   repl.terminal.expect("64\r\n> ");
   repl.terminal.send("\x04");

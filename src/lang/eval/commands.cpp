@@ -118,7 +118,8 @@ const char* k_syntax =
     "scalars, or q + ε*p.\n"
     "Statements end at ';' or a newline outside brackets; inside ( ) and [ ] a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
-    "# starts a comment; a line starting with ':' is a command.\n";
+    "# starts a comment; a line starting with ':' is a command.\n"
+    "One statement may take 10000000 steps and nest 2000 levels deep, through user functions too.\n";
 
 const char* k_types =
     "A scalar is a real number. A vector is in ℝ³. A quaternion is the pair (a, v).\n"

@@ -3,6 +3,8 @@
 // kinds of their items.
 #include "lang/eval/evaluator.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 
 #include "lang/eval/builtins.hpp"
@@ -62,11 +64,45 @@ Evaluator::Evaluator(Session& session, std::shared_ptr<const diag::Source> sourc
 
 void Evaluator::fail(diag::Span span, std::string message) const { throw EvalError{source_, span, std::move(message)}; }
 
-Value Evaluator::evaluate(const Expr& expr) { return eval(expr); }
+Value Evaluator::evaluate(const Expr& expr) {
+  budget_->stack_base = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+  return eval(expr);
+}
+
+namespace {
+
+// Bytes of stack evaluation may use: half the soft limit on the stack's size (the rest is for
+// what runs below the deepest node, Calcium's own recursion included, and what ran before).
+std::uintptr_t stack_allowance() {
+  static const std::uintptr_t allowance = [] {
+    constexpr rlim_t fallback = 8u << 20, ceiling = 1u << 30;
+    rlimit limit{};
+    rlim_t size = getrlimit(RLIMIT_STACK, &limit) == 0 ? limit.rlim_cur : fallback;
+    if (size == RLIM_INFINITY || size > ceiling) size = size == RLIM_INFINITY ? fallback : ceiling;
+    return static_cast<std::uintptr_t>(size / 2);
+  }();
+  return allowance;
+}
+
+// Counts one level of evaluation depth for as long as it lives.
+class Deeper {
+ public:
+  explicit Deeper(int& depth) : depth_(++depth) {}
+  ~Deeper() { --depth_; }
+  Deeper(const Deeper&) = delete;
+  Deeper& operator=(const Deeper&) = delete;
+
+ private:
+  int& depth_;
+};
+
+}  // namespace
 
 Value Evaluator::eval(const Expr& expr) {
   if (session_.interrupt != nullptr && session_.interrupt->load())
-    throw EvalError{source_, expr.span, "interrupted", true};
+    throw EvalError{source_, expr.span, "interrupted", true, true};
+  const Deeper deeper(budget_->depth);
+  spend(expr);
   try {
     return std::visit(
         [&](const auto& node) -> Value {
@@ -96,6 +132,21 @@ Value Evaluator::eval(const Expr& expr) {
   } catch (const TypeError& e) {
     fail(expr.span, e.what());
   }
+}
+
+void Evaluator::spend(const Expr& expr) {
+  const auto limit = [&](std::string message) {
+    throw EvalError{source_, expr.span, std::move(message), false, true};
+  };
+  const EvalLimits& limits = session_.limits;
+  if (++budget_->steps > limits.max_steps)
+    limit("evaluation takes more than " + std::to_string(limits.max_steps) + " steps (the limit for one statement)");
+  // The stack grows down: the distance from the statement's frame is what this evaluation uses.
+  const auto here = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+  const std::uintptr_t used = budget_->stack_base > here ? budget_->stack_base - here : 0;
+  if (budget_->depth > limits.max_depth || used > stack_allowance())
+    limit("evaluation nested too deeply (at most " + std::to_string(limits.max_depth) +
+          " levels, counted through the calls of user functions, and what the stack holds)");
 }
 
 Value Evaluator::eval_name(const Expr& expr, const Name& name) {
@@ -167,11 +218,13 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     Evaluator inner(session_, keep.source);
     inner.params_ = &frame;
     inner.call_depth_ = call_depth_ + 1;
+    inner.budget_ = budget_;
     try {
       return inner.eval(*keep.body);
     } catch (EvalError& e) {
-      // Ctrl-C is reported where the user's call is, without the chain of calls it stopped in.
-      if (e.interrupted) throw EvalError{source_, expr.span, e.message, true};
+      // Ctrl-C and the statement's limits are reported where the user's call is, without the chain
+      // of calls they stopped in.
+      if (e.whole_statement) throw EvalError{source_, expr.span, e.message, e.interrupted, true};
       if (e.source == source_) throw;
       // the error is inside the body: say so where the call is
       fail(expr.span, "in " + call.callee + ": " + e.message);

@@ -3,6 +3,7 @@
 // which for a user function's body is the text that defined it).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -17,6 +18,9 @@ struct EvalError {
   diag::Span span;
   std::string message;
   bool interrupted = false;  // stopped by Ctrl-C, not by the input
+  // Ctrl-C or a limit of the whole statement (max_eval_depth, max_eval_steps): reported where the
+  // statement's outermost user call is, not inside the body it stopped in.
+  bool whole_statement = false;
 };
 
 class Evaluator {
@@ -41,6 +45,14 @@ class Evaluator {
   // own parameters and the session's variables)
   const std::map<std::string, Value>* params_ = nullptr;
   int call_depth_ = 0;
+  struct Budget {
+    int depth = 0;
+    long steps = 0;
+    std::uintptr_t stack_base = 0;  // the frame of the statement's evaluate()
+  };
+  void spend(const Expr& expr);
+  Budget own_budget_;
+  Budget* budget_ = &own_budget_;  // a function body's evaluator spends its caller's
 };
 
 // Names close to `name` among variables, functions, built-ins and constants, for "did you mean".

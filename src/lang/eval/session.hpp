@@ -26,6 +26,19 @@ struct Settings {
   bool rationalize = false;  // √2/2 rather than the document's 1/√2
 };
 
+// What one statement may spend, across the bodies of the user functions it calls: nodes nested
+// (each costs stack; a tree the parser allowed, run in a call the call limit allowed, could
+// still exhaust it) and nodes evaluated (f1(x) = f0(x) + f0(x), …, f30(1) doubles its work with
+// every function). The depth is also cut short when half the stack's size (getrlimit) is used,
+// whichever comes first: a sanitizer build or a small `ulimit -s` holds fewer levels.
+inline constexpr int max_eval_depth = 2000;
+inline constexpr long max_eval_steps = 10'000'000;
+
+struct EvalLimits {
+  int max_depth = max_eval_depth;
+  long max_steps = max_eval_steps;  // the fuzz target lowers it, to keep each input quick
+};
+
 struct UserFunction {
   std::vector<std::string> params;
   std::shared_ptr<const Expr> body;
@@ -36,6 +49,7 @@ class Session {
  public:
   number::Context context;
   Settings settings;
+  EvalLimits limits;
   std::map<std::string, Value> variables;
   std::map<std::string, UserFunction> functions;
   std::optional<Value> ans;
