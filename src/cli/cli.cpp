@@ -2,14 +2,16 @@
 // ends the options, so a file named like an option can still be run.
 #include "cli/cli.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <iostream>
-#include <sstream>
+#include <optional>
 
 #include "print/stream_output.hpp"
 #include "lang/dump.hpp"
@@ -21,7 +23,7 @@ namespace qc::cli {
 
 namespace {
 
-constexpr int k_exit_usage = 2;
+constexpr int k_exit_usage = 2;  // also a FILE that cannot be read, or output that cannot be written
 
 struct Options {
   std::vector<std::string> expressions;
@@ -43,19 +45,32 @@ bool color_wanted(int fd) {
   return isatty(fd) != 0 && (no_color == nullptr || *no_color == '\0');
 }
 
-bool read_file(const std::string& path, std::string& text) {
-  if (path == "-") {
-    std::ostringstream s;
-    s << std::cin.rdbuf();
-    text = s.str();
-    return true;
+// The whole of a FILE ("-": standard input); on failure the reason, from errno ("Is a directory").
+std::optional<std::string> read_file(const std::string& path, std::string& text) {
+  const int fd = path == "-" ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::strerror(errno);
+  text.clear();
+  char buffer[65536];
+  int error = 0;
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) error = errno;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return !in.bad();
+  if (fd != STDIN_FILENO) ::close(fd);
+  if (error != 0) return std::strerror(error);
+  return std::nullopt;
+}
+
+// `status`, unless what went to stdout outside a StreamOutput (--help, --version, --dump-ast)
+// could not be written: then that is said on stderr, and the status is 2.
+int written(int status) {
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0 && std::cout.good()) return status;
+  std::fprintf(stderr, "quatcalc: cannot write to standard output: %s\n", std::strerror(errno));
+  return k_exit_usage;
 }
 
 // --dump-ast: the parse tree of every statement, one S-expression a line.
@@ -103,17 +118,17 @@ int run(int argc, char** argv) {
       "With neither -e nor FILE, a terminal starts the interactive REPL and any other standard input is "
       "read as a script.\n"
       "Exit status: 0 if every statement succeeded, 1 if any failed, 2 for a usage error (an unreadable FILE\n"
-      "included); an interactive session exits 0.\n"
+      "included) or when stdout cannot be written; an interactive session exits 0.\n"
       "Example: quatcalc -e 'q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])'   prints (1/2, 1/√2, 1/2)\n"
       "See quatcalc(1) and, inside quatcalc, :help.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     std::cout << app.help();
-    return 0;
+    return written(0);
   } catch (const CLI::CallForVersion& e) {
     std::cout << e.what() << "\n";
-    return 0;
+    return written(0);
   } catch (const CLI::ParseError& e) {
     std::cerr << "quatcalc: " << e.what() << "\nTry 'quatcalc --help'.\n";
     return k_exit_usage;
@@ -150,25 +165,23 @@ int run(int argc, char** argv) {
       ro.color = color_wanted(STDOUT_FILENO);
       return repl::run(session, ro);
     }
-    std::string text;
-    read_file("-", text);
-    execute("<stdin>", std::move(text));
-    return errors > 0 ? 1 : 0;
+    opt.files.push_back("-");
   }
   for (auto& e : opt.expressions) {
-    if (session.quit_requested) break;
+    if (session.quit_requested || out.failed()) break;
     execute("-e", e);
   }
   for (auto& f : opt.files) {
-    if (session.quit_requested) break;
+    if (session.quit_requested || out.failed()) break;
     std::string text;
-    if (!read_file(f, text)) {
-      std::cerr << "quatcalc: cannot read '" << f << "'\n";
+    if (std::optional<std::string> why = read_file(f, text)) {
+      std::cerr << "quatcalc: cannot read '" << f << "': " << *why << "\n";
       return k_exit_usage;
     }
     execute(f == "-" ? "<stdin>" : f, std::move(text));
   }
-  return errors > 0 ? 1 : 0;
+  if (out.failed()) return k_exit_usage;  // StreamOutput has said why
+  return written(errors > 0 ? 1 : 0);
 }
 
 }  // namespace qc::cli

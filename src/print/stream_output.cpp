@@ -1,12 +1,25 @@
+// StreamOutput: each write is flushed at once, so a value shows before a slow next statement
+// and a failed write is seen where it happens.
 #include "print/stream_output.hpp"
+
+#include <cerrno>
+#include <cstring>
 
 #include "print/value.hpp"
 
 namespace qc::print {
 
 void StreamOutput::write(std::FILE* f, std::string_view s) {
-  std::fwrite(s.data(), 1, s.size(), f);
-  std::fflush(f);
+  if (f == out_ && failed_) return;
+  errno = 0;
+  const bool ok = std::fwrite(s.data(), 1, s.size(), f) == s.size() && std::fflush(f) == 0;
+  if (ok || f != out_) return;
+  failed_ = true;
+  const int error = errno;
+  std::clearerr(f);
+  std::fprintf(err_, "quatcalc: cannot write to standard output: %s\n",
+               error != 0 ? std::strerror(error) : "write error");
+  std::fflush(err_);
 }
 
 void StreamOutput::value(const lang::Value& v) {

@@ -1,6 +1,10 @@
 // The Output of script and one-shot mode: values to stdout, diagnostics to stderr rendered with
 // their caret line, or — with --format json — one JSON object per line on stdout for values and
 // errors alike, in the order they happen. Used by the CLI and the REPL alike.
+//
+// When stdout cannot be written (a full disk, a closed descriptor, a reader that went away with
+// SIGPIPE ignored), the first failure is said once on stderr, nothing more is written to stdout,
+// and failed() tells the interpreter to stop.
 #pragma once
 
 #include <cstdio>
@@ -18,6 +22,7 @@ class StreamOutput : public lang::Output {
   void named_value(const std::string& name, const lang::Value& v) override;
   void text(std::string_view text) override;
   void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override;
+  bool failed() const override { return failed_; }
 
  private:
   bool json() const { return session_.settings.format == lang::OutputFormat::json; }
@@ -27,6 +32,7 @@ class StreamOutput : public lang::Output {
   std::FILE* out_;
   std::FILE* err_;
   bool color_;
+  bool failed_ = false;
 };
 
 }  // namespace qc::print

@@ -42,8 +42,9 @@ std::optional<HistoryFile> history_file(const Options& options) {
   return HistoryFile(*path, options.history_size);
 }
 
-// Runs the session; returns the signal that ends it, or 0.
-int session_loop(lang::Session& session, const Options& options, SignalScope& signals) {
+// Runs the session; returns the signal that ends it, or 0. Stops early, with `output_failed`,
+// when stdout can no longer be written.
+int session_loop(lang::Session& session, const Options& options, SignalScope& signals, bool& output_failed) {
   print::StreamOutput out(session, stdout, stderr, options.color && isatty(STDERR_FILENO) != 0);
   History history(history_file(options), options.history_size);
   std::unique_ptr<LineReader> reader =
@@ -81,6 +82,10 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
     entry += line.text;
     entry += '\n';
     if (run_entry(entry, true)) entry.clear();
+    if (out.failed()) {
+      output_failed = true;
+      return 0;
+    }
   }
   return 0;
 }
@@ -90,12 +95,13 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
 int run(lang::Session& session, const Options& options) {
   SignalScope signals;
   int ended_by = 0;
+  bool output_failed = false;
   {
     InterruptBinding binding(session, signals.interrupt_flag());
-    ended_by = session_loop(session, options, signals);
+    ended_by = session_loop(session, options, signals, output_failed);
   }
   if (ended_by != 0) signals.die_of(ended_by);
-  return 0;
+  return output_failed ? 2 : 0;
 }
 
 }  // namespace qc::repl

@@ -20,8 +20,9 @@ struct Options {
   std::size_t history_size = 1000;  // entries kept in the file and for recall
 };
 
-// Returns the exit status: 0 (errors in a session are reported, not fatal). A SIGTERM, SIGHUP or
-// SIGQUIT ends the process by that signal, after the terminal is restored.
+// Returns the exit status: 0 (errors in a session are reported, not fatal), or 2 when stdout
+// could not be written (said on stderr; the session ends). A SIGTERM, SIGHUP or SIGQUIT ends the
+// process by that signal, after the terminal is restored.
 int run(lang::Session& session, const Options& options);
 
 }  // namespace qc::repl

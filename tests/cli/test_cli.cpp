@@ -80,11 +80,11 @@ TEST_CASE("exit status 2 for usage errors", "[cli]") {
   CHECK(quatcalc({"-e"}).status == 2);
   auto r = quatcalc({"/nonexistent/file.qc"});
   CHECK(r.status == 2);
-  CHECK(r.err == "quatcalc: cannot read '/nonexistent/file.qc'\n");
+  CHECK(r.err == "quatcalc: cannot read '/nonexistent/file.qc': No such file or directory\n");
   // after --, a name that looks like an option is a file
   r = quatcalc({"--", "--version"});
   CHECK(r.status == 2);
-  CHECK(r.err == "quatcalc: cannot read '--version'\n");
+  CHECK(r.err == "quatcalc: cannot read '--version': No such file or directory\n");
 }
 
 TEST_CASE("help and version flags", "[cli]") {
@@ -163,6 +163,17 @@ TEST_CASE("hostile input fails cleanly", "[cli][robust]") {
   CHECK(r.err.find("too large") != std::string::npos);
 }
 
+TEST_CASE("a FILE that is a directory cannot be read: exit 2", "[cli][robust]") {
+  auto r = quatcalc({"/"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot read '/': Is a directory\n");
+  CHECK(r.out.empty());
+  // what ran before it has printed
+  r = quatcalc({"-e", "1 + 1", "/"});
+  CHECK(r.status == 2);
+  CHECK(r.out == "2\n");
+}
+
 TEST_CASE("strings are checked for NUL bytes and invalid UTF-8 like the rest of the input", "[cli][robust]") {
   auto r = quatcalc({}, std::string("\"a\0b\"\n1\n", 8));
   CHECK(r.status == 1);
@@ -200,4 +211,30 @@ TEST_CASE("a line of many errors gives a short report, quickly", "[cli][robust]"
   CHECK(r.err.find("<stdin>:1:21: note: more than 10 errors on this line; the rest are not shown\n" +
                    line.substr(0, 100) + "…\n" + std::string(20, ' ') + "^\n") != std::string::npos);
   CHECK(r.err.find("<stdin>:1:23:") == std::string::npos);
+}
+
+TEST_CASE("output that cannot be written is an error: exit 2", "[cli][robust]") {
+  const auto shell = [](const std::string& script) {
+    return qc::test::run_process("/bin/sh", {"-c", script, qc::test::quatcalc_path()}, {}, {"NO_COLOR=1"});
+  };
+  auto r = shell("exec \"$0\" -e '1; 2' >/dev/full");
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  r = shell("exec \"$0\" -e '1/0; 2' >&-");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("quatcalc: cannot write to standard output: Bad file descriptor\n") != std::string::npos);
+  // the interactive loop (here over a plain stream) ends too
+  r = qc::test::run_process("/bin/sh", {"-c", "exec \"$0\" --interactive >/dev/full", qc::test::quatcalc_path()},
+                            "1\n2\n", {"NO_COLOR=1"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  r = shell("exec \"$0\" --help >/dev/full");
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  // With SIGPIPE ignored, a reader that has gone makes writes fail with EPIPE: quatcalc stops at
+  // the first (more than a pipe's 64 KiB of output, so that one surely fails).
+  r = shell("trap '' PIPE; { \"$0\" -e 'x = 10^3000; " + std::string(
+                "x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x") +
+            "'; echo \"status $?\" >&2; } | exit 0");
+  CHECK(r.err == "quatcalc: cannot write to standard output: Broken pipe\nstatus 2\n");
 }

@@ -124,19 +124,19 @@ class Runner {
 
 namespace {
 
-// Runs one statement; false when the run is to stop (:quit, or Ctrl-C, which stops the whole
-// entry, not only the statement it interrupted).
-bool step(Session& session, Runner& runner, Stmt& stmt) {
-  if (session.quit_requested) return false;
+// Runs one statement; false when the run is to stop (:quit, output that cannot be written, or
+// Ctrl-C, which stops the whole entry, not only the statement it interrupted).
+bool step(Session& session, Runner& runner, Stmt& stmt, const Output& out) {
+  if (session.quit_requested || out.failed()) return false;
   runner.statement(stmt);
-  return session.interrupt == nullptr || !session.interrupt->load();
+  return !out.failed() && (session.interrupt == nullptr || !session.interrupt->load());
 }
 
 }  // namespace
 
 RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out) {
   Runner runner(session, source, out);
-  parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt); });
+  parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt, out); });
   return RunResult{runner.errors};
 }
 
@@ -144,7 +144,7 @@ RunResult run(Session& session, std::shared_ptr<const diag::Source> source, std:
               Output& out) {
   Runner runner(session, source, out);
   for (Stmt& stmt : statements)
-    if (!step(session, runner, stmt)) break;
+    if (!step(session, runner, stmt, out)) break;
   return RunResult{runner.errors};
 }
 

@@ -26,6 +26,8 @@ class Output {
   // Text a command prints (:help); ends with a newline.
   virtual void text(std::string_view text) = 0;
   virtual void diagnostic(const diag::Source& source, const diag::Diagnostic& d) = 0;
+  // The output can no longer be written (stdout closed or full): the run stops.
+  virtual bool failed() const { return false; }
 };
 
 // Errors shown for one line of a source; the line's later errors are counted (and make the run
