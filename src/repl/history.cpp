@@ -16,12 +16,22 @@ namespace qc::repl {
 
 namespace {
 
+// open_locked's result for a path that names something other than a regular file.
+constexpr int not_regular = -2;
+
 // A descriptor for `path` holding `lock`, on the file the path names now: a trim may have renamed
-// a new file over the one opened while this process waited for the lock.
+// a new file over the one opened while this process waited for the lock. A FIFO or a device is
+// not_regular: it is opened without blocking (a FIFO with no writer would wait forever) and closed
+// again before anything reads it.
 int open_locked(const std::string& path, int flags, int lock) {
   for (;;) {
-    int fd = ::open(path.c_str(), flags | O_CLOEXEC, 0600);
+    int fd = ::open(path.c_str(), flags | O_CLOEXEC | O_NONBLOCK, 0600);
     if (fd < 0) return -1;
+    struct stat opened {};
+    if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+      ::close(fd);
+      return not_regular;
+    }
     int r;
     do r = ::flock(fd, lock);
     while (r != 0 && errno == EINTR);
@@ -130,6 +140,11 @@ bool HistoryFile::fail(const std::string& what) {
 std::vector<std::string> HistoryFile::load() {
   std::vector<std::string> entries;
   int fd = open_locked(path_, O_RDONLY, LOCK_SH);
+  if (fd == not_regular) {
+    unusable_ = true;
+    error_ = path_ + " is not a regular file";
+    return entries;
+  }
   if (fd < 0) return entries;  // no file yet, or none we may read: an empty history
   std::string text;
   bool ok = read_all(fd, text);
@@ -144,7 +159,13 @@ std::vector<std::string> HistoryFile::load() {
 
 bool HistoryFile::append(std::string_view entry) {
   if (!make_directories(directory_of(path_))) return fail("cannot create the directory of");
+  if (unusable_) return false;
   int fd = open_locked(path_, O_RDWR | O_CREAT | O_APPEND, LOCK_EX);
+  if (fd == not_regular) {
+    unusable_ = true;
+    error_ = path_ + " is not a regular file";
+    return false;
+  }
   if (fd < 0) return fail("cannot open");
   std::string text;
   if (!read_all(fd, text)) {
@@ -193,7 +214,14 @@ bool HistoryFile::append(std::string_view entry) {
 }
 
 History::History(std::optional<HistoryFile> file, std::size_t limit) : file_(std::move(file)), limit_(limit) {
-  if (file_) entries_ = file_->load();
+  if (!file_) return;
+  entries_ = file_->load();
+  if (file_->unusable()) warn();
+}
+
+void History::warn() {
+  std::fprintf(stderr, "quatcalc: history not saved: %s\n", file_->error().c_str());
+  warned_ = true;
 }
 
 bool History::record(std::string_view entry) {
@@ -204,10 +232,7 @@ bool History::record(std::string_view entry) {
   if (!entries_.empty() && entries_.back() == entry) return false;
   entries_.emplace_back(entry);
   if (entries_.size() > limit_) entries_.erase(entries_.begin());
-  if (file_ && !warned_ && !file_->append(entry)) {
-    std::fprintf(stderr, "quatcalc: history not saved: %s\n", file_->error().c_str());
-    warned_ = true;
-  }
+  if (file_ && !warned_ && !file_->append(entry)) warn();
   return true;
 }
 

@@ -33,7 +33,10 @@ class HistoryFile {
   HistoryFile(std::string path, std::size_t limit) : path_(std::move(path)), limit_(limit) {}
 
   // The stored entries, oldest first, at most the limit (the newest); empty if there is no file.
+  // A path that names a FIFO, a device or a directory makes the file unusable(): nothing is read
+  // from it or written to it, and error() says why.
   std::vector<std::string> load();
+  bool unusable() const { return unusable_; }
 
   // Appends an entry, creating the directories (mode 0700) and the file (0600) if need be, and
   // trims the file to the limit. On failure returns false and error() says why.
@@ -48,6 +51,7 @@ class HistoryFile {
   std::string path_;
   std::size_t limit_;
   std::string error_;
+  bool unusable_ = false;
 };
 
 // The session's view of the history: what has been recorded, for recall, and the file (if any)
@@ -62,10 +66,12 @@ class History {
 
   // Records an accepted entry (trailing newlines and blanks dropped) unless it is blank or the
   // same as the entry before it; returns whether it was recorded. A file that cannot be written
-  // is reported once on stderr, and the session goes on without it.
+  // is reported once on stderr, and the session goes on without it; an unusable() one is reported
+  // at the start, and never opened again.
   bool record(std::string_view entry);
 
  private:
+  void warn();
   std::optional<HistoryFile> file_;
   std::size_t limit_;
   std::vector<std::string> entries_;

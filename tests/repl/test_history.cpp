@@ -2,6 +2,7 @@
 // at once (forked processes appending together must neither lose nor damage an entry).
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -135,6 +136,24 @@ TEST_CASE("a file that cannot be written is reported and the session goes on", "
   CHECK(history.record("1"));
   CHECK(history.record("2"));
   CHECK(history.entries() == std::vector<std::string>{"1", "2"});
+}
+
+TEST_CASE("a path that is a FIFO or a directory is unusable: never read or written", "[repl][history]") {
+  TempDir dir;
+  const std::string fifo = dir.path() + "/fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  HistoryFile file(fifo, 10);
+  CHECK(file.load().empty());  // returns at once: no writer is waited for
+  CHECK(file.unusable());
+  CHECK(file.error() == fifo + " is not a regular file");
+  CHECK(!file.append("1"));
+  History history(HistoryFile(fifo, 10), 10);
+  CHECK(history.record("1"));
+  CHECK(history.entries() == std::vector<std::string>{"1"});
+  HistoryFile directory(dir.path(), 10);
+  CHECK(directory.load().empty());
+  CHECK(directory.unusable());
+  CHECK(std::filesystem::is_fifo(fifo));
 }
 
 TEST_CASE("two sessions appending at once interleave their entries and lose none", "[repl][history]") {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -351,4 +352,19 @@ TEST_CASE("the plain stream on a terminal (--interactive): Ctrl-C discards a con
   repl.terminal.send("\x04");
   CHECK(repl.terminal.wait_exit() == 0);
   CHECK(!std::filesystem::exists(home.path() + "/state"));
+}
+
+TEST_CASE("a history file that is a FIFO is not used, and the session starts", "[repl][terminal]") {
+  // Opening a FIFO for reading waits for a writer: the REPL hung at start-up, deaf to Ctrl-C.
+  TempDir home;
+  std::filesystem::create_directories(home.path() + "/state/quatcalc");
+  REQUIRE(::mkfifo(history_path(home).c_str(), 0600) == 0);
+  Repl repl(home);
+  CHECK(repl.terminal.screen().find("quatcalc: history not saved: " + history_path(home) +
+                                    " is not a regular file\r\n") != std::string::npos);
+  repl.enter("1 + 1");
+  repl.terminal.expect("2\r\n> ");
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+  CHECK(std::filesystem::is_fifo(history_path(home)));
 }
