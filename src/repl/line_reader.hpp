@@ -3,6 +3,7 @@
 // SignalScope::wait_for_input, so Ctrl-C cancels the line being typed in either.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,10 @@ class LineReader {
   // The entry just recorded in the history, for recall (the plain stream has none).
   virtual void remember(const std::string& /*entry*/) {}
 };
+
+// Where the readline reader shows prompts and echoes what is typed: stdout on a terminal, else
+// stderr, so that values redirected to a file or pipe (a --format json stream) stay values only.
+std::FILE* prompt_stream();
 
 // Prompts are bold with color.
 std::unique_ptr<LineReader> make_plain_reader(SignalScope& signals, bool color);

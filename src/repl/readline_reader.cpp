@@ -36,6 +36,7 @@ class ReadlineReader : public LineReader {
     continuation_prompt_ = color ? "\001\033[1m\002... \001\033[0m\002" : "... ";
     active = this;
     rl_readline_name = "quatcalc";  // for $if quatcalc in ~/.inputrc
+    rl_outstream = prompt_stream();
     rl_catch_signals = 0;
     rl_catch_sigwinch = 0;
     rl_initialize();  // reads ~/.inputrc; what follows overrides it

@@ -73,8 +73,11 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
       case ReadResult::Status::end:
         // An entry left open is run as it is, so that its error shows.
         if (!entry.empty()) run_entry(entry, false);
-        std::fputs("\n", stdout);
-        std::fflush(stdout);
+        {
+          std::FILE* terminal = options.line_editing ? prompt_stream() : stdout;
+          std::fputs("\n", terminal);
+          std::fflush(terminal);
+        }
         return 0;
       case ReadResult::Status::line:
         break;
@@ -91,6 +94,8 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
 }
 
 }  // namespace
+
+std::FILE* prompt_stream() { return isatty(STDOUT_FILENO) != 0 ? stdout : stderr; }
 
 int run(lang::Session& session, const Options& options) {
   SignalScope signals;

@@ -368,3 +368,25 @@ TEST_CASE("a history file that is a FIFO is not used, and the session starts", "
   CHECK(repl.terminal.wait_exit() == 0);
   CHECK(std::filesystem::is_fifo(history_path(home)));
 }
+
+TEST_CASE("with stdout redirected, prompts and echo stay on the terminal and stdout gets values only",
+          "[repl][terminal]") {
+  TempDir home;
+  const std::string out = home.path() + "/values.json";
+  Terminal terminal("/bin/sh", {"-c", "exec \"$0\" --format json >\"$1\"", qc::test::quatcalc_path(), out},
+                    home.path());
+  terminal.expect("> ");
+  terminal.send("1/2");
+  terminal.expect("1/2");
+  terminal.send("\r");
+  terminal.expect("\r\n> ");
+  terminal.send("x = (1/0\r");
+  terminal.expect("... ");
+  terminal.send(")\r");
+  terminal.expect("> ");
+  terminal.send("\x04");
+  CHECK(terminal.wait_exit() == 0);
+  CHECK(read_text(out) ==
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
+        "{\"error\": \"division by zero\", \"line\": 1, \"column\": 8}\n");
+}
