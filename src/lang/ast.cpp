@@ -8,6 +8,8 @@ std::string_view name(UnaryOp op) {
     case UnaryOp::neg: return "neg";
     case UnaryOp::plus: return "plus";
     case UnaryOp::sqrt: return "sqrt";
+    case UnaryOp::cube_root: return "cbrt";
+    case UnaryOp::fourth_root: return "root4";
     case UnaryOp::degree: return "deg";
   }
   return "?";

@@ -18,10 +18,10 @@
 
 namespace qc::lang {
 
-enum class UnaryOp { neg, plus, sqrt /* prefix √x */, degree /* postfix x° */ };
+enum class UnaryOp { neg, plus, sqrt /* prefix √x */, cube_root /* ∛x */, fourth_root /* ∜x */, degree /* postfix x° */ };
 enum class BinaryOp { add, sub, mul /* '*', '·' and implicit */, div, pow, cross /* '×' */ };
 
-// The names the AST dump uses: "neg" "plus" "sqrt" "deg", and "+" "-" "*" "/" "^" "×".
+// The names the AST dump uses: "neg" "plus" "sqrt" "cbrt" "root4" "deg", and "+" "-" "*" "/" "^" "×".
 std::string_view name(UnaryOp op);
 std::string_view name(BinaryOp op);
 

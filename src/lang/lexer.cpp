@@ -77,10 +77,11 @@ struct Spelling {
   TokenKind kind;
 };
 
-constexpr std::array<Spelling, 17> operators{{
+constexpr std::array<Spelling, 19> operators{{
     {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"*", TokenKind::star},
     {"·", TokenKind::middle_dot},   {"/", TokenKind::slash},         {"×", TokenKind::cross},
     {"^", TokenKind::caret},        {"°", TokenKind::degree},        {"√", TokenKind::sqrt},
+    {"∛", TokenKind::cube_root},    {"∜", TokenKind::fourth_root},
     {"=", TokenKind::equals},       {",", TokenKind::comma},         {";", TokenKind::semicolon},
     {":", TokenKind::colon},        {"(", TokenKind::left_paren},    {")", TokenKind::right_paren},
     {"[", TokenKind::left_bracket}, {"]", TokenKind::right_bracket},
@@ -204,7 +205,7 @@ class Lexer {
   }
 
   bool operator_token() {
-    // grammar: operator ::= '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
+    // grammar: operator ::= '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '∛' | '∜' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
     for (const Spelling& spelling : operators) {
       if (rest().starts_with(spelling.text)) {
         const std::size_t begin = pos_;

@@ -33,6 +33,9 @@ struct Parsed {
 
 bool is_opener(TokenKind kind) { return kind == TokenKind::left_paren || kind == TokenKind::left_bracket; }
 bool is_closer(TokenKind kind) { return kind == TokenKind::right_paren || kind == TokenKind::right_bracket; }
+bool is_root(TokenKind kind) {
+  return kind == TokenKind::sqrt || kind == TokenKind::cube_root || kind == TokenKind::fourth_root;
+}
 
 // Tokens that must be followed by an operand; a missing one is reported as "after 'op'".
 bool wants_operand(TokenKind kind) {
@@ -45,6 +48,8 @@ bool wants_operand(TokenKind kind) {
     case TokenKind::cross:
     case TokenKind::caret:
     case TokenKind::sqrt:
+    case TokenKind::cube_root:
+    case TokenKind::fourth_root:
     case TokenKind::equals:
     case TokenKind::comma: return true;
     default: return false;
@@ -286,12 +291,15 @@ class Parser {
   }
 
   // Implicit multiplication ("2i", "3√2", "1/2 j") needs a number literal just before, on the same
-  // line, and a name, '√' or '(' just after. Anything else side by side ("x y", "2 3", "(1)(2)") is
-  // an error, so a missing operator is never silently read as a product.
+  // line, and a name, a root sign or '(' just after; π before a root sign ("π√2", as quatcalc
+  // prints it) is the one other case. Anything else side by side ("x y", "2 3", "(1)(2)", "π i")
+  // is an error, so a missing operator is never silently read as a product.
   bool implicit_factor_ahead() {
     const TokenKind next = peek().kind;
-    return tokens_.at(pos_ - 1).kind == TokenKind::number &&
-           (next == TokenKind::identifier || next == TokenKind::sqrt || next == TokenKind::left_paren);
+    const Token& before = tokens_.at(pos_ - 1);
+    if (before.kind == TokenKind::number)
+      return next == TokenKind::identifier || is_root(next) || next == TokenKind::left_paren;
+    return before.kind == TokenKind::identifier && (before.text == "π" || before.text == "pi") && is_root(next);
   }
 
   Parsed implicit_factor() {
@@ -334,14 +342,17 @@ class Parser {
   }
 
   Parsed prefix() {
-    // grammar: prefix ::= '√' prefix | primary
+    // grammar: prefix ::= ( '√' | '∛' | '∜' ) prefix | primary
     const Token& op = peek();
-    if (op.kind != TokenKind::sqrt) return primary();
+    if (!is_root(op.kind)) return primary();
     advance();
     const Nesting nesting(*this, op);
     Parsed operand = prefix();
     const diag::Span span = join(op.span, operand.expr->span);
-    return make(span, Unary{UnaryOp::sqrt, std::move(operand.expr)}, operand.height, op);
+    const UnaryOp kind = op.kind == TokenKind::sqrt        ? UnaryOp::sqrt
+                         : op.kind == TokenKind::cube_root ? UnaryOp::cube_root
+                                                           : UnaryOp::fourth_root;
+    return make(span, Unary{kind, std::move(operand.expr)}, operand.height, op);
   }
 
   Parsed primary() {
@@ -423,7 +434,7 @@ class Parser {
 
   [[noreturn]] void missing_operand(const Token& found) {
     if (previous_ != nullptr && wants_operand(previous_->kind)) {
-      const bool signed_root = previous_->kind == TokenKind::sqrt &&
+      const bool signed_root = is_root(previous_->kind) &&
                                (found.kind == TokenKind::minus || found.kind == TokenKind::plus);
       expected("an expression after '" + std::string(previous_->text) + "'", found,
                signed_root ? " (put a signed operand in parentheses: √(-x))" : "");

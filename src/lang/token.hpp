@@ -23,6 +23,8 @@ enum class TokenKind {
   caret,
   degree,
   sqrt,
+  cube_root,    // ∛, as the printer writes ∛2
+  fourth_root,  // ∜
   equals,
   comma,
   semicolon,

@@ -30,6 +30,8 @@ std::string kind_name(TokenKind kind) {
     case TokenKind::caret: return "caret";
     case TokenKind::degree: return "degree";
     case TokenKind::sqrt: return "sqrt";
+    case TokenKind::cube_root: return "cube_root";
+    case TokenKind::fourth_root: return "fourth_root";
     case TokenKind::equals: return "equals";
     case TokenKind::comma: return "comma";
     case TokenKind::semicolon: return "semicolon";
@@ -233,4 +235,8 @@ TEST_CASE("lexer: an unterminated string ends its statement at the line end", "[
   REQUIRE(result.size() == 5);
   CHECK(result[1].ends_statement);
   CHECK(!result[0].ends_statement);
+}
+
+TEST_CASE("lexer: the cube and fourth root signs", "[lexer]") {
+  CHECK(tokens("∛2 ∜x 3∛2") == "cube_root:∛ number:2 fourth_root:∜ identifier:x number:3 cube_root:∛ number:2");
 }

@@ -112,7 +112,7 @@ const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
     "Operators, loosest first: + -; * · / × (and implicit multiplication right after a number:\n"
     "2i, 3√2, 2(1+i), 90deg; 4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1);\n"
-    "postfix °; prefix √. p / q is right division p·q⁻¹.\n"
+    "postfix °; prefix √ ∛ ∜ (π√2 is π·√2). p / q is right division p·q⁻¹.\n"
     "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (w, x, y, z) or a + b i + c j + d k;\n"
     "dual quaternions (a, v, aε, vε) (a 0 in a vector slot is the zero vector), (q, qε), eight\n"
     "scalars, or q + ε*p.\n"

@@ -175,6 +175,16 @@ Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
     case UnaryOp::sqrt:
       if (kind_of(x) != Kind::scalar) fail(expr.span, "√ takes a scalar, got " + a_kind(x));
       return sqrt(std::get<Number>(x));
+    case UnaryOp::cube_root:
+    case UnaryOp::fourth_root: {
+      // ∛x = x^(1/3), real for any real x; ∜x = x^(1/4) for x ≥ 0 only, as √x.
+      const bool cube = unary.op == UnaryOp::cube_root;
+      const char* sign = cube ? "∛" : "∜";
+      if (kind_of(x) != Kind::scalar) fail(expr.span, std::string(sign) + " takes a scalar, got " + a_kind(x));
+      const Number& n = std::get<Number>(x);
+      if (!cube && n.sign() < 0) fail(expr.span, "fourth root of a negative number");
+      return pow(n, Number::rational(session_.context, 1, cube ? 3 : 4));
+    }
     case UnaryOp::degree: {
       if (kind_of(x) != Kind::scalar) fail(expr.span, "° takes a scalar angle, got " + a_kind(x));
       Number deg = Number::pi(session_.context) / Number::integer(session_.context, 180);
