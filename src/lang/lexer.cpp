@@ -291,17 +291,17 @@ class Lexer {
     return true;
   }
 
-  // The error token for the NUL or invalid UTF-8 byte at `at`, spanning that byte.
-  void bad_byte_at(std::size_t at) {
+  // The error token for the NUL or invalid UTF-8 byte at `where`, spanning that byte.
+  void bad_byte_at(std::size_t where) {
     std::string message = "NUL byte in input";
-    if (text_[at] != '\0') {
+    if (text_[where] != '\0') {
       std::array<char, 8> hex{};
-      std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text_[at])));
+      std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text_[where])));
       message = std::string("invalid UTF-8 byte ") + hex.data();
     }
     const std::size_t resume = pos_;
-    pos_ = at + 1;
-    error(at, std::move(message));
+    pos_ = where + 1;
+    error(where, std::move(message));
     pos_ = std::max(resume, pos_);
   }
 
