@@ -23,6 +23,8 @@ enum class TokenKind {
   caret,
   degree,
   sqrt,
+  cube_root,    // ∛, as the printer writes ∛2
+  fourth_root,  // ∜
   equals,
   equal_equal,  // ==
   not_equal,    // !=
@@ -45,6 +47,9 @@ struct Token {
   diag::Span span;
   std::string_view text;  // the bytes of span; a view into the Source, which must outlive the token
   std::string message;    // error tokens only, e.g. "NUL byte in input"
+  // Error tokens only: the statement ends at the line end after this token even inside brackets
+  // (an unterminated string, whose closing bracket is lost inside it).
+  bool ends_statement = false;
 };
 
 }  // namespace qc::lang

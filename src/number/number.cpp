@@ -1005,6 +1005,20 @@ Number pow(const Number& x, const Number& y) {
     if (sx < 0 && !odd_den) throw NumberError("a negative number to a power with an even root has no real value");
     Number base = abs(x);
     double degree = field_degree(Inspector::ca(base)) * fmpz_get_d(fmpq_denref(r.v));
+    if (within_budget(ctx, degree) && ca_is_qq_elem(Inspector::ca(base), raw(ctx))) {
+      // a root of a rational as an algebraic number of its own degree, so that the budget can
+      // weigh it (Calcium's own power would be a generator of unknown degree): ∜9 is √3
+      Qqbar v;
+      qqbar_set_fmpq(v.v, CA_FMPQ(Inspector::ca(base)));
+      qqbar_root_ui(v.v, v.v, fmpz_get_ui(fmpq_denref(r.v)));
+      Fmpz e;
+      fmpz_abs(e.v, fmpq_numref(r.v));
+      qqbar_pow_ui(v.v, v.v, fmpz_get_ui(e.v));
+      if (fmpz_sgn(fmpq_numref(r.v)) < 0) qqbar_inv(v.v, v.v);
+      Number out = from_qqbar(ctx, v.v);
+      if (sx < 0 && fmpz_is_odd(fmpq_numref(r.v))) out = -out;
+      return out;
+    }
     if (within_budget(ctx, degree)) {
       Number out = Inspector::blank(ctx);
       ca_pow_fmpq(Inspector::ca(out), Inspector::ca(base), r.v, raw(ctx));

@@ -2,6 +2,7 @@
 // diagnostics with caret lines, usage errors.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -195,9 +196,9 @@ TEST_CASE("LaTeX: record fields and strings are upright text, and a rounded sum 
 }
 
 TEST_CASE("an unreadable FILE is named with the system's reason", "[cli]") {
-  auto r = quatcalc({"/tmp"});
+  auto r = quatcalc({"/nonexistent-dir/nonexist.qc"});
   CHECK(r.status == 2);
-  CHECK(r.err == "quatcalc: cannot read '/tmp': Is a directory\n");
+  CHECK(r.err == "quatcalc: cannot read '/nonexistent-dir/nonexist.qc': No such file or directory\n");
 }
 
 TEST_CASE("JSON diagnostics name their source; a warning comes before the value it concerns", "[cli]") {
@@ -220,4 +221,80 @@ TEST_CASE("option --format ascii: :help is ASCII only", "[cli]") {
                  "  definition: sqrt(x)\n"
                  "  example:    sqrt(8)\n"
                  "              2sqrt(2)\n");
+}
+
+TEST_CASE("a FILE that is a directory cannot be read: exit 2", "[cli][robust]") {
+  auto r = quatcalc({"/"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot read '/': Is a directory\n");
+  CHECK(r.out.empty());
+  // what ran before it has printed
+  r = quatcalc({"-e", "1 + 1", "/"});
+  CHECK(r.status == 2);
+  CHECK(r.out == "2\n");
+}
+
+TEST_CASE("strings are checked for NUL bytes and invalid UTF-8 like the rest of the input", "[cli][robust]") {
+  auto r = quatcalc({}, std::string("\"a\0b\"\n1\n", 8));
+  CHECK(r.status == 1);
+  CHECK(r.out == "1\n");
+  CHECK(r.err.rfind("<stdin>:1:3: error: NUL byte in input\n", 0) == 0);
+  r = quatcalc({"--format", "json"}, "\"\xff\"\n");
+  CHECK(r.status == 1);
+  CHECK(r.out == "{\"error\": \"invalid UTF-8 byte 0xFF\", \"source\": \"<stdin>\", \"line\": 1, \"column\": 2}\n");
+}
+
+TEST_CASE("an unterminated string inside brackets ends its statement at its line", "[cli][robust]") {
+  auto r = quatcalc({"-e", "euler(k, \"ZYX)\n1+1\n2+2"});
+  CHECK(r.status == 1);
+  CHECK(r.out == "2\n4\n");
+  CHECK(r.err ==
+        "-e:1:10: error: unterminated string: a '\"' is missing before the end of the line\n"
+        "euler(k, \"ZYX)\n"
+        "         ^~~~~\n");
+}
+
+TEST_CASE("a line of many errors gives a short report, quickly", "[cli][robust]") {
+  // 100 KB of ");" made 7.5 GB of diagnostics: each echoed the whole line and a caret line as long.
+  std::string line;
+  for (int i = 0; i < 50000; ++i) line += ");";
+  const auto start = std::chrono::steady_clock::now();
+  auto r = quatcalc({}, line + "\n2\n");
+  const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(r.status == 1);
+  CHECK(r.out == "2\n");
+  CHECK(seconds < 20);
+  // 10 errors and a note, each with an excerpt of at most 161 characters and its caret line
+  CHECK(r.err.size() < 4000);
+  // the caret's character and the 79 after it, and up to 80 before it
+  CHECK(r.err.rfind("<stdin>:1:1: error: unexpected ')'\n" + line.substr(0, 80) + "…\n^\n", 0) == 0);
+  CHECK(r.err.find("<stdin>:1:21: note: more than 10 errors on this line; the rest are not shown\n" +
+                   line.substr(0, 100) + "…\n" + std::string(20, ' ') + "^\n") != std::string::npos);
+  CHECK(r.err.find("<stdin>:1:23:") == std::string::npos);
+}
+
+TEST_CASE("output that cannot be written is an error: exit 2", "[cli][robust]") {
+  const auto shell = [](const std::string& script) {
+    return qc::test::run_process("/bin/sh", {"-c", script, qc::test::quatcalc_path()}, {}, {"NO_COLOR=1"});
+  };
+  auto r = shell("exec \"$0\" -e '1; 2' >/dev/full");
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  r = shell("exec \"$0\" -e '1/0; 2' >&-");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("quatcalc: cannot write to standard output: Bad file descriptor\n") != std::string::npos);
+  // the interactive loop (here over a plain stream) ends too
+  r = qc::test::run_process("/bin/sh", {"-c", "exec \"$0\" --interactive >/dev/full", qc::test::quatcalc_path()},
+                            "1\n2\n", {"NO_COLOR=1"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  r = shell("exec \"$0\" --help >/dev/full");
+  CHECK(r.status == 2);
+  CHECK(r.err == "quatcalc: cannot write to standard output: No space left on device\n");
+  // With SIGPIPE ignored, a reader that has gone makes writes fail with EPIPE: quatcalc stops at
+  // the first (more than a pipe's 64 KiB of output, so that one surely fails).
+  r = shell("trap '' PIPE; { \"$0\" -e 'x = 10^3000; " + std::string(
+                "x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x; x") +
+            "'; echo \"status $?\" >&2; } | exit 0");
+  CHECK(r.err == "quatcalc: cannot write to standard output: Broken pipe\nstatus 2\n");
 }

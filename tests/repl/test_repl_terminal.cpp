@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -48,10 +49,12 @@ struct Repl {
   Terminal terminal;
 };
 
-// a_n(x) = 4^n x, computed by 4^n calls of a0: a20(1) takes far longer than any test. Every line
-// fits the 80 columns of the terminal, where readline echoes it as typed.
+// a_n(x) = 4^n x, computed by 4^n calls of a0. a20 of a 3×3 matrix of square roots reaches the
+// statement's step limit (max_eval_steps) only after seconds of work (4 s in a Release build),
+// far longer than a test takes to press Ctrl-C. Every line fits the 80 columns of the terminal,
+// where readline echoes it as typed.
 std::vector<std::string> slow_definitions() {
-  std::vector<std::string> lines{"a0(x) = x"};
+  std::vector<std::string> lines{"m = [[√2, √3, √5], [√7, √11, √13], [√17, √19, √23]]", "a0(x) = x"};
   for (int n = 1; n <= 20; ++n) {
     std::string line = "a";
     line.append(std::to_string(n)).append("(x) = ");
@@ -267,10 +270,10 @@ TEST_CASE("Ctrl-C during an evaluation stops it with 'interrupted' and the sessi
     repl.enter(line);
     repl.terminal.expect("> ");
   }
-  repl.enter("a20(1)");
-  repl.terminal.expect_canonical_mode();  // readline has handed the line over: a20(1) is running
+  repl.enter("a20(m)");
+  repl.terminal.expect_canonical_mode();  // readline has handed the line over: a20(m) is running
   repl.terminal.send("\x03");
-  repl.terminal.expect("interrupted\r\na20(1)\r\n^~~~~~\r\n> ");
+  repl.terminal.expect("interrupted\r\na20(m)\r\n^~~~~~\r\n> ");
   repl.enter("a3(1)");
   repl.terminal.expect("64\r\n> ");
   repl.terminal.send("\x04");
@@ -479,4 +482,41 @@ TEST_CASE("a help text longer than the screen goes through $PAGER; a short one d
   CHECK(repl.terminal.screen().find("paged:rot(axis") == std::string::npos);
   repl.enter(":quit");
   CHECK(repl.terminal.wait_exit() == 0);
+}
+
+TEST_CASE("a history file that is a FIFO is not used, and the session starts", "[repl][terminal]") {
+  // Opening a FIFO for reading waits for a writer: the REPL hung at start-up, deaf to Ctrl-C.
+  TempDir home;
+  std::filesystem::create_directories(home.path() + "/state/quatcalc");
+  REQUIRE(::mkfifo(history_path(home).c_str(), 0600) == 0);
+  Repl repl(home);
+  CHECK(repl.terminal.screen().find("quatcalc: history not saved: " + history_path(home) +
+                                    " is not a regular file\r\n") != std::string::npos);
+  repl.enter("1 + 1");
+  repl.terminal.expect("2\r\n> ");
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+  CHECK(std::filesystem::is_fifo(history_path(home)));
+}
+
+TEST_CASE("with stdout redirected, prompts and echo stay on the terminal and stdout gets values only",
+          "[repl][terminal]") {
+  TempDir home;
+  const std::string out = home.path() + "/values.json";
+  Terminal terminal("/bin/sh", {"-c", "exec \"$0\" --format json >\"$1\"", qc::test::quatcalc_path(), out},
+                    home.path());
+  terminal.expect("> ");
+  terminal.send("1/2");
+  terminal.expect("1/2");
+  terminal.send("\r");
+  terminal.expect("\r\n> ");
+  terminal.send("x = (1/0\r");
+  terminal.expect("... ");
+  terminal.send(")\r");
+  terminal.expect("> ");
+  terminal.send("\x04");
+  CHECK(terminal.wait_exit() == 0);
+  CHECK(read_text(out) ==
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
+        "{\"error\": \"division by zero\", \"source\": \"[2]\", \"line\": 1, \"column\": 8}\n");
 }

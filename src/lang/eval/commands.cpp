@@ -139,8 +139,9 @@ const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
     "Operators, loosest first: == != ~= (true or false; q ~= p: the same rotation, q = ±p);\n"
     "+ -; * · / × (and implicit multiplication right after a number: 2i, 3√2, 2(1+i), 90deg;\n"
-    "4k is 4·k, never 4000); unary - +; ^ (right-associative, -1^2 = -1); postfix ° (of a vector\n"
-    "too: [90, 0, 45]°); prefix √; components v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle.\n"
+    "4k is 4·k, never 4000; and after π before a root: π√2 is π·√2); unary - +; ^ (right-\n"
+    "associative, -1^2 = -1); postfix ° (of a vector too: [90, 0, 45]°); prefix √x ∛x ∜x; components\n"
+    "v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle.\n"
     "p / q is right division p·q⁻¹; v × u takes vectors or pure quaternions (i × j = k).\n"
     "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (a, 0), (w, x, y, z) or a + b i + c j + d k;\n"
     "dual quaternions (a, v, aε, vε) (a 0 in a vector slot is the zero vector), (q, qε), eight\n"
@@ -148,7 +149,8 @@ const char* k_syntax =
     "Statements end at ';' or a newline outside brackets; inside ( ) and [ ], and after an\n"
     "operator (1 + at a line's end), a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
-    "# starts a comment; a line starting with ':' is a command.\n";
+    "# starts a comment; a line starting with ':' is a command.\n"
+    "One statement may take 10000000 steps and nest 2000 levels deep, through user functions too.\n";
 
 const char* k_types =
     "A scalar is a real number. A vector is in ℝ³. A quaternion is the pair (a, v).\n"
@@ -222,11 +224,13 @@ std::string ascii_text(std::string_view text) {
       continue;
     }
     std::string_view rest = text.substr(i);
-    if (rest.starts_with("√")) {
-      // √x is sqrt(x); √(…) is sqrt(…)
-      i += std::string_view("√").size();
-      out += "sqrt";
-      if (i < text.size() && text[i] == '(') continue;
+    const bool cube = rest.starts_with("∛"), fourth = rest.starts_with("∜");
+    if (rest.starts_with("√") || cube || fourth) {
+      // √x is sqrt(x); √(…) is sqrt(…); ∛x and ∜x are x^(1/3) and x^(1/4), as --format ascii prints them
+      i += std::string_view("√").size();  // ∛ and ∜ are three bytes too
+      const char* power = cube ? "^(1/3)" : fourth ? "^(1/4)" : nullptr;
+      if (power == nullptr) out += "sqrt";
+      if (power == nullptr && i < text.size() && text[i] == '(') continue;
       std::string operand;
       while (i < text.size()) {
         std::string_view r = text.substr(i);
@@ -239,7 +243,10 @@ std::string ascii_text(std::string_view text) {
           break;
         }
       }
-      out += "(" + operand + ")";
+      if (power == nullptr)
+        out += "(" + operand + ")";
+      else
+        out += (operand.empty() ? std::string("x") : operand) + power;
       continue;
     }
     bool found = false;

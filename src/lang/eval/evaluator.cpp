@@ -3,6 +3,8 @@
 // kinds of their items.
 #include "lang/eval/evaluator.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 
 #include "lang/eval/builtins.hpp"
@@ -67,13 +69,55 @@ Evaluator::Evaluator(Session& session, std::shared_ptr<const diag::Source> sourc
 
 void Evaluator::fail(diag::Span span, std::string message) const { throw EvalError{source_, span, std::move(message)}; }
 
-Value Evaluator::evaluate(const Expr& expr) { return eval_marked(expr); }
+Value Evaluator::evaluate(const Expr& expr) {
+  budget_->stack_base = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+  return eval_marked(expr);
+}
+
+namespace {
+
+// Bytes of stack evaluation may use: half the soft limit on the stack's size (the rest is for
+// what runs below the deepest node, Calcium's own recursion included, and what ran before).
+std::uintptr_t stack_allowance() {
+  static const std::uintptr_t allowance = [] {
+    constexpr rlim_t fallback = 8u << 20, ceiling = 1u << 30, wanted = 64u << 20;
+    rlimit limit{};
+    // The main thread's stack grows up to the soft limit as it is when a page is touched: raise
+    // a soft limit below 64 MiB (the usual 8 MiB holds about 950 levels of 4 KB) as far as the
+    // hard limit allows, so that the depth limit, not the stack, decides for ordinary programs.
+    if (getrlimit(RLIMIT_STACK, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur < wanted) {
+      rlimit raised = limit;
+      raised.rlim_cur = limit.rlim_max == RLIM_INFINITY ? wanted : std::min(wanted, limit.rlim_max);
+      if (raised.rlim_cur > limit.rlim_cur && setrlimit(RLIMIT_STACK, &raised) == 0) limit = raised;
+    }
+    rlim_t size = getrlimit(RLIMIT_STACK, &limit) == 0 ? limit.rlim_cur : fallback;
+    if (size == RLIM_INFINITY || size > ceiling) size = size == RLIM_INFINITY ? fallback : ceiling;
+    return static_cast<std::uintptr_t>(size / 2);
+  }();
+  return allowance;
+}
+
+// Counts one level of evaluation depth for as long as it lives.
+class Deeper {
+ public:
+  explicit Deeper(int& depth) : depth_(++depth) {}
+  ~Deeper() { --depth_; }
+  Deeper(const Deeper&) = delete;
+  Deeper& operator=(const Deeper&) = delete;
+
+ private:
+  int& depth_;
+};
+
+}  // namespace
 
 Value Evaluator::eval(const Expr& expr) { return decay(eval_marked(expr)); }
 
 Value Evaluator::eval_marked(const Expr& expr) {
   if (session_.interrupt != nullptr && session_.interrupt->load())
-    throw EvalError{source_, expr.span, "interrupted", true};
+    throw EvalError{source_, expr.span, "interrupted", true, true};
+  const Deeper deeper(budget_->depth);
+  spend(expr);
   try {
     return std::visit(
         [&](const auto& node) -> Value {
@@ -107,6 +151,21 @@ Value Evaluator::eval_marked(const Expr& expr) {
   }
 }
 
+void Evaluator::spend(const Expr& expr) {
+  const auto limit = [&](std::string message) {
+    throw EvalError{source_, expr.span, std::move(message), false, true};
+  };
+  const EvalLimits& limits = session_.limits;
+  if (++budget_->steps > limits.max_steps)
+    limit("evaluation takes more than " + std::to_string(limits.max_steps) + " steps (the limit for one statement)");
+  // The stack grows down: the distance from the statement's frame is what this evaluation uses.
+  const auto here = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+  const std::uintptr_t used = budget_->stack_base > here ? budget_->stack_base - here : 0;
+  if (budget_->depth > limits.max_depth || used > stack_allowance())
+    limit("evaluation nested too deeply (at most " + std::to_string(limits.max_depth) +
+          " levels, counted through the calls of user functions, and what the stack holds)");
+}
+
 Value Evaluator::eval_name(const Expr& expr, const Name& name) {
   if (params_ != nullptr)
     if (auto p = params_->find(name.name); p != params_->end()) return p->second;
@@ -134,6 +193,16 @@ Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
     case UnaryOp::sqrt:
       if (kind_of(x) != Kind::scalar) fail(expr.span, "√ takes a scalar, got " + a_kind(x));
       return sqrt(std::get<Number>(x));
+    case UnaryOp::cube_root:
+    case UnaryOp::fourth_root: {
+      // ∛x = x^(1/3), real for any real x; ∜x = x^(1/4) for x ≥ 0 only, as √x.
+      const bool cube = unary.op == UnaryOp::cube_root;
+      const char* sign = cube ? "∛" : "∜";
+      if (kind_of(x) != Kind::scalar) fail(expr.span, std::string(sign) + " takes a scalar, got " + a_kind(x));
+      const Number& n = std::get<Number>(x);
+      if (!cube && n.sign() < 0) fail(expr.span, "fourth root of a negative number");
+      return pow(n, Number::rational(session_.context, 1, cube ? 3 : 4));
+    }
     case UnaryOp::degree: {
       // a vector of angles, such as joint angles [17, -23, 41]°, is converted component by component
       if (kind_of(x) != Kind::scalar && kind_of(x) != Kind::vector)
@@ -145,30 +214,37 @@ Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
   return x;
 }
 
+namespace {
+
+Value apply_binary(BinaryOp op, const Value& a, const Value& b) {
+  switch (op) {
+    case BinaryOp::add: return add(a, b);
+    case BinaryOp::sub: return subtract(a, b);
+    case BinaryOp::mul: return multiply(a, b);
+    case BinaryOp::div: return divide(a, b);
+    case BinaryOp::pow: return power(a, b);
+    case BinaryOp::cross: return cross_product(a, b);
+    case BinaryOp::eq: return Boolean{compare_equal(a, b)};
+    case BinaryOp::ne: return Boolean{!compare_equal(a, b)};
+    case BinaryOp::same_rotation: return Boolean{same_rotation(a, b)};
+  }
+  return a;
+}
+
+}  // namespace
+
 Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
   Value a = eval(*binary.lhs);
   Value b = eval(*binary.rhs);
   try {
-    auto apply = [&]() -> Value {
-      switch (binary.op) {
-        case BinaryOp::add: return add(a, b);
-        case BinaryOp::sub: return subtract(a, b);
-        case BinaryOp::mul: return multiply(a, b);
-        case BinaryOp::div: return divide(a, b);
-        case BinaryOp::pow: return power(a, b);
-        case BinaryOp::cross: return cross_product(a, b);
-        case BinaryOp::eq: return Boolean{compare_equal(a, b)};
-        case BinaryOp::ne: return Boolean{!compare_equal(a, b)};
-        case BinaryOp::same_rotation: return Boolean{same_rotation(a, b)};
-      }
-      return a;
-    };
-    return carry_approximation(apply(), {&a, &b});
+    // one Value in this frame beside a and b: its depth is the depth of the expression
+    Value result = apply_binary(binary.op, a, b);
+    carry_approximation(result, {&a, &b});
+    return result;
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
   }
-  return a;
 }
 
 // The call as it is written, f(1, 0), on one line; a long one as f(…).
@@ -198,11 +274,13 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     Evaluator inner(session_, keep.source);
     inner.params_ = &frame;
     inner.call_depth_ = call_depth_ + 1;
+    inner.budget_ = budget_;
     try {
       return inner.eval(*keep.body);
     } catch (EvalError& e) {
-      // Ctrl-C is reported where the user's call is, without the chain of calls it stopped in.
-      if (e.interrupted) throw EvalError{source_, expr.span, e.message, true};
+      // Ctrl-C and the statement's limits are reported where the user's call is, without the chain
+      // of calls they stopped in.
+      if (e.whole_statement) throw EvalError{source_, expr.span, e.message, e.interrupted, true};
       // The error stays where it is in the body; it names the innermost call, and each call on
       // the way out adds a note where it is made.
       // A deep recursion keeps its innermost calls and, last, the outermost one.
@@ -232,8 +310,7 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   args.reserve(call.args.size());
   for (const auto& a : call.args) args.push_back(eval(*a));
   Value result = b->call(args, session_);
-  for (const Value& a : args)
-    if (!is_exact(a)) return carry_approximation(std::move(result), {&a});
+  for (const Value& a : args) carry_approximation(result, {&a});
   return result;
 }
 

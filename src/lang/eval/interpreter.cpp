@@ -37,8 +37,26 @@ class Runner {
   }
 
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
-    out_.diagnostic(source, diag::Diagnostic{severity, span, std::move(message)});
-    if (severity == diag::Severity::error) ++errors;
+    show(source, diag::Diagnostic{severity, span, std::move(message)});
+  }
+
+  // Shows a diagnostic unless its line has had max_errors_per_line errors already.
+  void show(const diag::Source& source, const diag::Diagnostic& d) {
+    if (d.severity == diag::Severity::error) ++errors;
+    const int line = source.locate(d.span.begin).line;
+    if (&source != line_source_ || line != line_) {
+      line_source_ = &source;
+      line_ = line;
+      line_errors_ = 0;
+    }
+    if (line_errors_ > max_errors_per_line) return;
+    if (d.severity == diag::Severity::error && ++line_errors_ > max_errors_per_line) {
+      out_.diagnostic(source, diag::Diagnostic{diag::Severity::note, d.span,
+                                               "more than " + std::to_string(max_errors_per_line) +
+                                                   " errors on this line; the rest are not shown"});
+      return;
+    }
+    out_.diagnostic(source, d);
   }
 
   void run(Stmt& stmt, ExprStmt& s) {
@@ -92,33 +110,34 @@ class Runner {
     }
   }
 
-  void run(Stmt&, Invalid& s) {
-    out_.diagnostic(*source_, s.diagnostic);
-    ++errors;
-  }
+  void run(Stmt&, Invalid& s) { show(*source_, s.diagnostic); }
 
   Session& session_;
   std::shared_ptr<const diag::Source> source_;
   Output& out_;
+  // the line of the last diagnostic shown, and how many errors it has had
+  const diag::Source* line_source_ = nullptr;
+  int line_ = 0;
+  int line_errors_ = 0;
 };
 
 }  // namespace
 
 namespace {
 
-// Runs one statement; false when the run is to stop (:quit, or Ctrl-C, which stops the whole
-// entry, not only the statement it interrupted).
-bool step(Session& session, Runner& runner, Stmt& stmt) {
-  if (session.quit_requested) return false;
+// Runs one statement; false when the run is to stop (:quit, output that cannot be written, or
+// Ctrl-C, which stops the whole entry, not only the statement it interrupted).
+bool step(Session& session, Runner& runner, Stmt& stmt, const Output& out) {
+  if (session.quit_requested || out.failed()) return false;
   runner.statement(stmt);
-  return session.interrupt == nullptr || !session.interrupt->load();
+  return !out.failed() && (session.interrupt == nullptr || !session.interrupt->load());
 }
 
 }  // namespace
 
 RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out) {
   Runner runner(session, source, out);
-  parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt); });
+  parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt, out); });
   return RunResult{runner.errors};
 }
 
@@ -126,7 +145,7 @@ RunResult run(Session& session, std::shared_ptr<const diag::Source> source, std:
               Output& out) {
   Runner runner(session, source, out);
   for (Stmt& stmt : statements)
-    if (!step(session, runner, stmt)) break;
+    if (!step(session, runner, stmt, out)) break;
   return RunResult{runner.errors};
 }
 

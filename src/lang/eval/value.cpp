@@ -166,11 +166,11 @@ Value to_approximate(const Value& v) {
       v);
 }
 
-Value carry_approximation(Value result, std::initializer_list<const Value*> operands) {
-  if (kind_of(result) == Kind::text || !is_exact(result)) return result;
-  for (const Value* v : operands)
-    if (!is_exact(*v)) return to_approximate(result);
-  return result;
+void carry_approximation(Value& result, std::initializer_list<const Value*> operands) {
+  bool any = false;
+  for (const Value* v : operands) any = any || !is_exact(*v);
+  if (!any || kind_of(result) == Kind::text || kind_of(result) == Kind::boolean || !is_exact(result)) return;
+  result = to_approximate(result);
 }
 
 bool equal(const Value& a, const Value& b) {

@@ -79,7 +79,7 @@ bool is_exact(const Value& v);
 Value to_approximate(const Value& v);
 // An approximate operand gives an approximate result: a result computed from a ball that came out
 // exact all the same (unit(sin(1)) = 1, approx(q)^0 = 1) is made a ball too.
-Value carry_approximation(Value result, std::initializer_list<const Value*> operands);
+void carry_approximation(Value& result, std::initializer_list<const Value*> operands);
 bool equal(const Value& a, const Value& b);  // after promotion
 number::Context& context_of(const Value& v);  // not of a Text or Boolean, which hold no number
 
