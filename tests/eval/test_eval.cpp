@@ -303,3 +303,34 @@ TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character
   };
   CHECK(column("rot(axis, theta)") == column("re(q)"));
 }
+
+TEST_CASE("every built-in given every kind of argument fails cleanly or gives a value", "[eval][robust]") {
+  // Each built-in with all its arguments of one kind, at its smallest and largest arity and one
+  // past it: a value or an error for each statement, never a signal or an escaped exception, and
+  // the statement after them all still runs.
+  const char* samples[] = {"1",           "approx(2)",   "[1, 2, 3]",           "i",       "trans([1, 2, 3])",
+                           "[[1, 0], [0, 1]]", "\"ZYX\"", "screw(trans([0, 0, 1]))", "1 == 1"};
+  std::string program;
+  int statements = 0;
+  for (const qc::lang::Builtin& b : qc::lang::builtins()) {
+    for (int n : {b.min_args, b.max_args, b.max_args + 1}) {
+      for (const char* s : samples) {
+        std::string call = std::string(b.name) + "(";
+        for (int k = 0; k < n; ++k) call += (k ? ", " : "") + std::string(s);
+        program += call + ")\n";
+        ++statements;
+      }
+    }
+  }
+  program += "7\n";
+  qc::lang::Session session;
+  std::vector<std::string> errors;
+  auto values = eval_in(session, program, &errors);
+  REQUIRE_FALSE(values.empty());
+  CHECK(values.back() == "7");
+  CHECK(static_cast<int>(values.size() + errors.size()) >= statements + 1);
+  for (const std::string& e : errors) {
+    INFO(e);
+    CHECK(e.find("internal error") == std::string::npos);
+  }
+}

@@ -76,6 +76,7 @@ Value dconj_fn(std::span<const Value> args, Session&) {
 }
 
 Value inv_fn(std::span<const Value> args, Session&) {
+  if (kind_of(args[0]) >= Kind::matrix) throw not_algebraic("inv", args[0]);
   return divide(Value(Number::integer(context_of(args[0]), 1)), args[0]);
 }
 
@@ -214,12 +215,14 @@ Value vec_fn(std::span<const Value> args, Session&) {
 
 Value real_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
+  if (kind_of(x) >= Kind::matrix) throw not_algebraic("real", x);
   if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).real();
   return x;
 }
 
 Value dual_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
+  if (kind_of(x) >= Kind::matrix) throw not_algebraic("dual", x);
   if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).dual();
   return Number::integer(context_of(x), 0);
 }

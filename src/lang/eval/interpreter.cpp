@@ -2,6 +2,9 @@
 // change settings; every failure becomes one diagnostic for its statement and the run goes on.
 #include "lang/eval/interpreter.hpp"
 
+#include <exception>
+#include <new>
+
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 #include "lang/eval/evaluator.hpp"
@@ -24,6 +27,13 @@ class Runner {
     } catch (const EvalError& e) {
       report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
       for (const EvalNote& n : e.notes) report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
+    } catch (const std::bad_alloc&) {
+      report(*source_, diag::Severity::error, stmt.span, "out of memory: the statement needs more than there is");
+    } catch (const std::exception& e) {
+      // Nothing escapes a statement: a failure that is no error of the input is a bug of quatcalc,
+      // said as such at the statement, and the session and its variables go on.
+      report(*source_, diag::Severity::error, stmt.span,
+             std::string("internal error: ") + e.what() + "; please report it, with the statement");
     }
     report_warnings(stmt.span);
   }
