@@ -17,7 +17,12 @@ option(QUATCALC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(QUATCALC_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 option(QUATCALC_TESTS "Build the tests" ON)
 
-add_compile_options(-Wall -Wextra -Werror)
+option(QUATCALC_WERROR "Treat warnings as errors (the developers' and CI's builds: scripts/test, scripts/run)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(QUATCALC_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(QUATCALC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

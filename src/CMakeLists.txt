@@ -3,7 +3,5 @@
 add_subdirectory(number)
 add_subdirectory(algebra)
 foreach(part diag lang print repl cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -7,7 +7,8 @@ target_link_libraries(quatcalc_catch_main PUBLIC Catch2::Catch2)
 add_library(quatcalc_test_support STATIC support/subprocess.cpp)
 target_include_directories(quatcalc_test_support PUBLIC support)
 target_compile_definitions(quatcalc_test_support PUBLIC QUATCALC_BINARY="$<TARGET_FILE:quatcalc>"
-                           QUATCALC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           QUATCALC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           QUATCALC_VERSION="${PROJECT_VERSION}")
 
 function(quatcalc_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -16,8 +17,6 @@ function(quatcalc_unit_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 120)
 endfunction()
 
-foreach(part number algebra syntax eval print cli repl golden man fuzz)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+foreach(part number algebra syntax eval cli repl golden man fuzz)
+  add_subdirectory(${part})
 endforeach()

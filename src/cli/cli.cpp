@@ -25,7 +25,7 @@ namespace qc::cli {
 namespace {
 
 constexpr int k_exit_usage = 2;  // also a FILE that cannot be read, or output that cannot be written
-constexpr const char* k_version = "0.1.0";
+constexpr const char* k_version = QUATCALC_VERSION;  // from CMake's project(VERSION)
 
 struct Options {
   std::vector<std::string> expressions;

@@ -95,7 +95,7 @@ TEST_CASE("help and version flags", "[cli]") {
   CHECK(r.out.find("--dump-ast") == std::string::npos);  // hidden
   r = quatcalc({"--version"});
   CHECK(r.status == 0);
-  CHECK(r.out.rfind("quatcalc 0.1.0 (Calcium ", 0) == 0);
+  CHECK(r.out.rfind("quatcalc " QUATCALC_VERSION " (Calcium ", 0) == 0);
 }
 
 TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {

@@ -379,7 +379,7 @@ TEST_CASE("SIGTERM inside a long library call ends the session at once, the term
 TEST_CASE("a one-line banner names the version, :help and :quit; scripts print none", "[repl][terminal]") {
   TempDir home;
   Terminal t(qc::test::quatcalc_path(), {}, home.path());
-  t.expect("quatcalc 0.1.0, exact quaternions. :help for help, :quit or Ctrl-D to leave.\r\n> ");
+  t.expect("quatcalc " QUATCALC_VERSION ", exact quaternions. :help for help, :quit or Ctrl-D to leave.\r\n> ");
   CHECK(t.screen().find("quatcalc") == 0);
   auto script = qc::test::run_process(qc::test::quatcalc_path(), {"-e", "1"}, {}, {"NO_COLOR=1"});
   CHECK(script.out == "1\n");
@@ -387,7 +387,7 @@ TEST_CASE("a one-line banner names the version, :help and :quit; scripts print n
   // with --format json every line of standard output is JSON, the banner too
   TempDir json_home;
   Terminal json(qc::test::quatcalc_path(), {"--format", "json"}, json_home.path());
-  json.expect("{\"text\": \"quatcalc 0.1.0, exact quaternions. :help for help, :quit or Ctrl-D to leave.\\n\"}\r\n> ");
+  json.expect("{\"text\": \"quatcalc " QUATCALC_VERSION ", exact quaternions. :help for help, :quit or Ctrl-D to leave.\\n\"}\r\n> ");
 }
 
 TEST_CASE("help, quit and exit without the ':' get a hint, and the session goes on", "[repl][terminal]") {
