@@ -218,15 +218,11 @@ Matrix4 homogeneous_matrix(const DualQuaternion& d) {
   return m;
 }
 
-namespace {
-
 std::string short_decimal(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2g", x);
   return buf;
 }
-
-}  // namespace
 
 Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
   Context& ctx = m_in(0, 0).context();

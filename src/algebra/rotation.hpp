@@ -15,6 +15,7 @@
 // Failures throw number::NumberError with a lower-case user-facing message.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "algebra/algebra.hpp"
@@ -34,6 +35,8 @@ inline constexpr double k_rotation_tolerance = 1e-9;
 // from_rotation_matrix then gives Shepperd's quaternion of it made unit, approximately (within
 // the same distance of the nearest rotation). Farther, it is an error.
 inline constexpr double k_matrix_tolerance = 1e-5;
+// A distance such as those two, in messages: "7e-07", "4.4e-05".
+std::string short_decimal(double x);
 
 // ---- matrices ----
 

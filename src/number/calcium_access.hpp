@@ -111,8 +111,14 @@ std::string fmpz_to_string(const fmpz_t z);
 // x as a ball with a relative accuracy of about `bits` (exact values are evaluated; a ball is
 // copied, radius and all).
 void to_ball(arb_t out, const Number& x, slong bits);
+// The degree of the field an exact value lives in, as the budget estimates it: the product of
+// its generators' degrees (1 for π, 2 for a square root; past every budget for another function).
+double field_degree(const ca_struct* x);
 // For an element of a field Q(cos(π/N)) of exact trigonometry: N, else 0.
 long trig_order(const Number& x);
+// For x in a field of trigonometry: the t with x = cos(tπ), t ∈ [0, 1], when there is one
+// (proposed by the ball, checked exactly).
+bool trig_field_acos(const Number& x, Fmpq& turns);
 // cos(kπ/N) in the field Q(cos(π/N)), written into out (a ca_t of x's context).
 void trig_value(ca_t out, Context& ctx, long k, long n);
 // Decimal text of an arb ball's midpoint with `digits` significant digits, in our style.

@@ -107,7 +107,6 @@ double union_degree(const ca_struct* a, const ca_struct* b) {
   return d;
 }
 
-double field_degree(const ca_struct* a) { return union_degree(a, a); }
 
 bool within_budget(const Context& ctx, double degree) {
   return ctx.limits.strict || degree <= static_cast<double>(ctx.limits.max_degree);
@@ -184,6 +183,8 @@ void embed_trig(ca_t out, const ca_struct* x, long n, long l, Context& c) {
 }
 
 }  // namespace
+
+double field_degree(const ca_struct* a) { return union_degree(a, a); }
 
 long trig_order(const Number& x) {
   if (!x.is_exact()) return 0;
@@ -667,13 +668,6 @@ Number Number::to_approximate() const {
   return ball_result(ctx, ball.v);
 }
 
-double Number::relative_radius() const {
-  if (kind_ == Kind::exact) return 0.0;
-  const arb_struct* b = Inspector::ball(*this);
-  if (arb_is_exact(b)) return 0.0;
-  if (arf_is_zero(arb_midref(b))) return std::numeric_limits<double>::infinity();
-  return mag_get_d(arb_radref(b)) / std::fabs(ball_to_double(b));
-}
 
 // ---- functions ----
 
@@ -870,6 +864,12 @@ bool trig_field_inverse(const Number& x, Trig which, Fmpq& angle) {
   return false;
 }
 
+}  // namespace
+
+bool trig_field_acos(const Number& x, Fmpq& turns) { return trig_field_inverse(x, Trig::cos, turns); }
+
+namespace {
+
 // asin, acos or atan: exact when the result is p·π/q, recognised by qqbar for a value of small
 // degree or in a field of exact trigonometry; otherwise a ball.
 template <typename ArbFn>
@@ -943,12 +943,11 @@ Number atan2(const Number& y, const Number& x) {
 Number pow(const Number& x, long n) {
   Context& ctx = x.context();
   if (n < 0 && x.is_zero()) throw NumberError("division by zero (0 to a negative power)");
-  if (!x.is_exact()) {
-    Arb out;
-    arb_pow_ui(out.v, Inspector::ball(x), static_cast<ulong>(n < 0 ? -n : n), ctx.precision());
-    if (n < 0) arb_inv(out.v, out.v, ctx.precision());
-    return ball_result(ctx, out.v);
-  }
+  auto in_balls = [n](arb_t out, const arb_t a, slong prec) {
+    arb_pow_ui(out, a, static_cast<ulong>(n < 0 ? -n : n), prec);
+    if (n < 0) arb_inv(out, out, prec);
+  };
+  if (!x.is_exact()) return ball_function(x, in_balls);
   if (n > ctx.limits.max_exponent || n < -ctx.limits.max_exponent)
     throw NumberError("exponent " + std::to_string(n) + " is past the limit of " +
                       std::to_string(ctx.limits.max_exponent) + " for an exact power");
@@ -973,14 +972,7 @@ Number pow(const Number& x, long n) {
   }
   // An irrational base: in its own field, and in balls past max_irrational_exponent, where the
   // exact form would be enormous.
-  if (std::labs(n) > ctx.limits.max_irrational_exponent && !ctx.limits.strict) {
-    Arb b, out;
-    to_ball(b.v, x, ctx.precision() + 64);
-    arb_pow_ui(out.v, b.v, static_cast<ulong>(std::labs(n)), ctx.precision() + 64);
-    if (n < 0) arb_inv(out.v, out.v, ctx.precision() + 64);
-    arb_set_round(out.v, out.v, ctx.precision());
-    return ball_result(ctx, out.v);
-  }
+  if (std::labs(n) > ctx.limits.max_irrational_exponent && !ctx.limits.strict) return ball_function(x, in_balls);
   Number out = Inspector::blank(ctx);
   ca_pow_si(Inspector::ca(out), base, n, raw(ctx));
   Inspector::checked(out);

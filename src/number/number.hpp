@@ -143,9 +143,6 @@ class Number {
   double to_double() const;
   // The same value as a ball at the working precision.
   Number to_approximate() const;
-  // The ball's radius relative to its midpoint's magnitude (0 for exact values; infinity for a
-  // ball around zero).
-  double relative_radius() const;
 
   // The canonical symbolic form for printing: radicals first, then cos(pπ/q) or sin(pπ/q), then a
   // decimal with `digits` significant digits (for a ball, only the digits it guarantees).

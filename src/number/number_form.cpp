@@ -623,31 +623,21 @@ namespace {
 // A value of a field of exact trigonometry Q(cos(π/N)) as ±cos(α) or ±sin(β), the angle the
 // smaller (cos(π/36), sin(π/36), as the lecture writes cos θ/2 and sin θ/2); checked exactly.
 std::optional<Form> trig_form(const Number& x) {
-  long n = trig_order(x);
-  if (n == 0) return std::nullopt;
-  double d = x.to_double();
-  if (!(std::fabs(d) <= 1.0)) return std::nullopt;
-  double t = std::acos(std::fabs(d)) * static_cast<double>(n) / M_PI;  // |x| = cos(tπ/N), t ∈ [0, N/2]
-  long k = std::lround(t);
-  if (std::fabs(t - static_cast<double>(k)) > 1e-6) return std::nullopt;
-  ca_ctx_struct* ctx = raw(x.context());
-  ca_t c;
-  ca_init(c, ctx);
-  trig_value(c, x.context(), k, n);
-  if (d < 0) ca_neg(c, c, ctx);
-  bool equal = ca_check_equal(c, Inspector::ca(x), ctx) == T_TRUE;
-  ca_clear(c, ctx);
-  if (!equal) return std::nullopt;
-  bool as_sine = 2 * k > n / 2;  // cos(kπ/N) = sin((N/2 − k)π/N), the angle below π/4
-  Fmpz p, q;
-  fmpz_set_si(p.v, as_sine ? n / 2 - k : k);
-  fmpz_set_si(q.v, n);
-  Fmpz g;
-  fmpz_gcd(g.v, p.v, q.v);
-  fmpz_divexact(p.v, p.v, g.v);
-  fmpz_divexact(q.v, q.v, g.v);
-  Form f = Form::make(as_sine ? Form::Kind::sin : Form::Kind::cos, {pi_form(p.v, q.v)});
-  return d < 0 ? negate(std::move(f)) : f;
+  if (trig_order(x) == 0) return std::nullopt;
+  bool negative = x.sign() < 0;
+  Fmpq t;  // |x| = cos(tπ), t ∈ [0, 1/2]
+  if (!trig_field_acos(negative ? -x : x, t)) return std::nullopt;
+  // cos(tπ) = sin((1/2 − t)π): the sine when that angle is the smaller one
+  Fmpq quarter;
+  fmpq_set_si(quarter.v, 1, 4);
+  bool as_sine = fmpq_cmp(t.v, quarter.v) > 0;
+  if (as_sine) {
+    Fmpq half;
+    fmpq_set_si(half.v, 1, 2);
+    fmpq_sub(t.v, half.v, t.v);
+  }
+  Form f = Form::make(as_sine ? Form::Kind::sin : Form::Kind::cos, {pi_form(fmpq_numref(t.v), fmpq_denref(t.v))});
+  return negative ? negate(std::move(f)) : f;
 }
 
 // x = y/√D with y = ±cos(α) or ±sin(β) in a field of trigonometry: the lecture's sin θ/2 v̂ for
@@ -684,15 +674,6 @@ std::optional<Form> over_surd_form(const Number& x) {
 // look for a radical or trigonometric form: past it, printing would cost more than the arithmetic.
 constexpr double k_print_qqbar_degree = 16.0;
 
-double generator_degree(const ca_struct* x) {
-  ca_field_srcptr field = CA_FIELD(x, nullptr);
-  double d = 1.0;
-  for (slong i = 0; i < CA_FIELD_LENGTH(field); ++i) {
-    ca_ext_srcptr e = CA_FIELD_EXT_ELEM(field, i);
-    d *= CA_EXT_IS_QQBAR(e) ? static_cast<double>(qqbar_degree(CA_EXT_QQBAR(e))) : CA_EXT_HEAD(e) == CA_Pi ? 1.0 : 2.0;
-  }
-  return d;
-}
 
 }  // namespace
 
@@ -707,7 +688,7 @@ Form Number::form(int digits, bool rationalize) const {
     if (quadratic_coordinates(x, ctx, a, b, d)) return quadratic_from_coordinates(a, b, d, rationalize);
   }
   if (auto f = generic_field_form(x, ctx, rationalize)) return *f;
-  bool small = generator_degree(x) <= k_print_qqbar_degree || context().limits.strict;
+  bool small = field_degree(x) <= k_print_qqbar_degree || context().limits.strict;
   Qqbar v;
   bool algebraic = small && ca_get_qqbar(v.v, x, ctx);
   if (algebraic) {

@@ -101,10 +101,10 @@ class ValueWriter {
     number::Form f = (x / (Number::pi(x.context()) / Number::integer(x.context(), 180))).form(style_.digits, style_.rationalize);
     const number::Form& body = f.kind == number::Form::Kind::neg ? f.args[0] : f;
     bool simple = body.kind == number::Form::Kind::integer || body.kind == number::Form::Kind::decimal;
-    std::string text = format_scalar(f, ScalarStyle{style_.flavour, style_.mark_approximate});
-    if (!simple) text = open() + text + close();
+    std::string written = text(f);
+    if (!simple) written = open() + written + close();
     const char* mark = style_.flavour == Flavour::ascii ? "deg" : style_.flavour == Flavour::latex ? "^\\circ" : "°";
-    return text + mark;
+    return written + mark;
   }
 
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }

@@ -1,7 +1,6 @@
 // The built-in functions and constants. Each entry states its signature, its definition in the
 // document's notation and an example with its printed result; tests/eval runs every example, so
 // :help never shows an example that does not hold.
-#include <cstdio>
 #include "lang/eval/builtins.hpp"
 
 #include <algorithm>
@@ -280,12 +279,9 @@ Value frommatrix_fn(std::span<const Value> args, Session& s) {
   const Matrix& m = std::get<Matrix>(args[0]);
   double corrected = 0.0;
   auto note = [&](Value v) {
-    if (corrected > 1e-9) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2g", corrected);
-      s.warnings.push_back(std::string("frommatrix: the matrix is ") + buf +
+    if (corrected > algebra::k_rotation_tolerance)
+      s.warnings.push_back("frommatrix: the matrix is " + algebra::short_decimal(corrected) +
                            " away from a rotation; it is read as the rotation it approximates");
-    }
     return v;
   };
   if (m.rows() == 3 && m.cols() == 3) return note(algebra::from_rotation_matrix(square_matrix<3>(m), &corrected));
