@@ -218,6 +218,7 @@ TEST_CASE("JSON diagnostics name their source; a warning comes before the value 
 TEST_CASE("option --format ascii: :help is ASCII only", "[cli]") {
   auto r = quatcalc({"--format", "ascii", "-e", ":help sqrt"});
   CHECK(r.out == "sqrt(x) - square root of a scalar x >= 0 (also written sqrt(x))\n"
+                 "  arguments:  x, a scalar\n"
                  "  definition: sqrt(x)\n"
                  "  example:    sqrt(8)\n"
                  "              2sqrt(2)\n");

@@ -88,8 +88,8 @@ TEST_CASE("tuples take their meaning from their items", "[eval]") {
 TEST_CASE("type errors name both kinds", "[eval]") {
   CHECK(eval1("[1, 0, 0] × (1 + i)") == "error: × needs two vectors or pure quaternions (0, v), got a quaternion whose scalar part is not 0");
   CHECK(eval1("2 × [1, 0, 0]") == "error: × needs two vectors or pure quaternions (0, v), got a scalar");
-  CHECK(eval1("sin([1, 2, 3])") == "error: sin: the argument must be a scalar, got a vector");
-  CHECK(eval1("rot(1, 2)") == "error: rot: the axis must be a vector, got a scalar");
+  CHECK(eval1("sin([1, 2, 3])") == "error: sin: x must be a scalar, got a vector");
+  CHECK(eval1("rot(1, 2)") == "error: rot: axis must be a vector, got a scalar");
   CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
   CHECK(eval1("2 ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
   CHECK(eval1("√i") == "error: √ takes a scalar, got a quaternion");
@@ -234,23 +234,61 @@ TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take 
   CHECK(eval1("dot(j, [0, 5, 0])") == "5");
 }
 
-TEST_CASE(":help functions lists every built-in once, under a topic", "[eval][help]") {
-  std::map<std::string, int> seen;
-  for (const auto& g : qc::lang::builtin_groups()) {
-    std::istringstream names{std::string(g.names)};
-    for (std::string name; names >> name;) {
-      INFO(name);
-      CHECK(qc::lang::find_builtin(name) != nullptr);
-      ++seen[name];
-    }
-  }
+TEST_CASE(":help functions lists every built-in once, under its library's title", "[eval][help]") {
+  std::string text = qc::lang::help_text("functions");
   for (const auto& b : qc::lang::builtins()) {
     INFO(b.name);
-    CHECK(seen[std::string(b.name)] == 1);
+    std::string line = "\n  " + b.signature + " ";
+    REQUIRE(text.find(line) != std::string::npos);
+    CHECK(text.find(line, text.find(line) + 1) == std::string::npos);
+    // under its own title: the last title before its line is its library's
+    std::size_t title = text.rfind(":\n", text.find(line));
+    std::size_t start = text.rfind('\n', title);
+    start = start == std::string::npos ? 0 : start + 1;
+    CHECK(text.substr(start, title - start) == b.library);
   }
-  std::string text = qc::lang::help_text("functions");
   CHECK(text.find("Rotations:\n  rot(axis, θ)") != std::string::npos);
   CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
+}
+
+TEST_CASE("a built-in's declaration states its parameters once; the evaluator checks them", "[eval][signature]") {
+  using qc::lang::BuiltinRow;
+  auto declared = [](std::string_view d) { return qc::lang::declare(BuiltinRow{d, "", "", "", "", nullptr}, "T"); };
+  qc::lang::Builtin rot = declared("rot(axis: vector, θ: scalar)");
+  CHECK(rot.name == "rot");
+  CHECK(rot.signature == "rot(axis, θ)");
+  CHECK(rot.min_args == 2);
+  CHECK(rot.max_args == 2);
+  CHECK(qc::lang::kinds_text(rot.params[1].accepts) == "a scalar");
+  qc::lang::Builtin f = declared("f(x: rotation, n?: scalar|vector, m?: dual)");
+  CHECK(f.min_args == 1);
+  CHECK(f.max_args == 3);
+  CHECK(qc::lang::kinds_text(f.params[0].accepts) == "a scalar or a quaternion");
+  CHECK(qc::lang::kinds_text(f.params[2].accepts) == "a dual quaternion");
+  qc::lang::Builtin g = declared("g(x: algebraic, more...: any)");
+  CHECK(g.min_args == 1);
+  CHECK(g.max_args == qc::lang::Builtin::k_unbounded);
+  CHECK(g.signature == "g(x, more, …)");
+  CHECK(&g.parameter(7) == &g.params[1]);
+  CHECK(qc::lang::kinds_text(g.params[0].accepts) == "a scalar, a vector, a quaternion or a dual quaternion");
+  CHECK_THROWS_WITH(declared("h(x)"), "built-in declaration 'h(x)': parameter 'x' has no kinds");
+  CHECK_THROWS_WITH(declared("h(x: number)"), "built-in declaration 'h(x: number)': unknown kind 'number'");
+  CHECK_THROWS_WITH(declared("h(x?: scalar, y: scalar)"),
+                    "built-in declaration 'h(x?: scalar, y: scalar)': a required parameter follows an optional one");
+  CHECK_THROWS_WITH(declared("h(x...: scalar, y?: scalar)"),
+                    "built-in declaration 'h(x...: scalar, y?: scalar)': a parameter follows the variadic one");
+  CHECK_THROWS_WITH(declared("h"), "built-in declaration 'h': not of the form name(params)");
+  CHECK_NOTHROW(qc::lang::builtins());
+
+  // the checks, at the argument that is wrong
+  qc::lang::Session s;
+  std::vector<std::string> errors;
+  eval_in(s, "rot([0, 0, 1], [1, 2, 3])\nslerp(1, k, i)\nsin()\nsquad(1, 1, 1)\n", &errors);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0] == "1:16: error: rot: θ must be a scalar, got a vector");
+  CHECK(errors[1] == "2:13: error: slerp: t must be a scalar, got a quaternion");
+  CHECK(errors[2] == "3:1: error: sin takes 1 argument: sin(x); got 0");
+  CHECK(errors[3] == "4:1: error: squad takes 5 arguments: squad(q0, q1, s0, s1, t); got 3");
 }
 
 TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians", "[eval][angles]") {
@@ -292,6 +330,7 @@ TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character
   }
   CHECK(qc::lang::help_text("rot", true) ==
         "rot(axis, theta) - the unit quaternion rotating by theta about axis (normalised)\n"
+        "  arguments:  axis, a vector; theta, a scalar\n"
         "  definition: q = (cos theta/2, sin theta/2 v^)\n"
         "  example:    rot([0, 0, 1], pi/2)\n"
         "              (1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
@@ -313,7 +352,8 @@ TEST_CASE("every built-in given every kind of argument fails cleanly or gives a 
   std::string program;
   int statements = 0;
   for (const qc::lang::Builtin& b : qc::lang::builtins()) {
-    for (int n : {b.min_args, b.max_args, b.max_args + 1}) {
+    int most = std::min(b.max_args, b.min_args + 3);  // a variadic built-in: a few more than the least
+    for (int n : {b.min_args, most, most + 1}) {
       for (const char* s : samples) {
         std::string call = std::string(b.name) + "(";
         for (int k = 0; k < n; ++k) call += (k ? ", " : "") + std::string(s);

@@ -24,7 +24,7 @@ TEST_CASE("matrix literals, operators and their errors", "[eval][matrix]") {
   CHECK(eval1("[[1, 2], [3, 4]] + i") == "error: cannot add a matrix and a quaternion");
   CHECK(eval1("[[1, 2], [3, 4]] * [1, 2, 3]") == "error: a matrix times a vector needs a 3×3 matrix, not 2×2");
   CHECK(eval1("det([[1, 2, 3]])") == "error: det takes a square matrix, got 1×3");
-  CHECK(eval1("conj([[1]])") == "error: conj takes a scalar, vector, quaternion or dual quaternion, got a matrix");
+  CHECK(eval1("conj([[1]])") == "error: conj: x must be a scalar, a vector, a quaternion or a dual quaternion, got a matrix");
 }
 
 TEST_CASE("matrices of rotations, and back", "[eval][matrix]") {
@@ -41,7 +41,7 @@ TEST_CASE("matrices of rotations, and back", "[eval][matrix]") {
 TEST_CASE("strings are options, nothing else", "[eval][text]") {
   CHECK(eval1("\"ZYX\"") == "\"ZYX\"");
   CHECK(eval1("\"ZYX\" + 1") == "error: cannot add a string and a scalar");
-  CHECK(eval1("euler(k, 3)") == "error: euler: the sequence must be a string such as \"ZYX\", got a scalar");
+  CHECK(eval1("euler(k, 3)") == "error: euler: seq must be a string, got a scalar");
   CHECK(eval1("fromeuler(\"ZYX\", π/2, 0, 0)") == "(1/√2, (0, 0, 1/√2))");
   // extrinsic xyz with (a, b, c) is intrinsic ZYX with (c, b, a)
   CHECK(eval1("fromeuler(\"xyz\", 0, 0, π/2)") == "(1/√2, (0, 0, 1/√2))");
@@ -56,7 +56,7 @@ TEST_CASE("a scalar stands for the real quaternion in the interpolations", "[eva
   CHECK(eval1("slerp(1, rot([0, 0, 1], π/2), 1/2)") == "(√(2+√2)/2, (0, 0, √(2-√2)/2))");
   CHECK(eval1("slerp(1, k, 0)") == "(1, (0, 0, 0))");
   CHECK(eval1("slerp(1, k, 1)") == "(0, (0, 0, 1))");
-  CHECK(eval1("slerp([1, 0, 0], k, 1)") == "error: slerp: q0 must be a quaternion, got a vector");
+  CHECK(eval1("slerp([1, 0, 0], k, 1)") == "error: slerp: q0 must be a scalar or a quaternion, got a vector");
 }
 
 TEST_CASE("real powers, exp and log of quaternions", "[eval][power]") {
@@ -111,7 +111,7 @@ TEST_CASE("sclerp promotes as slerp does, and pow is x^t", "[eval][interpolation
   CHECK(eval1("sclerp(1, trans([2, 4, 6]), 1/2)") == "(1, 0, 0, (1/2, 1, 3/2))");
   // k, then k·trans([0, 0, 2]): halfway is k·trans([0, 0, 1]) = (k, k·(1/2)k) = (k, −1/2)
   CHECK(eval1("sclerp(k, k * trans([0, 0, 2]), 1/2)") == "(0, (0, 0, 1), -1/2, 0)");
-  CHECK(eval1("sclerp([1, 2, 3], k, 1/2)") == "error: sclerp: q̌0 must be a dual quaternion, got a vector");
+  CHECK(eval1("sclerp([1, 2, 3], k, 1/2)") == "error: sclerp: q̌0 must be a scalar, a quaternion or a dual quaternion, got a vector");
   CHECK(eval1("pow(2, 10)") == "1024");
   CHECK(eval1("pow(rot([0, 0, 1], π/2), 1/2)") == eval1("rot([0, 0, 1], π/4)"));
   CHECK(eval1("pow(trans([1, 2, 3]), 2)") == eval1("trans([2, 4, 6])"));

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 
 #include "algebra/rotation.hpp"
 #include "lang/eval/session.hpp"
@@ -15,52 +16,25 @@ namespace {
 
 using number::NumberError;
 
-// Argument i of fn as a T, or the error "fn: what must be EXPECTED, got a …".
-template <typename T>
-const T& typed_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what,
-                   std::string_view expected) {
-  if (!std::holds_alternative<T>(args[i]))
-    throw TypeError(std::string(fn) + ": " + std::string(what) + " must be " + std::string(expected) + ", got " +
-                    a_kind(args[i]));
-  return std::get<T>(args[i]);
-}
-
-const Number& scalar_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  return typed_arg<Number>(args, i, fn, what, "a scalar");
-}
-
-const Vector3& vector_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  return typed_arg<Vector3>(args, i, fn, what, "a vector");
-}
-
-// The error of a function of the quaternion algebra given a matrix or a string.
-TypeError not_algebraic(std::string_view fn, const Value& x) {
-  return TypeError(std::string(fn) + " takes a scalar, vector, quaternion or dual quaternion, got " + a_kind(x));
-}
+// The evaluator has checked every argument against the row's declaration, so a body takes
+// std::get of the kinds it declared; these name the common ones.
+const Number& scalar(std::span<const Value> args, std::size_t i) { return std::get<Number>(args[i]); }
+const Vector3& vector(std::span<const Value> args, std::size_t i) { return std::get<Vector3>(args[i]); }
+const std::string& text(std::span<const Value> args, std::size_t i) { return std::get<Text>(args[i]).text; }
+// A `rotation`: a quaternion, or a scalar as the real quaternion it stands for (slerp(1, q, t)).
+Quaternion rotation(std::span<const Value> args, std::size_t i) { return to_quaternion(args[i]); }
+// A `transform`: a dual quaternion, or a scalar or quaternion as (q, 0).
+DualQuaternion transform(std::span<const Value> args, std::size_t i) { return to_dual_quaternion(args[i]); }
 
 // A scalar function lifted from number::*.
-template <Number (*F)(const Number&)>
-Value scalar_fn(std::span<const Value> args, Session&, std::string_view name) {
-  return F(scalar_arg(args, 0, name, "the argument"));
-}
-
-#define QC_SCALAR(fn)                                                                         \
-  [](std::span<const Value> a, Session& s) -> Value { return scalar_fn<number::fn>(a, s, #fn); }
+#define QC_SCALAR(fn) [](std::span<const Value> a, Session&) -> Value { return number::fn(scalar(a, 0)); }
 
 Value conj_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  switch (kind_of(x)) {
-    case Kind::scalar: return x;
-    case Kind::vector: return Vector3(-std::get<Vector3>(x));
-    case Kind::quaternion: return std::get<Quaternion>(x).conj();
-    case Kind::dual_quaternion: return std::get<DualQuaternion>(x).conj_combined();
-    case Kind::matrix:
-    case Kind::text:
-    case Kind::record:
-    case Kind::boolean:
-    case Kind::degrees: break;
-  }
-  throw not_algebraic("conj", x);
+  if (kind_of(x) == Kind::vector) return Vector3(-std::get<Vector3>(x));
+  if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).conj();
+  if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).conj_combined();
+  return x;  // a scalar is its own conjugate
 }
 
 Value qconj_fn(std::span<const Value> args, Session& s) {
@@ -70,186 +44,102 @@ Value qconj_fn(std::span<const Value> args, Session& s) {
 
 Value dconj_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).conj_dual();
-  if (kind_of(args[0]) >= Kind::matrix) throw not_algebraic("dconj", args[0]);
   return args[0];  // no dual part to negate
 }
 
 Value inv_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) >= Kind::matrix) throw not_algebraic("inv", args[0]);
   return divide(Value(Number::integer(context_of(args[0]), 1)), args[0]);
 }
 
 Value norm_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  switch (kind_of(x)) {
-    case Kind::scalar: return abs(std::get<Number>(x));
-    case Kind::vector: {
-      const Vector3& v = std::get<Vector3>(x);
-      return sqrt(algebra::dot(v, v));
-    }
-    case Kind::quaternion: return std::get<Quaternion>(x).norm();
-    case Kind::dual_quaternion: {
-      // the dual number ‖q‖ + ε ⟨q, qε⟩/‖q‖, as the dual quaternion (‖q‖, 0, ⟨q, qε⟩/‖q‖, 0)
-      const DualQuaternion& d = std::get<DualQuaternion>(x);
-      Number n = d.real().norm();
-      if (n.is_zero()) throw NumberError("norm: the real part is zero, so the dual norm is undefined");
-      auto r = d.real().components(), e = d.dual().components();
-      Number inner = r[0] * e[0] + r[1] * e[1] + r[2] * e[2] + r[3] * e[3];
-      return DualQuaternion(Quaternion::real(n), Quaternion::real(inner / n));
-    }
-    case Kind::matrix:
-    case Kind::text:
-    case Kind::record:
-    case Kind::boolean:
-    case Kind::degrees: break;
+  if (kind_of(x) == Kind::vector) return sqrt(algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x)));
+  if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).norm();
+  if (kind_of(x) == Kind::dual_quaternion) {
+    // the dual number ‖q‖ + ε ⟨q, qε⟩/‖q‖, as the dual quaternion (‖q‖, 0, ⟨q, qε⟩/‖q‖, 0)
+    const DualQuaternion& d = std::get<DualQuaternion>(x);
+    Number n = d.real().norm();
+    if (n.is_zero()) throw NumberError("norm: the real part is zero, so the dual norm is undefined");
+    auto r = d.real().components(), e = d.dual().components();
+    Number inner = r[0] * e[0] + r[1] * e[1] + r[2] * e[2] + r[3] * e[3];
+    return DualQuaternion(Quaternion::real(n), Quaternion::real(inner / n));
   }
-  throw not_algebraic("norm", x);
+  return abs(std::get<Number>(x));
 }
 
 Value norm2_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  switch (kind_of(x)) {
-    case Kind::scalar: return std::get<Number>(x) * std::get<Number>(x);
-    case Kind::vector: return algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x));
-    case Kind::quaternion: return std::get<Quaternion>(x).norm2();
-    case Kind::dual_quaternion:
-    case Kind::matrix:
-    case Kind::text:
-    case Kind::record:
-    case Kind::boolean:
-    case Kind::degrees: break;
-  }
-  throw TypeError("norm2 takes a scalar, vector or quaternion, got " + a_kind(x));
+  if (kind_of(x) == Kind::vector) return algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x));
+  if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).norm2();
+  return std::get<Number>(x) * std::get<Number>(x);
 }
 
 Value unit_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  switch (kind_of(x)) {
-    case Kind::scalar: {
-      const Number& s = std::get<Number>(x);
-      if (s.is_zero()) throw NumberError("unit: 0 has no direction");
-      return Number::integer(s.context(), s.sign());
-    }
-    case Kind::vector: {
-      const Vector3& v = std::get<Vector3>(x);
-      Number n = sqrt(algebra::dot(v, v));
-      if (n.is_zero()) throw NumberError("unit: the zero vector has no direction");
-      return Vector3(v / n);
-    }
-    case Kind::quaternion: return std::get<Quaternion>(x).normalized();
-    case Kind::dual_quaternion: {
-      const DualQuaternion& d = std::get<DualQuaternion>(x);
-      Number n = d.real().norm();
-      if (n.is_zero()) throw NumberError("unit: the real part is zero");
-      return d / n;
-    }
-    case Kind::matrix:
-    case Kind::text:
-    case Kind::record:
-    case Kind::boolean:
-    case Kind::degrees: break;
+  if (kind_of(x) == Kind::vector) {
+    const Vector3& v = std::get<Vector3>(x);
+    Number n = sqrt(algebra::dot(v, v));
+    if (n.is_zero()) throw NumberError("unit: the zero vector has no direction");
+    return Vector3(v / n);
   }
-  throw not_algebraic("unit", x);
+  if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).normalized();
+  if (kind_of(x) == Kind::dual_quaternion) {
+    const DualQuaternion& d = std::get<DualQuaternion>(x);
+    Number n = d.real().norm();
+    if (n.is_zero()) throw NumberError("unit: the real part is zero");
+    return d / n;
+  }
+  const Number& s = std::get<Number>(x);
+  if (s.is_zero()) throw NumberError("unit: 0 has no direction");
+  return Number::integer(s.context(), s.sign());
 }
 
 Value dot_fn(std::span<const Value> args, Session&) {
   const Value &a = args[0], &b = args[1];
-  if (kind_of(a) == Kind::vector && kind_of(b) == Kind::vector)
-    return algebra::dot(std::get<Vector3>(a), std::get<Vector3>(b));
-  if (kind_of(a) == Kind::dual_quaternion || kind_of(b) == Kind::dual_quaternion)
-    throw TypeError("dot takes two vectors or two quaternions, got " + a_kind(a) + " and " + a_kind(b));
+  if (kind_of(a) == Kind::vector && kind_of(b) == Kind::vector) return algebra::dot(vector(args, 0), vector(args, 1));
   auto p = to_quaternion(a).components(), q = to_quaternion(b).components();
   return p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
 }
 
 Value cross_fn(std::span<const Value> args, Session&) { return cross_product(args[0], args[1]); }
 
-Value rot_fn(std::span<const Value> args, Session&) {
-  return algebra::axis_angle(vector_arg(args, 0, "rot", "the axis"), scalar_arg(args, 1, "rot", "the angle"));
-}
+Value rot_fn(std::span<const Value> args, Session&) { return algebra::axis_angle(vector(args, 0), scalar(args, 1)); }
 
-Value trans_fn(std::span<const Value> args, Session&) {
-  return DualQuaternion::translation(vector_arg(args, 0, "trans", "the translation"));
-}
+Value trans_fn(std::span<const Value> args, Session&) { return DualQuaternion::translation(vector(args, 0)); }
 
-Value point_fn(std::span<const Value> args, Session&) {
-  return DualQuaternion::point(vector_arg(args, 0, "point", "the point"));
-}
+Value point_fn(std::span<const Value> args, Session&) { return DualQuaternion::point(vector(args, 0)); }
 
 Value r_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) != Kind::quaternion && kind_of(args[0]) != Kind::scalar)
-    throw TypeError("R: the rotation must be a quaternion, got " + a_kind(args[0]));
-  Quaternion q = to_quaternion(args[0]);
-  switch (kind_of(args[1])) {
-    case Kind::vector: return algebra::rotate(q, std::get<Vector3>(args[1]));
-    case Kind::quaternion: return algebra::rotate(q, std::get<Quaternion>(args[1]));
-    default: break;
-  }
-  throw TypeError("R: x must be a vector or a quaternion, got " + a_kind(args[1]));
+  Quaternion q = rotation(args, 0);
+  if (kind_of(args[1]) == Kind::vector) return algebra::rotate(q, vector(args, 1));
+  return algebra::rotate(q, std::get<Quaternion>(args[1]));
 }
 
 Value f_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) == Kind::vector)
-    throw TypeError("F: the transform must be a dual quaternion or a quaternion, got a vector");
-  DualQuaternion q = to_dual_quaternion(args[0]);
-  const Value& x = args[1];
-  if (kind_of(x) == Kind::vector) return algebra::transform(q, DualQuaternion::point(std::get<Vector3>(x)));
-  if (kind_of(x) == Kind::dual_quaternion) return algebra::transform(q, std::get<DualQuaternion>(x));
-  throw TypeError("F: x must be a vector (a point) or a dual quaternion, got " + a_kind(x));
+  DualQuaternion q = transform(args, 0);
+  if (kind_of(args[1]) == Kind::vector) return algebra::transform(q, DualQuaternion::point(vector(args, 1)));
+  return algebra::transform(q, std::get<DualQuaternion>(args[1]));
 }
 
-Value re_fn(std::span<const Value> args, Session&) {
-  const Value& x = args[0];
-  if (kind_of(x) == Kind::dual_quaternion)
-    throw TypeError("re takes a scalar, vector or quaternion, got a dual quaternion (real() gives its quaternion part)");
-  return to_quaternion(x).scalar();
-}
+Value re_fn(std::span<const Value> args, Session&) { return to_quaternion(args[0]).scalar(); }
 
-Value vec_fn(std::span<const Value> args, Session&) {
-  const Value& x = args[0];
-  if (kind_of(x) == Kind::dual_quaternion)
-    throw TypeError("vec takes a scalar, vector or quaternion, got a dual quaternion (real() gives its quaternion part)");
-  return to_quaternion(x).vector();
-}
+Value vec_fn(std::span<const Value> args, Session&) { return to_quaternion(args[0]).vector(); }
 
 Value real_fn(std::span<const Value> args, Session&) {
-  const Value& x = args[0];
-  if (kind_of(x) >= Kind::matrix) throw not_algebraic("real", x);
-  if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).real();
-  return x;
+  if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).real();
+  return args[0];
 }
 
 Value dual_fn(std::span<const Value> args, Session&) {
-  const Value& x = args[0];
-  if (kind_of(x) >= Kind::matrix) throw not_algebraic("dual", x);
-  if (kind_of(x) == Kind::dual_quaternion) return std::get<DualQuaternion>(x).dual();
-  return Number::integer(context_of(x), 0);
+  if (kind_of(args[0]) == Kind::dual_quaternion) return std::get<DualQuaternion>(args[0]).dual();
+  return Number::integer(context_of(args[0]), 0);
 }
 
-Value atan2_fn(std::span<const Value> args, Session&) {
-  return number::atan2(scalar_arg(args, 0, "atan2", "y"), scalar_arg(args, 1, "atan2", "x"));
-}
+Value atan2_fn(std::span<const Value> args, Session&) { return number::atan2(scalar(args, 0), scalar(args, 1)); }
 
 Value approx_fn(std::span<const Value> args, Session&) { return to_approximate(args[0]); }
 
 // ---- the rotation toolkit ----
-
-// A quaternion argument; a scalar is the real quaternion it stands for (slerp(1, q, t)).
-Quaternion quaternion_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  if (kind_of(args[i]) == Kind::scalar) return Quaternion::real(std::get<Number>(args[i]));
-  return typed_arg<Quaternion>(args, i, fn, what, "a quaternion");
-}
-
-// A dual quaternion, or a scalar or quaternion promoted to one (q, 0), as quaternion_arg promotes.
-DualQuaternion dual_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  Kind k = kind_of(args[i]);
-  if (k == Kind::scalar || k == Kind::quaternion) return to_dual_quaternion(args[i]);
-  return typed_arg<DualQuaternion>(args, i, fn, what, "a dual quaternion");
-}
-
-const std::string& text_arg(std::span<const Value> args, std::size_t i, std::string_view fn, std::string_view what) {
-  return typed_arg<Text>(args, i, fn, what, "a string such as \"ZYX\"").text;
-}
 
 template <int N>
 Eigen::Matrix<Number, N, N> square_matrix(const Matrix& m) {
@@ -269,13 +159,10 @@ Matrix language_matrix(const M& m) {
 
 Value matrix_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::quaternion) return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
-  if (kind_of(args[0]) == Kind::dual_quaternion)
-    return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
-  throw TypeError("matrix takes a quaternion or a dual quaternion, got " + a_kind(args[0]));
+  return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
 }
 
 Value frommatrix_fn(std::span<const Value> args, Session& s) {
-  if (kind_of(args[0]) != Kind::matrix) throw TypeError("frommatrix takes a matrix, got " + a_kind(args[0]));
   const Matrix& m = std::get<Matrix>(args[0]);
   double corrected = 0.0;
   auto note = [&](Value v) {
@@ -289,10 +176,7 @@ Value frommatrix_fn(std::span<const Value> args, Session& s) {
   throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
 }
 
-Value transpose_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) != Kind::matrix) throw TypeError("transpose takes a matrix, got " + a_kind(args[0]));
-  return Matrix(std::get<Matrix>(args[0]).transpose());
-}
+Value transpose_fn(std::span<const Value> args, Session&) { return Matrix(std::get<Matrix>(args[0]).transpose()); }
 
 // Laplace expansion along the first row: at most 4×4, and exact.
 Number determinant(const Matrix& m) {
@@ -310,25 +194,22 @@ Number determinant(const Matrix& m) {
 }
 
 Value det_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) != Kind::matrix) throw TypeError("det takes a matrix, got " + a_kind(args[0]));
   const Matrix& m = std::get<Matrix>(args[0]);
   if (m.rows() != m.cols()) throw TypeError("det takes a square matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
   return determinant(m);
 }
 
-Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(quaternion_arg(args, 0, "axis", "q")); }
+Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(rotation(args, 0)); }
 Value angle_fn(std::span<const Value> args, Session& s) {
-  return angle_value(algebra::angle(quaternion_arg(args, 0, "angle", "q")), s.settings.degrees);
+  return angle_value(algebra::angle(rotation(args, 0)), s.settings.degrees);
 }
 Value rotvec_fn(std::span<const Value> args, Session& s) {
-  return angle_value(algebra::rotvec(quaternion_arg(args, 0, "rotvec", "q")), s.settings.degrees);
+  return angle_value(algebra::rotvec(rotation(args, 0)), s.settings.degrees);
 }
-Value fromrotvec_fn(std::span<const Value> args, Session&) {
-  return algebra::from_rotvec(vector_arg(args, 0, "fromrotvec", "v"));
-}
+Value fromrotvec_fn(std::span<const Value> args, Session&) { return algebra::from_rotvec(vector(args, 0)); }
 
 Value euler_fn(std::span<const Value> args, Session& s) {
-  algebra::EulerAngles e = algebra::euler(quaternion_arg(args, 0, "euler", "q"), text_arg(args, 1, "euler", "the sequence"));
+  algebra::EulerAngles e = algebra::euler(rotation(args, 0), text(args, 1));
   if (e.gimbal_lock)
     s.warnings.push_back(
         "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
@@ -337,50 +218,44 @@ Value euler_fn(std::span<const Value> args, Session& s) {
 }
 
 Value fromeuler_fn(std::span<const Value> args, Session&) {
-  return algebra::from_euler(text_arg(args, 0, "fromeuler", "the sequence"), scalar_arg(args, 1, "fromeuler", "a"),
-                             scalar_arg(args, 2, "fromeuler", "b"), scalar_arg(args, 3, "fromeuler", "c"));
+  return algebra::from_euler(text(args, 0), scalar(args, 1), scalar(args, 2), scalar(args, 3));
 }
 
 Value exp_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) == Kind::scalar) return algebra::exp(Quaternion::real(std::get<Number>(args[0]))).scalar();
+  if (kind_of(args[0]) == Kind::scalar) return algebra::exp(Quaternion::real(scalar(args, 0))).scalar();
   if (kind_of(args[0]) == Kind::dual_quaternion) return algebra::exp(std::get<DualQuaternion>(args[0]));
   return algebra::exp(to_quaternion(args[0]));
 }
 
 Value log_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::scalar) {
-    if (std::get<Number>(args[0]).sign() <= 0) throw NumberError("log of a scalar needs a positive argument");
-    return algebra::log(Quaternion::real(std::get<Number>(args[0]))).scalar();
+    if (scalar(args, 0).sign() <= 0) throw NumberError("log of a scalar needs a positive argument");
+    return algebra::log(Quaternion::real(scalar(args, 0))).scalar();
   }
   if (kind_of(args[0]) == Kind::dual_quaternion) return algebra::log(std::get<DualQuaternion>(args[0]));
   return algebra::log(to_quaternion(args[0]));
 }
 
 Value slerp_fn(std::span<const Value> args, Session&) {
-  return algebra::slerp(quaternion_arg(args, 0, "slerp", "q0"), quaternion_arg(args, 1, "slerp", "q1"),
-                        scalar_arg(args, 2, "slerp", "t"));
+  return algebra::slerp(rotation(args, 0), rotation(args, 1), scalar(args, 2));
 }
 
 Value nlerp_fn(std::span<const Value> args, Session&) {
-  return algebra::nlerp(quaternion_arg(args, 0, "nlerp", "q0"), quaternion_arg(args, 1, "nlerp", "q1"),
-                        scalar_arg(args, 2, "nlerp", "t"));
+  return algebra::nlerp(rotation(args, 0), rotation(args, 1), scalar(args, 2));
 }
 
 Value squad_fn(std::span<const Value> args, Session&) {
-  return algebra::squad(quaternion_arg(args, 0, "squad", "q0"), quaternion_arg(args, 1, "squad", "q1"),
-                        quaternion_arg(args, 2, "squad", "s0"), quaternion_arg(args, 3, "squad", "s1"),
-                        scalar_arg(args, 4, "squad", "t"));
+  return algebra::squad(rotation(args, 0), rotation(args, 1), rotation(args, 2), rotation(args, 3), scalar(args, 4));
 }
 
 Value sclerp_fn(std::span<const Value> args, Session&) {
-  return algebra::sclerp(dual_arg(args, 0, "sclerp", "q̌0"), dual_arg(args, 1, "sclerp", "q̌1"),
-                         scalar_arg(args, 2, "sclerp", "t"));
+  return algebra::sclerp(transform(args, 0), transform(args, 1), scalar(args, 2));
 }
 
 Value pow_fn(std::span<const Value> args, Session&) { return power(args[0], args[1]); }
 
 Value screw_fn(std::span<const Value> args, Session& s) {
-  algebra::Screw sc = algebra::screw(to_dual_quaternion(args[0]));
+  algebra::Screw sc = algebra::screw(transform(args, 0));
   return Record{{{"axis", sc.axis},
                  {"angle", angle_value(sc.angle, s.settings.degrees)},
                  {"displacement", sc.displacement},
@@ -388,109 +263,125 @@ Value screw_fn(std::span<const Value> args, Session& s) {
 }
 
 Value dh_fn(std::span<const Value> args, Session&) {
-  return algebra::dh(scalar_arg(args, 0, "dh", "θ"), scalar_arg(args, 1, "dh", "d"), scalar_arg(args, 2, "dh", "a"),
-                     scalar_arg(args, 3, "dh", "α"));
+  return algebra::dh(scalar(args, 0), scalar(args, 1), scalar(args, 2), scalar(args, 3));
 }
 
 Value mdh_fn(std::span<const Value> args, Session&) {
-  return algebra::mdh(scalar_arg(args, 0, "mdh", "α"), scalar_arg(args, 1, "mdh", "a"), scalar_arg(args, 2, "mdh", "θ"),
-                      scalar_arg(args, 3, "mdh", "d"));
+  return algebra::mdh(scalar(args, 0), scalar(args, 1), scalar(args, 2), scalar(args, 3));
 }
 
-const Builtin k_builtins[] = {
-    {"conj", 1, 1, "conj(x)", "conjugate; for a dual quaternion the document's combined conjugate",
-     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
-    {"qconj", 1, 1, "qconj(x)", "quaternion conjugate of both parts of a dual quaternion",
-     "(q, qε) ↦ (q̄, q̄ε)", "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
-    {"dconj", 1, 1, "dconj(x)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
-     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
-    {"inv", 1, 1, "inv(x)", "inverse; of a dual quaternion too (its real part must not be 0)",
-     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
-    {"norm", 1, 1, "norm(x)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖",
-     "‖q‖ = √(a² + ⟨v, v⟩)", "norm((1, (1, 1, 1)))", "2", norm_fn},
-    {"norm2", 1, 1, "norm2(x)", "squared norm ‖x‖² (stays rational for rational input)",
-     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
-    {"unit", 1, 1, "unit(x)", "x divided by its norm (a dual quaternion by its real part's norm)",
-     "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
-    {"dot", 2, 2, "dot(a, b)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
-     "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
-    {"cross", 2, 2, "cross(a, b)", "cross product of two vectors or pure quaternions (also written a × b)", "v × u",
-     "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
-    {"rot", 2, 2, "rot(axis, θ)", "the unit quaternion rotating by θ about axis (normalised)",
-     "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
-    {"trans", 1, 1, "trans(T)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)",
-     "trans([0, 2, 4])", "(1, 0, 0, (0, 1, 2))", trans_fn},
-    {"point", 1, 1, "point(x)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
-     "(1, 0, 0, (3, 1, 0))", point_fn},
-    {"R", 2, 2, "R(q, x)", "rotation of x (a vector or a quaternion) by q; returns x's kind",
-     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn},
-    {"F", 2, 2, "F(q̌, x)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
-     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
-    {"re", 1, 1, "re(q)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1", re_fn},
-    {"vec", 1, 1, "vec(q)", "the vector part v of q = (a, v)", "vec((a, v)) = v", "vec((1, (2, 3, 4)))",
+const BuiltinRow k_parts[] = {
+    {"re(q: scalar|vector|quaternion)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1", re_fn},
+    {"vec(q: scalar|vector|quaternion)", "the vector part v of q = (a, v)", "vec((a, v)) = v", "vec((1, (2, 3, 4)))",
      "(2, 3, 4)", vec_fn},
-    {"real", 1, 1, "real(q̌)", "the real (quaternion) part q of q̌ = q + ε qε", "real(q + ε qε) = q",
+    {"real(q̌: algebraic)", "the real (quaternion) part q of q̌ = q + ε qε", "real(q + ε qε) = q",
      "real((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4))", real_fn},
-    {"dual", 1, 1, "dual(q̌)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
+    {"dual(q̌: algebraic)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
      "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
-    {"sqrt", 1, 1, "sqrt(x)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2",
-     QC_SCALAR(sqrt)},
-    {"sin", 1, 1, "sin(x)", "sine; exact at rational multiples of π", "sin x", "sin(π/6)", "1/2", QC_SCALAR(sin)},
-    {"cos", 1, 1, "cos(x)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2",
-     QC_SCALAR(cos)},
-    {"tan", 1, 1, "tan(x)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3",
-     QC_SCALAR(tan)},
-    {"asin", 1, 1, "asin(x)", "inverse sine, in [−π/2, π/2]", "asin x", "asin(1/2)", "π/6", QC_SCALAR(asin)},
-    {"acos", 1, 1, "acos(x)", "inverse cosine, in [0, π]", "acos x", "acos(-1/2)", "2π/3", QC_SCALAR(acos)},
-    {"atan", 1, 1, "atan(x)", "inverse tangent, in (−π/2, π/2)", "atan x", "atan(1)", "π/4", QC_SCALAR(atan)},
-    {"atan2", 2, 2, "atan2(y, x)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)",
-     "3π/4", atan2_fn},
-    {"approx", 1, 1, "approx(x)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
-     "≈0.333333333333333", approx_fn},
-    {"matrix", 1, 1, "matrix(q)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
-     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
-    {"frommatrix", 1, 1, "frommatrix(M)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
-     "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
-    {"transpose", 1, 1, "transpose(M)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
-     "[[1, 3],\n [2, 4]]", transpose_fn},
-    {"det", 1, 1, "det(M)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
-    {"axis", 1, 1, "axis(q)", "the unit rotation axis of q (the identity: (1, 0, 0))", "v̂ of q = (cos θ/2, sin θ/2 v̂)",
+    {"conj(x: algebraic)", "conjugate; for a dual quaternion the document's combined conjugate",
+     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
+    {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion",
+     "(q, qε) ↦ (q̄, q̄ε)", "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
+    {"dconj(x: algebraic)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
+     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
+};
+
+const BuiltinRow k_products[] = {
+    {"norm(x: algebraic)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖",
+     "‖q‖ = √(a² + ⟨v, v⟩)", "norm((1, (1, 1, 1)))", "2", norm_fn},
+    {"norm2(x: scalar|vector|quaternion)", "squared norm ‖x‖² (stays rational for rational input)",
+     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
+    {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)",
+     "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
+    {"inv(x: algebraic)", "inverse; of a dual quaternion too (its real part must not be 0)",
+     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
+    {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
+     "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
+    {"cross(a: vector|quaternion, b: vector|quaternion)", "cross product of two vectors or pure quaternions (also written a × b)", "v × u",
+     "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
+};
+
+const BuiltinRow k_rotations[] = {
+    {"rot(axis: vector, θ: scalar)", "the unit quaternion rotating by θ about axis (normalised)",
+     "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
+    {"R(q: rotation, x: vector|quaternion)", "rotation of x (a vector or a quaternion) by q; returns x's kind",
+     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn},
+    {"axis(q: rotation)", "the unit rotation axis of q (the identity: (1, 0, 0))", "v̂ of q = (cos θ/2, sin θ/2 v̂)",
      "axis(rot([0, 0, 2], π/2))", "(0, 0, 1)", axis_fn},
-    {"angle", 1, 1, "angle(q)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
+    {"angle(q: rotation)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
      "angle(rot([0, 0, 1], π/2))", "π/2", angle_fn},
-    {"rotvec", 1, 1, "rotvec(q)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)",
+    {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)",
      rotvec_fn},
-    {"fromrotvec", 1, 1, "fromrotvec(v)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)",
+    {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)",
      "fromrotvec([0, 0, π/2])", "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
-    {"euler", 2, 2, "euler(q, \"ZYX\")", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
+    {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
      "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
-    {"fromeuler", 4, 4, "fromeuler(\"ZYX\", a, b, c)", "the quaternion of Euler angles a, b, c about a sequence of axes",
+    {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)", "the quaternion of Euler angles a, b, c about a sequence of axes",
      "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)", "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))",
      fromeuler_fn},
-    {"exp", 1, 1, "exp(q)", "exponential; exact when the scalar part is 0; of a pure dual quaternion, a screw",
-     "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
-    {"log", 1, 1, "log(q)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
-     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
-    {"pow", 2, 2, "pow(x, t)", "x to the power t, the function form of x^t (any kind ^ takes)", "xᵗ",
-     "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
-    {"slerp", 3, 3, "slerp(q0, q1, t)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
-     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
-    {"nlerp", 3, 3, "nlerp(q0, q1, t)", "normalised linear interpolation on the shorter arc",
-     "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
-    {"squad", 5, 5, "squad(q0, q1, s0, s1, t)", "spherical quadrangle interpolation (Shoemake)",
-     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1, k, 1, k, 1)", "(0, (0, 0, 1))",
-     squad_fn},
-    {"sclerp", 3, 3, "sclerp(q̌0, q̌1, t)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
-     "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
-    {"screw", 1, 1, "screw(q̌)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
+};
+
+const BuiltinRow k_motions[] = {
+    {"trans(T: vector)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)",
+     "trans([0, 2, 4])", "(1, 0, 0, (0, 1, 2))", trans_fn},
+    {"point(x: vector)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
+     "(1, 0, 0, (3, 1, 0))", point_fn},
+    {"F(q̌: transform, x: vector|dual)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
+     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
+    {"screw(q̌: transform)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
      "q̌ = cos(θ̂/2) + sin(θ̂/2)(l̂ + ε m), θ̂ = θ + ε d", "screw(rot([0, 0, 1], π/2) * trans([0, 0, 2]))",
      "(axis: (0, 0, 1), angle: π/2, displacement: 2, moment: (0, 0, 0))", screw_fn},
-    {"dh", 4, 4, "dh(θ, d, a, α)", "one Denavit–Hartenberg link (standard convention)",
+    {"dh(θ: scalar, d: scalar, a: scalar, α: scalar)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
      dh_fn},
-    {"mdh", 4, 4, "mdh(α, a, θ, d)", "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
+    {"mdh(α: scalar, a: scalar, θ: scalar, d: scalar)", "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
      "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
      mdh_fn},
+};
+
+const BuiltinRow k_matrices[] = {
+    {"matrix(q: quaternion|dual)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
+     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
+    {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
+     "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
+    {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
+     "[[1, 3],\n [2, 4]]", transpose_fn},
+    {"det(M: matrix)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
+};
+
+const BuiltinRow k_interpolation[] = {
+    {"exp(q: algebraic)", "exponential; exact when the scalar part is 0; of a pure dual quaternion, a screw",
+     "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
+    {"log(q: algebraic)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
+     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
+    {"pow(x: algebraic, t: scalar)", "x to the power t, the function form of x^t (any kind ^ takes)", "xᵗ",
+     "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
+    {"slerp(q0: rotation, q1: rotation, t: scalar)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
+     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
+    {"nlerp(q0: rotation, q1: rotation, t: scalar)", "normalised linear interpolation on the shorter arc",
+     "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
+    {"squad(q0: rotation, q1: rotation, s0: rotation, s1: rotation, t: scalar)", "spherical quadrangle interpolation (Shoemake)",
+     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1, k, 1, k, 1)", "(0, (0, 0, 1))",
+     squad_fn},
+    {"sclerp(q̌0: transform, q̌1: transform, t: scalar)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
+     "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
+};
+
+const BuiltinRow k_scalars[] = {
+    {"sqrt(x: scalar)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2",
+     QC_SCALAR(sqrt)},
+    {"sin(x: scalar)", "sine; exact at rational multiples of π", "sin x", "sin(π/6)", "1/2", QC_SCALAR(sin)},
+    {"cos(x: scalar)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2",
+     QC_SCALAR(cos)},
+    {"tan(x: scalar)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3",
+     QC_SCALAR(tan)},
+    {"asin(x: scalar)", "inverse sine, in [−π/2, π/2]", "asin x", "asin(1/2)", "π/6", QC_SCALAR(asin)},
+    {"acos(x: scalar)", "inverse cosine, in [0, π]", "acos x", "acos(-1/2)", "2π/3", QC_SCALAR(acos)},
+    {"atan(x: scalar)", "inverse tangent, in (−π/2, π/2)", "atan x", "atan(1)", "π/4", QC_SCALAR(atan)},
+    {"atan2(y: scalar, x: scalar)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)",
+     "3π/4", atan2_fn},
+    {"approx(x: algebraic|matrix|record)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
+     "≈0.333333333333333", approx_fn},
 };
 
 Value make_pi(Session& s) { return Number::pi(s.context); }
@@ -516,14 +407,14 @@ const Constant k_constants[] = {
     {"deg", "one degree, π/180 (90deg = 90° = π/2)", make_deg},
 };
 
-const BuiltinGroup k_groups[] = {
-    {"Parts and conjugates", "re vec real dual conj qconj dconj"},
-    {"Norms, inverse and products", "norm norm2 unit inv dot cross"},
-    {"Rotations", "rot R axis angle rotvec fromrotvec euler fromeuler"},
-    {"Rigid motions and robot links", "trans point F screw dh mdh"},
-    {"Matrices", "matrix frommatrix transpose det"},
-    {"Exponential and interpolation", "exp log pow slerp nlerp squad sclerp"},
-    {"Scalar functions", "sqrt sin cos tan asin acos atan atan2 approx"},
+const BuiltinLibrary k_libraries[] = {
+    {"Parts and conjugates", k_parts},
+    {"Norms, inverse and products", k_products},
+    {"Rotations", k_rotations},
+    {"Rigid motions and robot links", k_motions},
+    {"Matrices", k_matrices},
+    {"Exponential and interpolation", k_interpolation},
+    {"Scalar functions", k_scalars},
 };
 
 constexpr std::string_view k_euler_sequences[] = {
@@ -533,13 +424,124 @@ constexpr std::string_view k_euler_sequences[] = {
 
 }  // namespace
 
-std::span<const Builtin> builtins() { return k_builtins; }
-std::span<const BuiltinGroup> builtin_groups() { return k_groups; }
+std::span<const BuiltinLibrary> builtin_libraries() { return k_libraries; }
 std::span<const std::string_view> euler_sequences() { return k_euler_sequences; }
 std::span<const Constant> constants() { return k_constants; }
 
+std::string kinds_text(KindSet set) {
+  std::vector<std::string> names;
+  for (unsigned k = 0; k <= static_cast<unsigned>(Kind::degrees); ++k)
+    if ((set & (1u << k)) != 0) names.push_back(a_kind(static_cast<Kind>(k)));
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return text;
+}
+
+namespace {
+
+// The words of a declaration's kinds (the comment on BuiltinRow).
+KindSet kind_word(std::string_view word) {
+  constexpr KindSet scalar = kinds(Kind::scalar), vector = kinds(Kind::vector), quaternion = kinds(Kind::quaternion),
+                    dual = kinds(Kind::dual_quaternion);
+  if (word == "scalar") return scalar;
+  if (word == "vector") return vector;
+  if (word == "quaternion") return quaternion;
+  if (word == "dual") return dual;
+  if (word == "matrix") return kinds(Kind::matrix);
+  if (word == "string") return kinds(Kind::text);
+  if (word == "record") return kinds(Kind::record);
+  if (word == "bool") return kinds(Kind::boolean);
+  if (word == "rotation") return scalar | quaternion;
+  if (word == "transform") return scalar | quaternion | dual;
+  if (word == "algebraic") return scalar | vector | quaternion | dual;
+  // every kind a value can have once the evaluator has decayed it (no Degrees)
+  if (word == "any") return (kinds(Kind::degrees) - 1);
+  return 0;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+Builtin declare(const BuiltinRow& row, std::string_view library) {
+  std::string_view d = row.declaration;
+  auto bad = [&](const std::string& why) {
+    return std::invalid_argument("built-in declaration '" + std::string(d) + "': " + why);
+  };
+  std::size_t open = d.find('(');
+  if (open == std::string_view::npos || open == 0 || d.back() != ')') throw bad("not of the form name(params)");
+  Builtin b;
+  b.name = std::string(d.substr(0, open));
+  b.library = library;
+  b.summary = row.summary;
+  b.definition = row.definition;
+  b.example = row.example;
+  b.result = row.result;
+  b.call = row.call;
+  std::string_view list = d.substr(open + 1, d.size() - open - 2);
+  b.signature = b.name + "(";
+  while (!trim(list).empty()) {
+    std::size_t comma = list.find(',');
+    std::string_view item = trim(list.substr(0, comma));
+    list = comma == std::string_view::npos ? std::string_view{} : list.substr(comma + 1);
+    std::size_t colon = item.find(':');
+    if (colon == std::string_view::npos) throw bad("parameter '" + std::string(item) + "' has no kinds");
+    Parameter p;
+    std::string_view name = trim(item.substr(0, colon));
+    if (name.ends_with("...")) {
+      p.variadic = true;
+      name.remove_suffix(3);
+    } else if (name.ends_with("?")) {
+      p.optional = true;
+      name.remove_suffix(1);
+    }
+    if (name.empty()) throw bad("a parameter has no name");
+    p.name = std::string(name);
+    for (std::string_view words = trim(item.substr(colon + 1)); !words.empty();) {
+      std::size_t bar = words.find('|');
+      std::string_view word = trim(words.substr(0, bar));
+      KindSet k = kind_word(word);
+      if (k == 0) throw bad("unknown kind '" + std::string(word) + "'");
+      p.accepts |= k;
+      words = bar == std::string_view::npos ? std::string_view{} : words.substr(bar + 1);
+    }
+    if (!b.params.empty() && b.params.back().variadic) throw bad("a parameter follows the variadic one");
+    if (!b.params.empty() && b.params.back().optional && !p.optional && !p.variadic)
+      throw bad("a required parameter follows an optional one");
+    b.signature += (b.params.empty() ? "" : ", ") + p.name + (p.variadic ? ", …" : "");
+    b.params.push_back(std::move(p));
+  }
+  b.signature += ")";
+  if (b.params.empty()) throw bad("a built-in takes at least one parameter");
+  for (const Parameter& p : b.params) {
+    if (!p.optional && !p.variadic) ++b.min_args;
+    b.max_args = p.variadic ? Builtin::k_unbounded : b.max_args + 1;
+  }
+  return b;
+}
+
+std::span<const Builtin> builtins() {
+  static const std::vector<Builtin> registry = [] {
+    std::vector<Builtin> all;
+    for (const BuiltinLibrary& library : k_libraries)
+      for (const BuiltinRow& row : library.rows) {
+        Builtin b = declare(row, library.title);
+        for (const Builtin& other : all)
+          if (other.name == b.name) throw std::invalid_argument("built-in '" + b.name + "' is declared twice");
+        all.push_back(std::move(b));
+      }
+    return all;
+  }();
+  return registry;
+}
+
 const Builtin* find_builtin(std::string_view name) {
-  for (const auto& b : k_builtins)
+  for (const auto& b : builtins())
     if (b.name == name) return &b;
   return nullptr;
 }

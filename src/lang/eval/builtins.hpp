@@ -2,7 +2,9 @@
 // tab completion, the man-page check and the test that runs every example.
 #pragma once
 
+#include <algorithm>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -12,11 +14,31 @@ namespace qc::lang {
 
 class Session;
 
-struct Builtin {
-  std::string_view name;
-  int min_args;
-  int max_args;
-  std::string_view signature;   // "rot(axis, θ)"
+// A set of the kinds of Value a parameter accepts, one bit a Kind.
+using KindSet = unsigned;
+constexpr KindSet kinds(Kind k) { return 1u << static_cast<unsigned>(k); }
+// "a scalar", "a scalar or a quaternion", "a scalar, a vector, a quaternion or a dual quaternion"
+std::string kinds_text(KindSet set);
+
+// One parameter, as its built-in's declaration states it.
+struct Parameter {
+  std::string name;
+  KindSet accepts = 0;
+  bool optional = false;  // p?: may be left out, as may every parameter after it
+  bool variadic = false;  // p...: the last parameter, taken any number of times (none too)
+};
+
+// What a library of built-ins writes, one row a function (as a Lua library writes its
+// luaL_Reg array). The declaration states the name and the parameters once, with the kinds each
+// accepts:
+//   "rot(axis: vector, θ: scalar)", "slerp(q0: rotation, q1: rotation, t: scalar)",
+//   "draw(x: any, more...: any)", "pow(x: algebraic, t: scalar)", "f(x: scalar, n?: scalar)"
+// Kinds: scalar vector quaternion dual matrix string record bool, joined with |; rotation is
+// scalar|quaternion, transform scalar|quaternion|dual, algebraic scalar|vector|quaternion|dual,
+// any every kind. The evaluator checks the arity and every argument's kind against it before the
+// call, so `call` may take std::get of the kinds it declared.
+struct BuiltinRow {
+  std::string_view declaration;
   std::string_view summary;     // one line
   std::string_view definition;  // in the document's notation
   std::string_view example;     // an expression a test evaluates …
@@ -24,17 +46,39 @@ struct Builtin {
   Value (*call)(std::span<const Value> args, Session& session);
 };
 
+// A library: a topic of :help functions and its rows.
+struct BuiltinLibrary {
+  std::string_view title;
+  std::span<const BuiltinRow> rows;
+};
+
+// A built-in as the registry holds it: its row with the declaration read once.
+struct Builtin {
+  std::string name;
+  std::vector<Parameter> params;
+  int min_args = 0;
+  int max_args = 0;             // k_unbounded with a variadic parameter
+  std::string signature;        // "rot(axis, θ)": the declaration without its kinds
+  std::string_view library;     // its library's title
+  std::string_view summary;
+  std::string_view definition;
+  std::string_view example;
+  std::string_view result;
+  Value (*call)(std::span<const Value> args, Session& session);
+
+  static constexpr int k_unbounded = 1 << 20;
+  // The parameter argument i is checked against (the variadic one for every i past it).
+  const Parameter& parameter(std::size_t i) const { return params[std::min(i, params.size() - 1)]; }
+};
+
+// Reads a declaration: the name, its parameters and kinds. A malformed one throws
+// std::invalid_argument naming it (a test reads every row).
+Builtin declare(const BuiltinRow& row, std::string_view library);
+
 struct Constant {
   std::string_view name;
   std::string_view summary;
   Value (*make)(Session& session);
-};
-
-// The built-in functions by topic, for :help functions: a title and the names in it, separated by
-// spaces; every built-in is in exactly one group (a test checks it).
-struct BuiltinGroup {
-  std::string_view title;
-  std::string_view names;
 };
 
 // The axis sequences euler and fromeuler take: the twelve Tait–Bryan and proper Euler sequences,
@@ -42,8 +86,9 @@ struct BuiltinGroup {
 // accepted).
 std::span<const std::string_view> euler_sequences();
 
+// Every library, in the order of :help functions, and every built-in in it, read at first use.
+std::span<const BuiltinLibrary> builtin_libraries();
 std::span<const Builtin> builtins();
-std::span<const BuiltinGroup> builtin_groups();
 std::span<const Constant> constants();
 const Builtin* find_builtin(std::string_view name);
 const Constant* find_constant(std::string_view name);

@@ -306,16 +306,13 @@ std::string help_text(std::string_view topic, bool ascii) {
     std::size_t column = 0;
     for (const auto& b : builtins()) column = std::max(column, display_width(spelt(b.signature)) + 2);
     std::string s;
-    for (const BuiltinGroup& g : builtin_groups()) {
+    for (const BuiltinLibrary& library : builtin_libraries()) {
       if (!s.empty()) s += '\n';
-      s.append(g.title).append(":\n");
-      for (std::string_view names = g.names; !names.empty();) {
-        std::string_view name = names.substr(0, names.find(' '));
-        names.remove_prefix(std::min(names.size(), name.size() + 1));
-        const Builtin* b = find_builtin(name);
-        if (b == nullptr) continue;
-        std::string signature = spelt(b->signature);
-        s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b->summary) + "\n";
+      s.append(library.title).append(":\n");
+      for (const Builtin& b : builtins()) {
+        if (b.library != library.title) continue;
+        std::string signature = spelt(b.signature);
+        s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b.summary) + "\n";
       }
     }
     return s;
@@ -347,7 +344,11 @@ std::string help_text(std::string_view topic, bool ascii) {
       result += c;
       if (c == '\n') result += indent;
     }
-    return std::string(b->signature) + " — " + std::string(b->summary) + "\n  definition: " +
+    std::string takes;
+    for (const Parameter& p : b->params)
+      takes += (takes.empty() ? "" : "; ") + p.name + (p.optional ? " (optional)" : p.variadic ? " (any number)" : "") +
+               ", " + kinds_text(p.accepts);
+    return b->signature + " — " + std::string(b->summary) + "\n  arguments:  " + takes + "\n  definition: " +
            std::string(b->definition) + "\n  example:    " + std::string(b->example) + "\n" + indent + result + "\n";
   }
   if (const Constant* c = find_constant(topic)) return std::string(c->name) + " — " + std::string(c->summary) + "\n";

@@ -302,13 +302,23 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
          "unknown function '" + call.callee + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
   }
   int n = static_cast<int>(call.args.size());
-  if (n < b->min_args || n > b->max_args)
-    fail(expr.span, std::string(b->name) + " takes " + std::to_string(b->min_args) + " argument" +
-                        (b->min_args == 1 ? "" : "s") + ": " + std::string(b->signature) + "; got " +
-                        std::to_string(n));
+  if (n < b->min_args || n > b->max_args) {
+    auto count = [](int k) { return std::to_string(k) + (k == 1 ? " argument" : " arguments"); };
+    std::string takes = b->max_args == Builtin::k_unbounded ? "at least " + count(b->min_args)
+                        : b->min_args == b->max_args      ? count(b->min_args)
+                                                          : std::to_string(b->min_args) + " to " + count(b->max_args);
+    fail(expr.span, b->name + " takes " + takes + ": " + b->signature + "; got " + std::to_string(n));
+  }
   std::vector<Value> args;
   args.reserve(call.args.size());
-  for (const auto& a : call.args) args.push_back(eval(*a));
+  for (std::size_t i = 0; i < call.args.size(); ++i) {
+    args.push_back(eval(*call.args[i]));
+    // the declaration's kinds, checked where the argument is written
+    const Parameter& p = b->parameter(i);
+    if ((p.accepts & kinds(kind_of(args.back()))) == 0)
+      fail(call.args[i]->span, b->name + ": " + p.name + " must be " + kinds_text(p.accepts) + ", got " +
+                                   a_kind(args.back()));
+  }
   Value result = b->call(args, session_);
   for (const Value& a : args) carry_approximation(result, {&a});
   return result;
