@@ -78,15 +78,17 @@ struct Spelling {
 };
 
 // "==" before "=": the first spelling that matches is taken.
-constexpr std::array<Spelling, 23> operators{{
+constexpr std::array<Spelling, 28> operators{{
     {"==", TokenKind::equal_equal}, {"!=", TokenKind::not_equal},    {"~=", TokenKind::tilde_equal},
-    {".", TokenKind::period},       {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"*", TokenKind::star},
-    {"·", TokenKind::middle_dot},   {"/", TokenKind::slash},         {"×", TokenKind::cross},
+    {".", TokenKind::period},       {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"−", TokenKind::minus},
+    {"*", TokenKind::star},         {"·", TokenKind::middle_dot},   {"⋅", TokenKind::middle_dot},
+    {"/", TokenKind::slash},        {"×", TokenKind::cross},
     {"^", TokenKind::caret},        {"°", TokenKind::degree},        {"√", TokenKind::sqrt},
     {"∛", TokenKind::cube_root},    {"∜", TokenKind::fourth_root},
     {"=", TokenKind::equals},       {",", TokenKind::comma},         {";", TokenKind::semicolon},
     {":", TokenKind::colon},        {"(", TokenKind::left_paren},    {")", TokenKind::right_paren},
-    {"[", TokenKind::left_bracket}, {"]", TokenKind::right_bracket},
+    {"[", TokenKind::left_bracket}, {"]", TokenKind::right_bracket}, {"⟨", TokenKind::left_angle},
+    {"⟩", TokenKind::right_angle},  {"‖", TokenKind::double_bar},
 }};
 
 constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
@@ -118,12 +120,13 @@ class Lexer {
 
  private:
   void token() {
-    // grammar: token ::= newline | number | string | identifier | command_line | operator
+    // grammar: token ::= newline | number | string | identifier | superscript | command_line | operator
     const char c = text_[pos_];
     if (c == '\n' || rest().starts_with("\r\n")) return newline();
     if (is_digit(c) || (c == '.' && is_digit(at(pos_ + 1)))) return number();
     if (c == '"') return string();
     if (identifier_length() > 0) return identifier();
+    if (superscript_ahead()) return superscript();
     if (c == ':' && statement_start_) return command_line();
     if (operator_token()) return;
     if (bad_byte()) return;
@@ -192,22 +195,69 @@ class Lexer {
   }
 
   void identifier() {
-    // grammar: identifier ::= ( letter | '_' ) { letter | digit | '_' } | 'π' | 'ε'
+    // grammar: identifier ::= name_start { name_start | digit | mark }
+    // Names as the lecture writes them: θ, α, v̂ (v and a combining circumflex), q̌, x₁, aε. The
+    // constants π and ε are names of one letter; ε inside a longer name (qε) is part of it.
     const std::size_t begin = pos_;
     pos_ += identifier_length();
     emit(TokenKind::identifier, begin);
   }
 
+  // name_start: an ASCII letter, '_' or a Greek letter; mark: a combining mark (U+0300 to U+036F)
+  // or a subscript digit or letter (U+2080 to U+209C).
+  static bool is_greek(char32_t c) {
+    return (c >= 0x391 && c <= 0x3A9 && c != 0x3A2) || (c >= 0x3B1 && c <= 0x3C9) || c == 0x3D1 || c == 0x3D5 ||
+           c == 0x3F5;
+  }
+  static bool is_mark(char32_t c) {
+    return (c >= 0x300 && c <= 0x36F) || (c >= 0x2080 && c <= 0x2089) || (c >= 0x2090 && c <= 0x209C);
+  }
+  bool name_start(std::size_t at, std::uint32_t& length) const {
+    const CodePoint c = decode(text_, at);
+    length = c.length;
+    return c.length > 0 && (is_letter(static_cast<char>(c.value < 0x80 ? c.value : 0)) || c.value == '_' || is_greek(c.value));
+  }
+
   std::size_t identifier_length() const {
-    if (rest().starts_with("π") || rest().starts_with("ε")) return 2;
-    if (!is_letter(at(pos_)) && at(pos_) != '_') return 0;
-    std::size_t end = pos_ + 1;
-    while (end < text_.size() && is_word_character(text_[end])) ++end;
+    std::uint32_t length = 0;
+    if (pos_ >= text_.size() || !name_start(pos_, length)) return 0;
+    std::size_t end = pos_ + length;
+    while (end < text_.size()) {
+      const CodePoint c = decode(text_, end);
+      if (c.length == 0) break;
+      if (!(name_start(end, length) || (c.value < 0x80 && is_digit(static_cast<char>(c.value))) || is_mark(c.value))) break;
+      end += c.length;
+    }
     return end - pos_;
   }
 
+  void superscript() {
+    // grammar: superscript ::= [ '⁻' | '⁺' ] superscript_digit { superscript_digit }
+    // A power written as the lecture writes it: i², q⁻¹.
+    const std::size_t begin = pos_;
+    if (rest().starts_with("⁻") || rest().starts_with("⁺")) pos_ += 3;
+    const std::size_t digits = pos_;
+    while (superscript_digit(pos_) >= 0) pos_ += decode(text_, pos_).length;
+    if (pos_ == digits) return error(begin, "a superscript sign needs superscript digits after it (q⁻¹)");
+    emit(TokenKind::superscript, begin);
+  }
+
+  // The digit a superscript digit at `at` stands for, or -1.
+  int superscript_digit(std::size_t at) const {
+    const char32_t c = decode(text_, at).value;
+    if (c == 0x2070) return 0;
+    if (c == 0xB9) return 1;
+    if (c == 0xB2) return 2;
+    if (c == 0xB3) return 3;
+    if (c >= 0x2074 && c <= 0x2079) return static_cast<int>(c - 0x2070);
+    return -1;
+  }
+  bool superscript_ahead() const {
+    return superscript_digit(pos_) >= 0 || rest().starts_with("⁻") || rest().starts_with("⁺");
+  }
+
   bool operator_token() {
-    // grammar: operator ::= '==' | '!=' | '~=' | '.' | '+' | '-' | '*' | '·' | '/' | '×' | '^' | '°' | '√' | '∛' | '∜' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']'
+    // grammar: operator ::= '==' | '!=' | '~=' | '.' | '+' | '-' | '−' | '*' | '·' | '⋅' | '/' | '×' | '^' | '°' | '√' | '∛' | '∜' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']' | '⟨' | '⟩' | '‖'
     for (const Spelling& spelling : operators) {
       if (rest().starts_with(spelling.text)) {
         const std::size_t begin = pos_;
@@ -341,9 +391,11 @@ class Lexer {
   void track_statement_start(TokenKind kind) {
     switch (kind) {
       case TokenKind::left_paren:
-      case TokenKind::left_bracket: ++depth_; break;
+      case TokenKind::left_bracket:
+      case TokenKind::left_angle: ++depth_; break;
       case TokenKind::right_paren:
       case TokenKind::right_bracket:
+      case TokenKind::right_angle:
         if (depth_ > 0) --depth_;
         break;
       case TokenKind::semicolon: depth_ = 0; break;

@@ -31,8 +31,12 @@ struct Parsed {
   int height;
 };
 
-bool is_opener(TokenKind kind) { return kind == TokenKind::left_paren || kind == TokenKind::left_bracket; }
-bool is_closer(TokenKind kind) { return kind == TokenKind::right_paren || kind == TokenKind::right_bracket; }
+bool is_opener(TokenKind kind) {
+  return kind == TokenKind::left_paren || kind == TokenKind::left_bracket || kind == TokenKind::left_angle;
+}
+bool is_closer(TokenKind kind) {
+  return kind == TokenKind::right_paren || kind == TokenKind::right_bracket || kind == TokenKind::right_angle;
+}
 bool is_root(TokenKind kind) {
   return kind == TokenKind::sqrt || kind == TokenKind::cube_root || kind == TokenKind::fourth_root;
 }
@@ -141,6 +145,7 @@ class Parser {
     const std::size_t first = pos_;
     statement_first_ = first;
     depth_ = 0;
+    norms_ = 0;
     previous_ = nullptr;
     try {
       Stmt stmt = statement();
@@ -330,13 +335,18 @@ class Parser {
 
   // Implicit multiplication ("2i", "3√2", "1/2 j") needs a number literal just before, on the same
   // line, and a name, a root sign or '(' just after; π before a root sign ("π√2", as quatcalc
-  // prints it) is the one other case. Anything else side by side ("x y", "2 3", "(1)(2)", "π i")
-  // is an error, so a missing operator is never silently read as a product.
+  // prints it) is one other case, and a closing bracket before an opening one or a name is the
+  // last: the lecture's (a, v)(b, u) and sin(θ/2) v. Anything else side by side ("x y", "2 3",
+  // "π i", "2° i") is an error, so a missing operator is never silently read as a product.
   bool implicit_factor_ahead() {
     const TokenKind next = peek().kind;
     const Token& before = tokens_.at(pos_ - 1);
     if (before.kind == TokenKind::number)
       return next == TokenKind::identifier || is_root(next) || next == TokenKind::left_paren;
+    // a '‖' before an operator closes a norm; one after opens another, unless a norm is open
+    const bool closed = is_closer(before.kind) || before.kind == TokenKind::double_bar;
+    if (closed)
+      return next == TokenKind::identifier || is_opener(next) || (next == TokenKind::double_bar && norms_ == 0);
     return before.kind == TokenKind::identifier && (before.text == "π" || before.text == "pi") && is_root(next);
   }
 
@@ -394,9 +404,14 @@ class Parser {
   }
 
   Parsed member() {
-    // grammar: member ::= primary { '.' identifier }
+    // grammar: member ::= primary { '.' identifier | superscript }
     Parsed object = primary();
-    while (peek().kind == TokenKind::period) {
+    for (;;) {
+      if (peek().kind == TokenKind::superscript) {
+        object = superscript_power(std::move(object));
+        continue;
+      }
+      if (peek().kind != TokenKind::period) return object;
       advance();
       const Token& name = peek();
       if (name.kind != TokenKind::identifier) expected("a component name after '.' (x, y, z, w or a field)", name);
@@ -404,11 +419,35 @@ class Parser {
       const diag::Span span = join(object.expr->span, name.span);
       object = make(span, Member{std::move(object.expr), std::string(name.text), name.span}, object.height, name);
     }
-    return object;
+  }
+
+  // x² is x^2 and q⁻¹ is q^-1, the exponent a number literal spelt in ASCII digits.
+  Parsed superscript_power(Parsed base) {
+    const Token& op = advance();
+    std::string digits;
+    bool negative = false;
+    for (std::size_t i = 0; i < op.text.size();) {
+      const std::string_view rest = op.text.substr(i);
+      static constexpr std::string_view spellings[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+      if (rest.starts_with("⁻") || rest.starts_with("⁺")) {
+        negative = rest.starts_with("⁻");
+        i += 3;
+        continue;
+      }
+      for (int d = 0; d < 10; ++d)
+        if (rest.starts_with(spellings[d])) {
+          digits += static_cast<char>('0' + d);
+          i += spellings[d].size();
+          break;
+        }
+    }
+    Parsed exponent = make(op.span, NumberLit{digits}, 0, op);
+    if (negative) exponent = make(op.span, Unary{UnaryOp::neg, std::move(exponent.expr)}, exponent.height, op);
+    return binary(BinaryOp::pow, std::move(base), std::move(exponent), op);
   }
 
   Parsed primary() {
-    // grammar: primary ::= number | string | call | identifier | group | bracket
+    // grammar: primary ::= number | string | call | identifier | group | bracket | norm | inner
     const Token& token = peek();
     switch (token.kind) {
       case TokenKind::number: advance(); return make(token.span, NumberLit{std::string(token.text)}, 0, token);
@@ -421,8 +460,43 @@ class Parser {
         return make(token.span, Name{std::string(token.text)}, 0, token);
       case TokenKind::left_paren: return group();
       case TokenKind::left_bracket: return bracket();
+      case TokenKind::double_bar: return norm();
+      case TokenKind::left_angle: return inner();
       default: missing_operand(token);
     }
+  }
+
+  Parsed norm() {
+    // grammar: norm ::= '‖' expression '‖'
+    // The lecture's ‖q‖, a call of norm.
+    const Token& open = advance();
+    const Nesting nesting(*this, open);
+    ++norms_;
+    Parsed operand = expression();
+    --norms_;
+    const Token& close = peek();
+    if (close.kind != TokenKind::double_bar) {
+      const diag::Location at = source_.locate(open.span.begin);
+      expected("'‖' to close '‖' at " + std::to_string(at.line) + ':' + std::to_string(at.column), close);
+    }
+    advance();
+    Call call{"norm", open.span, {}};
+    call.args.push_back(std::move(operand.expr));
+    return make(join(open.span, close.span), std::move(call), operand.height, close);
+  }
+
+  Parsed inner() {
+    // grammar: inner ::= '⟨' expression ',' expression '⟩'
+    // The lecture's ⟨v, u⟩, a call of dot.
+    const Token& open = advance();
+    const Nesting nesting(*this, open);
+    Call call{"dot", open.span, {}};
+    int height = 0;
+    const Token& close = items(open, call.args, height);
+    if (call.args.size() != 2)
+      fail(join(open.span, close.span), "⟨x, y⟩ is the inner product of two operands, got " +
+                                            std::to_string(call.args.size()));
+    return make(join(open.span, close.span), std::move(call), height, close);
   }
 
   Parsed call() {
@@ -465,7 +539,10 @@ class Parser {
   // expression { ',' expression } up to the closer of `open`, which it consumes and returns;
   // `height` becomes the tallest item's.
   const Token& items(const Token& open, std::vector<ExprPtr>& list, int& height) {
-    const bool paren = open.kind == TokenKind::left_paren;
+    const TokenKind closer = open.kind == TokenKind::left_paren     ? TokenKind::right_paren
+                             : open.kind == TokenKind::left_bracket ? TokenKind::right_bracket
+                                                                    : TokenKind::right_angle;
+    const int norms = std::exchange(norms_, 0);  // a '‖' inside brackets opens a norm of its own
     for (;;) {
       Parsed item = expression();
       height = std::max(height, item.height);
@@ -473,11 +550,13 @@ class Parser {
       const Token& next = peek();
       if (next.kind == TokenKind::comma) {
         advance();
-      } else if (next.kind == (paren ? TokenKind::right_paren : TokenKind::right_bracket)) {
+      } else if (next.kind == closer) {
+        norms_ = norms;
         return advance();
       } else {
         const diag::Location at = source_.locate(open.span.begin);
-        expected(std::string(paren ? "')'" : "']'") + " to close '" + std::string(open.text) + "' at " +
+        const char* spelt = closer == TokenKind::right_paren ? "')'" : closer == TokenKind::right_bracket ? "']'" : "'⟩'";
+        expected(std::string(spelt) + " to close '" + std::string(open.text) + "' at " +
                      std::to_string(at.line) + ':' + std::to_string(at.column),
                  next);
       }
@@ -556,6 +635,7 @@ class Parser {
   std::size_t statement_first_ = 0;  // the current statement's first token
   int depth_ = 0;                    // brackets open in the current statement
   int nesting_ = 0;                  // see max_nesting
+  int norms_ = 0;                    // norms ‖…‖ open around the expression being parsed
   const Token* previous_ = nullptr;  // the last token the current statement consumed
 };
 

@@ -37,6 +37,10 @@ enum class TokenKind {
   right_paren,
   left_bracket,
   right_bracket,
+  left_angle,   // ⟨ of ⟨x, y⟩, the inner product
+  right_angle,  // ⟩
+  double_bar,   // ‖ on either side of ‖x‖, the norm
+  superscript,  // ², ⁻¹: a power as the lecture writes it
   newline,
   end_of_input,
   error,  // input the lexer rejects; the parser turns it into the statement's diagnostic

@@ -90,5 +90,5 @@ TEST_CASE("what the printer writes for roots and π reads back", "[eval][read-ba
   CHECK(eval1("2π∛3 - 2*pi*3^(1/3)") == "0");
   CHECK(eval1("π i").starts_with("error: expected an operator or end of statement, found name 'i'"));
   CHECK(eval1("x = 2; x √2").starts_with("error: expected an operator or end of statement, found '√'"));
-  CHECK(eval1("(2)π").starts_with("error: expected an operator or end of statement, found name 'π'"));
+  CHECK(eval1("(2)π") == "2π");  // a closing bracket before a name is a product: sin(θ/2) v
 }

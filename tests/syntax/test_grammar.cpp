@@ -122,11 +122,11 @@ TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
   CHECK(grammar().problems == std::vector<std::string>{});
   CHECK(names(grammar().rules.at("syntax")) ==
         std::vector<std::string>{"assignment", "bracket", "call", "command", "comparison", "expression",
-                                 "function_def", "group", "implicit_factor", "member", "postfix", "power", "prefix", "primary", "program", "separator",
+                                 "function_def", "group", "implicit_factor", "inner", "member", "norm", "postfix", "power", "prefix", "primary", "program", "separator",
                                  "statement", "sum", "term", "unary"});
   CHECK(names(grammar().rules.at("lexical")) ==
         std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "string",
-                                 "token"});
+                                 "superscript", "token"});
   CHECK(names(grammar().rules.at("commands")) == std::vector<std::string>{"command_line", "word"});
 }
 

@@ -44,6 +44,10 @@ std::string kind_name(TokenKind kind) {
     case TokenKind::right_paren: return "right_paren";
     case TokenKind::left_bracket: return "left_bracket";
     case TokenKind::right_bracket: return "right_bracket";
+    case TokenKind::left_angle: return "left_angle";
+    case TokenKind::right_angle: return "right_angle";
+    case TokenKind::double_bar: return "double_bar";
+    case TokenKind::superscript: return "superscript";
     case TokenKind::newline: return "newline";
     case TokenKind::end_of_input: return "end_of_input";
     case TokenKind::error: return "error";
@@ -130,7 +134,23 @@ TEST_CASE("lexer: '==' is one token, '= =' two, and '!' or '~' alone are unexpec
 
 TEST_CASE("lexer: names, including π and ε", "[lexer]") {
   CHECK(tokens("x_1 _a B2 ans") == "identifier:x_1 identifier:_a identifier:B2 identifier:ans");
-  CHECK(tokens("π ε πr") == "identifier:π identifier:ε identifier:π identifier:r");
+  CHECK(tokens("π ε πr") == "identifier:π identifier:ε identifier:πr");
+  // as the lecture writes them: Greek letters, combining marks, subscripts, ε in a longer name
+  CHECK(tokens("θ α₁ v̂ q̌ qε x₂₃ Ω") == "identifier:θ identifier:α₁ identifier:v̂ identifier:q̌ identifier:qε "
+                                        "identifier:x₂₃ identifier:Ω");
+  CHECK(tokens("2ε 1θ") == "number:2 identifier:ε number:1 identifier:θ");
+  // a combining mark or a subscript does not start a name
+  CHECK(tokens("\xCC\x82x") == "error:unexpected character U+0302 identifier:x");
+  CHECK(tokens("₁") == "error:unexpected character '₁' (U+2081)");
+}
+
+TEST_CASE("lexer: superscript powers, the minus sign, norms and inner products", "[lexer]") {
+  CHECK(tokens("q⁻¹ i² x¹⁰ y⁺³") == "identifier:q superscript:⁻¹ identifier:i superscript:² identifier:x "
+                                      "superscript:¹⁰ identifier:y superscript:⁺³");
+  CHECK(tokens("x⁻ 1") == "identifier:x error:a superscript sign needs superscript digits after it (q⁻¹) number:1");
+  CHECK(tokens("1 − 2 ⋅ 3") == "number:1 minus:− number:2 middle_dot:⋅ number:3");
+  CHECK(tokens("‖q‖ ⟨v, u⟩") == "double_bar:‖ identifier:q double_bar:‖ left_angle:⟨ identifier:v comma:, "
+                                  "identifier:u right_angle:⟩");
 }
 
 TEST_CASE("lexer: spaces, tabs and comments separate tokens", "[lexer]") {
@@ -197,8 +217,8 @@ TEST_CASE("lexer: other characters are unexpected, invisible ones shown by code 
   CHECK(tokens("1\x01") == "number:1 error:unexpected character U+0001");
   CHECK(tokens("1\xC2\xA0+") == "number:1 error:unexpected character U+00A0 plus:+");       // no-break space
   CHECK(tokens("\xE2\x80\x8B") == "error:unexpected character U+200B");                     // zero-width space
-  CHECK(tokens("1 − 2") == "number:1 error:unexpected character '−' (U+2212) number:2");  // minus sign
-  CHECK(tokens("α") == "error:unexpected character 'α' (U+03B1)");
+  CHECK(tokens("1 ‐ 2") == "number:1 error:unexpected character '‐' (U+2010) number:2");  // hyphen
+  CHECK(tokens("ℵ") == "error:unexpected character 'ℵ' (U+2135)");
 }
 
 TEST_CASE("lexer: a line longer than the limit is rejected whole", "[lexer]") {
