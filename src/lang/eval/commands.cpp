@@ -139,9 +139,11 @@ const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
     "Operators, loosest first: == != ~= (true or false; q ~= p: the same rotation, q = ±p);\n"
     "+ -; * · / × (and implicit multiplication right after a number: 2i, 3√2, 2(1+i), 90deg;\n"
-    "4k is 4·k, never 4000; and after π before a root: π√2 is π·√2); unary - +; ^ (right-\n"
-    "associative, -1^2 = -1); postfix ° (of a vector too: [90, 0, 45]°); prefix √x ∛x ∜x; components\n"
-    "v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle.\n"
+    "4k is 4·k, never 4000; after π before a root: π√2 is π·√2; after a closing bracket before a\n"
+    "name or an opening one: (a, v)(b, u), sin(θ/2) v; never two names: q x is an error); unary\n"
+    "- +; ^ (right-associative, -1^2 = -1); postfix ° (of a vector too: [90, 0, 45]°); prefix √x ∛x\n"
+    "∜x; components v.x v.y v.z, q.w q.x q.y q.z, screw(d).angle; superscripts q⁻¹ i² as powers.\n"
+    "As the lecture writes them: names θ, α₁, v̂, qε; ‖q‖ is norm(q), ⟨v, u⟩ is dot(v, u); − is -.\n"
     "p / q is right division p·q⁻¹; v × u takes vectors or pure quaternions (i × j = k).\n"
     "Vectors [x, y, z] or (x, y, z); quaternions (a, v), (a, 0), (w, x, y, z) or a + b i + c j + d k;\n"
     "dual quaternions (a, v, aε, vε) (a 0 in a vector slot is the zero vector), (q, qε), eight\n"
@@ -214,7 +216,7 @@ std::string ascii_text(std::string_view text) {
       {"¹", "1"},    {"×", "x"},    {"\u0302", "^"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
       {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
       {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
-      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"},
+      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"}, {"₁", "1"},
   };
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
