@@ -224,7 +224,7 @@ std::string short_decimal(double x) {
   return buf;
 }
 
-Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
+Quaternion from_rotation_matrix(const Matrix3& m_in) {
   Context& ctx = m_in(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   Matrix3 m = m_in;
@@ -252,7 +252,9 @@ Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
                         short_decimal(worst) + " away from " + (orthogonal ? "1" : "the identity") +
                         " (up to " + short_decimal(k_matrix_tolerance) + " is taken as rounding)");
     }
-    if (corrected != nullptr) *corrected = worst;
+    if (worst > k_rotation_tolerance)
+      ctx.events.warn("the matrix is " + short_decimal(worst) +
+                      " away from a rotation; it is read as the rotation it approximates");
     m = m.unaryExpr([](const Number& x) { return x.to_approximate(); });
   }
 
@@ -287,14 +289,14 @@ Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
   return sign < 0 ? -q : q;
 }
 
-DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected) {
+DualQuaternion from_homogeneous_matrix(const Matrix4& m) {
   Context& ctx = m(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   for (int j = 0; j < 4; ++j)
     if (!matches(m(3, j), j == 3 ? one : zero))
       throw NumberError("not a homogeneous transform: the last row is not (0, 0, 0, 1)");
   Matrix3 r = m.block<3, 3>(0, 0);
-  Quaternion q = from_rotation_matrix(r, corrected);
+  Quaternion q = from_rotation_matrix(r);
   Vector3 half_t = m.block<3, 1>(0, 3) / two(ctx);
   return DualQuaternion(q, Quaternion::pure(half_t) * q);
 }
@@ -402,9 +404,7 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
   return out;
 }
 
-}  // namespace
-
-EulerAngles euler(const Quaternion& q, std::string_view sequence) {
+EulerAngles exact_or_approximate_euler(const Quaternion& q, std::string_view sequence) {
   Sequence s = parse_sequence(sequence);
   Matrix3 r = rotation_matrix(q);
   if (!all_exact(r)) return angles_from_matrix(r, s);
@@ -432,6 +432,17 @@ EulerAngles euler(const Quaternion& q, std::string_view sequence) {
     }
   }
   return angles_from_matrix(r, s);
+}
+
+}  // namespace
+
+EulerAngles euler(const Quaternion& q, std::string_view sequence) {
+  EulerAngles e = exact_or_approximate_euler(q, sequence);
+  if (e.gimbal_lock)
+    q.context().events.warn(
+        "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
+        "determined; the third angle is set to 0");
+  return e;
 }
 
 // ---- exponential, logarithm, power ----

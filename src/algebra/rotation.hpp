@@ -59,11 +59,11 @@ Matrix4 homogeneous_matrix(const DualQuaternion& d);
 // (scalar part 0) the first nonzero vector component is made positive. A matrix that is not
 // orthogonal, or has determinant −1, is an error ("not a rotation matrix: …"). A matrix off by
 // more than k_rotation_tolerance but at most k_matrix_tolerance gives the unit quaternion of
-// Shepperd's method, approximately, and how far off it was in *corrected.
-Quaternion from_rotation_matrix(const Matrix3& m, double* corrected = nullptr);
+// Shepperd's method, approximately, and a warning (on the context's events) of how far off it was.
+Quaternion from_rotation_matrix(const Matrix3& m);
 // The unit dual quaternion (q, ½ t q) of [R t; 0 0 0 1]; R must pass from_rotation_matrix and the
 // last row must be (0, 0, 0, 1).
-DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected = nullptr);
+DualQuaternion from_homogeneous_matrix(const Matrix4& m);
 
 // ---- axis, angle, rotation vector ----
 
@@ -86,7 +86,8 @@ Quaternion from_rotvec(const Vector3& v);
 struct EulerAngles {
   Number first, second, third;
   // The second angle is ±π/2 (Tait–Bryan) or 0, π (proper Euler): only first ± third is
-  // determined, so third is set to 0 and first carries the whole rotation.
+  // determined, so third is set to 0 and first carries the whole rotation; euler() warns of it on
+  // the context's events.
   bool gimbal_lock = false;
 };
 // The angles of q ≠ 0 from its rotation matrix by atan2 / asin / acos. For exact q the angles are

@@ -588,8 +588,8 @@ int Number::sign() const {
       if (arb_is_negative(ball.v)) return -1;
     }
   }
-  // Undecided, and 4096 bits show nothing but zero: taken as zero, and counted.
-  ++ctx_->numeric_decisions;
+  // Undecided, and 4096 bits show nothing but zero: taken as zero, and said.
+  ctx_->events.warn("a value the exact arithmetic could not tell from 0 is within 2^-4096 of it and is taken as 0");
   return 0;
 }
 

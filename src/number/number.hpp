@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "diag/events.hpp"
 #include "number/form.hpp"
 
 namespace qc::number {
@@ -69,9 +70,11 @@ class Context {
   TrigFields& trig_fields() const { return *trig_; }
 
   Limits limits;
-  // How many zero tests the exact engine could not decide and that were decided from a 4096-bit
-  // enclosure instead (tests assert it stays 0 on the document's inputs).
-  long numeric_decisions = 0;
+  // The session's one channel for warnings and notes (diag/events.hpp): the number layer raises
+  // one when a zero test the exact engine cannot decide is decided from a 4096-bit enclosure
+  // instead (tests assert none is raised on the document's inputs), the algebra and the
+  // built-ins theirs.
+  diag::Events events;
 
   // The working precision of balls, from the significant digits a decimal shows: enough bits for
   // `digits` plus guard bits, so that a few operations' rounding never reaches a printed digit.

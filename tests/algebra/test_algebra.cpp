@@ -163,7 +163,7 @@ TEST_CASE_METHOD(Algebra, "Example 1: rotating (1, 0, 0) by π/2 about (1/√2, 
   CHECK(algebra::is_exact(moved));
   // R_q ignores the norm of q: 3q rotates the same way.
   CHECK(algebra::equal(algebra::rotate(n(3) * rot, vec(1, 0, 0)), vec(half, r, half)));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Algebra, "rotations about the coordinate axes", "[algebra][rotation]") {
@@ -181,7 +181,7 @@ TEST_CASE_METHOD(Algebra, "rotations about the coordinate axes", "[algebra][rota
   // by π/6 about z: (cos π/6, sin π/6, 0)
   CHECK(algebra::equal(algebra::rotate(algebra::axis_angle(vec(0, 0, 2), pi / n(6)), vec(1, 0, 0)),
                        vec(sqrt(n(3)) / n(2), q(1, 2), n(0))));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Algebra, "Example 2: translating (3, 1, 0) by (0, 2, 4)", "[algebra][dual][example]") {

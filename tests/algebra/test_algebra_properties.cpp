@@ -124,7 +124,7 @@ TEST_CASE("F of a rotation acts on a point as R_q", "[algebra][property][dual]")
     DualQuaternion moved = algebra::transform(DualQuaternion::rotation(q), DualQuaternion::point(x));
     CHECK(moved == DualQuaternion::point(algebra::rotate(q, x)));
   }
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE("F of a translation adds T", "[algebra][property][dual]") {
@@ -157,7 +157,7 @@ TEST_CASE("transforms compose as products of unit dual quaternions", "[algebra][
     Vector3 want = algebra::rotate(ra, px) + ta;
     CHECK(algebra::transform(a, x) == DualQuaternion::point(want));
   }
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE("dual-quaternion multiplication is associative", "[algebra][property][dual]") {

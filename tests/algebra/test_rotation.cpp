@@ -244,9 +244,11 @@ TEST_CASE_METHOD(Rot, "from_rotation_matrix in doubles: accurate near 180°, tol
   CHECK(close(algebra::from_rotation_matrix(m), quat(1, 0, 0, 0)));
   // off by about 1e-6 (a matrix printed with 6 decimals): the nearest rotation, with how far off
   m(0, 0) = approx(1 + 1e-6);
-  double corrected = 0.0;
-  CHECK(close(algebra::from_rotation_matrix(m, &corrected), quat(1, 0, 0, 0), 1e-6));
-  CHECK(corrected == Approx(2e-6).epsilon(1e-3));  // (MᵀM − I)₀₀ = 2·10⁻⁶ + 10⁻¹²
+  CHECK(close(algebra::from_rotation_matrix(m), quat(1, 0, 0, 0), 1e-6));
+  // (MᵀM − I)₀₀ = 2·10⁻⁶ + 10⁻¹², said once on the context's events
+  std::vector<qc::diag::Event> said = m(0, 0).context().events.take();
+  REQUIRE(said.size() == 1);
+  CHECK(said[0].diagnostic.message == "the matrix is 2e-06 away from a rotation; it is read as the rotation it approximates");
   // off by 1e-4: no rotation
   m(0, 0) = approx(1 + 1e-4);
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(m),

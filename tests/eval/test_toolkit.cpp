@@ -136,7 +136,7 @@ TEST_CASE("frommatrix reads a matrix printed by another tool", "[eval][matrix]")
   auto values = eval_in(s, "frommatrix([[0.866025, -0.5, 0], [0.5, 0.866025, 0], [0, 0, 1]])\n", &diagnostics);
   CHECK(values == std::vector<std::string>{"(≈0.965925812287767, (≈0, ≈0, ≈0.258819097356082))"});
   REQUIRE(diagnostics.size() == 1);
-  CHECK(diagnostics[0].find("warning: frommatrix: the matrix is 7e-07 away from a rotation") != std::string::npos);
+  CHECK(diagnostics[0] == "1:1: warning: the matrix is 7e-07 away from a rotation; it is read as the rotation it approximates");
   // numpy's full precision: off by about 1e-16, no warning
   values = eval_in(s, "frommatrix([[0.8660254037844387, -0.49999999999999994, 0], "
                       "[0.49999999999999994, 0.8660254037844387, 0], [0, 0, 1]])\n",
@@ -169,4 +169,23 @@ TEST_CASE("printing: reduced fractions, components alike, sine as sine", "[eval]
   CHECK(eval1("cos(π/90)^2 + sin(π/90)^2 - 1") == "0");
   CHECK(eval1("norm(rot([1, 0, 0], 3°))") == "1");
   CHECK(eval1("norm(rot([1, 0, 0], 1°))") == "≈1");
+}
+
+TEST_CASE("a warning is shown at the call that raised it, inside a user function's body too", "[eval][events]") {
+  qc::lang::Session s;
+  std::vector<std::string> diagnostics;
+  auto values = eval_in(s,
+                        "f(q) = 2 * euler(q, \"ZYX\")\n"
+                        "[1, 2, 3] + euler(rot([0, 1, 0], π/2), \"ZYX\")\n"
+                        "f(rot([0, 1, 0], π/2))\n",
+                        &diagnostics);
+  CHECK(values == std::vector<std::string>{"(1, (4+π)/2, 3)", "(0, π, 0)"});
+  REQUIRE(diagnostics.size() == 2);
+  // the euler call's column, not the statement's first
+  CHECK(diagnostics[0].rfind("2:13: warning: gimbal lock: the first and third axes line up", 0) == 0);
+  CHECK(diagnostics[1].rfind("1:12: warning: gimbal lock", 0) == 0);
+  // raised once a statement however often: the same warning from two calls is said once
+  eval_in(s, "euler(rot([0, 1, 0], π/2), \"ZYX\") + euler(rot([0, 1, 0], π/2), \"ZYX\")\n", &diagnostics);
+  CHECK(diagnostics.size() == 1);
+  CHECK(s.context.events.pending().empty());
 }

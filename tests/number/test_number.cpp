@@ -42,7 +42,7 @@ TEST_CASE_METHOD(Numbers, "decimal literals are exact rationals", "[number][pars
   CHECK(dec("0.1").is_exact());
   CHECK(dec("0.1").is_rational());
   CHECK_FALSE(dec("0.1") == q(1, 9));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "malformed decimal literals throw NumberError", "[number][parse]") {
@@ -87,7 +87,7 @@ TEST_CASE_METHOD(Numbers, "the four operations on rationals", "[number][arith]")
   CHECK(x == q(1, 2));
   x -= n(1);
   CHECK(x == q(-1, 2));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "division by zero throws NumberError", "[number][arith]") {
@@ -113,7 +113,7 @@ TEST_CASE_METHOD(Numbers, "integer and rational powers", "[number][pow]") {
   CHECK(pow(n(4), q(-1, 2)) == q(1, 2));
   CHECK(pow(n(2), q(1, 2)) == sqrt(n(2)));
   CHECK(pow(n(2), q(1, 2)).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "powers that have no exact real value throw NumberError", "[number][pow]") {
@@ -146,7 +146,7 @@ TEST_CASE_METHOD(Numbers, "exact equality of radicals", "[number][compare]") {
   CHECK_FALSE(sqrt(n(2)) == dec("1.4142135623730951"));
   CHECK_FALSE(sqrt(n(2)).is_rational());
   CHECK(sqrt(n(2)).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "exact ordering", "[number][compare]") {
@@ -163,7 +163,7 @@ TEST_CASE_METHOD(Numbers, "exact ordering", "[number][compare]") {
   CHECK((n(1) - sqrt(n(2))).sign() == -1);
   CHECK((sqrt(n(2)) * sqrt(n(2)) - n(2)).sign() == 0);
   CHECK(abs(n(1) - sqrt(n(2))) == sqrt(n(2)) - n(1));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "square roots", "[number][sqrt]") {

@@ -42,7 +42,7 @@ TEST_CASE_METHOD(Numbers, "cos and sin at the document's angles are exact", "[nu
   CHECK(cos(pi() / n(6)) == sqrt(n(3)) / n(2));
   CHECK(cos(pi() / n(3)) == q(1, 2));
   CHECK(sin(pi() / n(10)) == (sqrt(n(5)) - n(1)) / n(4));
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "cos and sin reduce the angle and keep signs", "[number][trig]") {
@@ -60,7 +60,7 @@ TEST_CASE_METHOD(Numbers, "cos and sin reduce the angle and keep signs", "[numbe
   CHECK(sin(pi_times(1000001, 6)) == q(1, 2));  // 1000001π/6 ≡ 5π/6 (mod 2π)
   CHECK(cos(pi_times(1000001, 6)) == -sqrt(n(3)) / n(2));
   CHECK(cos(pi_times(1000001, 1)).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "tan is exact and undefined at odd multiples of π/2", "[number][trig]") {
@@ -76,7 +76,7 @@ TEST_CASE_METHOD(Numbers, "tan is exact and undefined at odd multiples of π/2",
   CHECK_THROWS_AS(tan(pi() / n(2)), NumberError);
   CHECK_THROWS_AS(tan(pi_times(3, 2)), NumberError);
   CHECK_THROWS_AS(tan(pi_times(-1, 2)), NumberError);
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "trig past the budget is a ball; :exact strict computes it exactly", "[number][trig][limits]") {
@@ -115,7 +115,7 @@ TEST_CASE_METHOD(Numbers, "inverse trig recognises rational multiples of π", "[
   CHECK(acos((n(1) + sqrt(n(5))) / n(4)) == pi() / n(5));
   CHECK(asin(sqrt(n(2)) / n(2)).is_exact());
   CHECK(atan(sqrt(n(3))).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "atan2 picks the quadrant", "[number][trig][inverse]") {
@@ -129,7 +129,7 @@ TEST_CASE_METHOD(Numbers, "atan2 picks the quadrant", "[number][trig][inverse]")
   CHECK(atan2(sqrt(n(3)), n(-1)) == pi_times(2, 3));
   CHECK(atan2(n(0), n(0)) == n(0));
   CHECK(atan2(n(1), n(-1)).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 TEST_CASE_METHOD(Numbers, "inverse trig outside its domain throws NumberError", "[number][trig][inverse]") {
@@ -186,7 +186,7 @@ TEST_CASE_METHOD(Numbers, "an approximate operand makes the result approximate",
   CHECK(third.to_double() == 1.0 / 3.0);
   CHECK_THROWS_AS(Number::approximate(ctx, std::nan("")), NumberError);
   CHECK_THROWS_AS(Number::approximate(ctx, HUGE_VAL), NumberError);
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }
 
 // ---- regressions: defects found while these tests were written, since fixed in src/number ----

@@ -144,5 +144,5 @@ TEST_CASE_METHOD(Printing, "rounded decimals carry ≈ and 15 significant digits
   CHECK(text(Number::approximate(ctx, 1.2345e20)) == "≈1.2345e20");
   CHECK(text(sqrt(pi())) == "≈1.77245385090552");  // exact, but with no closed form to print
   CHECK(sqrt(pi()).is_exact());
-  CHECK(ctx.numeric_decisions == 0);
+  CHECK(ctx.events.pending().empty());
 }

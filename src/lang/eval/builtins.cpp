@@ -162,17 +162,10 @@ Value matrix_fn(std::span<const Value> args, Session&) {
   return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
 }
 
-Value frommatrix_fn(std::span<const Value> args, Session& s) {
+Value frommatrix_fn(std::span<const Value> args, Session&) {
   const Matrix& m = std::get<Matrix>(args[0]);
-  double corrected = 0.0;
-  auto note = [&](Value v) {
-    if (corrected > algebra::k_rotation_tolerance)
-      s.warnings.push_back("frommatrix: the matrix is " + algebra::short_decimal(corrected) +
-                           " away from a rotation; it is read as the rotation it approximates");
-    return v;
-  };
-  if (m.rows() == 3 && m.cols() == 3) return note(algebra::from_rotation_matrix(square_matrix<3>(m), &corrected));
-  if (m.rows() == 4 && m.cols() == 4) return note(algebra::from_homogeneous_matrix(square_matrix<4>(m), &corrected));
+  if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
+  if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
   throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
 }
 
@@ -210,10 +203,6 @@ Value fromrotvec_fn(std::span<const Value> args, Session&) { return algebra::fro
 
 Value euler_fn(std::span<const Value> args, Session& s) {
   algebra::EulerAngles e = algebra::euler(rotation(args, 0), text(args, 1));
-  if (e.gimbal_lock)
-    s.warnings.push_back(
-        "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
-        "determined; the third angle is set to 0");
   return angle_value(algebra::make_vector(e.first, e.second, e.third), s.settings.degrees);
 }
 

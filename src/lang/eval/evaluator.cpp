@@ -237,6 +237,7 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
   Value a = eval(*binary.lhs);
   Value b = eval(*binary.rhs);
   try {
+    const diag::Events::Place place(session_.context.events, source_, expr.span);
     // one Value in this frame beside a and b: its depth is the depth of the expression
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
@@ -319,6 +320,7 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
       fail(call.args[i]->span, b->name + ": " + p.name + " must be " + kinds_text(p.accepts) + ", got " +
                                    a_kind(args.back()));
   }
+  const diag::Events::Place place(session_.context.events, source_, expr.span);
   Value result = b->call(args, session_);
   for (const Value& a : args) carry_approximation(result, {&a});
   return result;

@@ -39,11 +39,14 @@ class Runner {
   }
 
  private:
-  // The warnings raised while the statement ran; an expression statement reports them before its
-  // value, so that they come first in every format and on both streams.
+  // The warnings and notes raised while the statement ran, each where it was raised (the
+  // statement when no call was marked); an expression statement reports them before its value,
+  // so that they come first in every format and on both streams.
   void report_warnings(diag::Span span) {
-    for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, span, std::move(w));
-    session_.warnings.clear();
+    for (diag::Event& e : session_.context.events.take()) {
+      if (e.source == nullptr) e.diagnostic.span = span;
+      show(e.source ? *e.source : *source_, e.diagnostic);
+    }
   }
 
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {

@@ -57,9 +57,7 @@ class Session {
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
-  // Warnings a built-in raised during the current statement (euler at gimbal lock); the
-  // interpreter reports them after it and clears them.
-  std::vector<std::string> warnings;
+  // Warnings and notes raised while a statement runs are on context.events (diag/events.hpp).
 };
 
 }  // namespace qc::lang
