@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 
 #include "algebra/eigen_number.hpp"
 
@@ -118,5 +119,18 @@ class DualQuaternion {
 
 // F_q̌(x̌) = q̌ x̌ q̌̄ with the document's combined conjugate.
 DualQuaternion transform(const DualQuaternion& q, const DualQuaternion& x);
+
+// base^e by repeated squaring (e ≥ 0), `one` the identity and `times` the product: the one
+// square-and-multiply of quaternion, dual-quaternion and language powers.
+template <typename T, typename Times>
+T power_by_squaring(T base, unsigned long e, T one, Times times) {
+  T out = std::move(one);
+  while (e != 0) {
+    if ((e & 1UL) != 0) out = times(out, base);
+    e >>= 1;
+    if (e != 0) base = times(base, base);
+  }
+  return out;
+}
 
 }  // namespace qc::algebra

@@ -113,13 +113,8 @@ Polar polar(const Quaternion& q) {
 Quaternion power_by_products(const Quaternion& q, long n) {
   Quaternion base = n < 0 ? q.inverse() : q;
   unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
-  Quaternion out = Quaternion::one(q.context());
-  while (e != 0) {
-    if (e & 1UL) out = out * base;
-    e >>= 1;
-    if (e != 0) base = base * base;
-  }
-  return out;
+  return power_by_squaring(std::move(base), e, Quaternion::one(q.context()),
+                           [](const Quaternion& a, const Quaternion& b) { return a * b; });
 }
 
 // ---- Euler sequences ----
@@ -560,13 +555,8 @@ DualQuaternion pow(const DualQuaternion& d, const Number& t) {
     if (d.real().is_zero()) throw NumberError("a dual quaternion with zero real part has no power");
     DualQuaternion base = n < 0 ? d.inverse() : d;
     unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
-    DualQuaternion out(Quaternion::one(d.context()), Quaternion::real(Number::integer(d.context(), 0)));
-    while (e != 0) {
-      if (e & 1UL) out = out * base;
-      e >>= 1;
-      if (e != 0) base = base * base;
-    }
-    return out;
+    return power_by_squaring(std::move(base), e, DualQuaternion::rotation(Quaternion::one(d.context())),
+                             [](const DualQuaternion& a, const DualQuaternion& b) { return a * b; });
   }
   Screw s = screw(d);
   s.angle *= t;

@@ -77,6 +77,23 @@ int written(int status) {
   return k_exit_usage;
 }
 
+// An option whose value is one of a setting's words (lang/eval/choices.hpp), checked by CLI11 and
+// shown in --help as "unicode|ascii|latex|json".
+template <typename T, std::size_t N>
+void choice_option(CLI::App& app, const char* name, std::string& into, const lang::Choice<T> (&choices)[N],
+                   const char* description) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.emplace_back(c.name);
+  app.add_option(name, into, description)
+      ->check(CLI::IsMember(names))
+      ->option_text(lang::choice_list(std::span<const lang::Choice<T>>(choices)));
+}
+
+template <typename T, std::size_t N>
+T chosen(const lang::Choice<T> (&choices)[N], const std::string& name) {
+  return *lang::find_choice(std::span<const lang::Choice<T>>(choices), name);
+}
+
 // --dump-ast: the parse tree of every statement, one S-expression a line.
 int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
   lang::ParseResult parsed = lang::parse(*source);
@@ -103,22 +120,17 @@ int run(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("FILE", opt.files, "script files to run in order, after the -e strings (- is stdin)")
       ->option_text("...");
-  app.add_option("--format", opt.format, "output format")
-      ->check(CLI::IsMember({"unicode", "ascii", "latex", "json"}))
-      ->option_text("unicode|ascii|latex|json");
+  choice_option(app, "--format", opt.format, lang::k_formats, "output format");
   app.add_flag("--approx", opt.approx, "compute in balls (proven decimals) instead of exactly");
-  app.add_option("--exact", opt.exact, "exact work within the budget, or exact however long it takes")
-      ->check(CLI::IsMember({"budget", "strict"}))
-      ->option_text("budget|strict");
+  choice_option(app, "--exact", opt.exact, lang::k_exactness,
+                "exact work within the budget, or exact however long it takes");
   app.add_option("--digits", opt.digits, "significant digits of decimals, all correct (default 15)")
       ->check(CLI::Range(1, 1000))
       ->option_text("N (1 to 1000)");
-  app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
-      ->check(CLI::IsMember({"pair", "sum"}))
-      ->option_text("pair|sum");
-  app.add_option("--angles", opt.angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
-      ->check(CLI::IsMember({"rad", "deg"}))
-      ->option_text("rad|deg");
+  choice_option(app, "--notation", opt.notation, lang::k_notations,
+                "quaternions as (a, (x, y, z)) or as a + x i + y j + z k");
+  choice_option(app, "--angles", opt.angles, lang::k_angle_units,
+                "print the angles of euler, angle, rotvec and screw in radians or degrees");
   app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
   app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
   app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
@@ -148,14 +160,11 @@ int run(int argc, char** argv) {
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
   session.context.set_digits(opt.digits);
-  session.context.limits.strict = opt.exact == "strict";
+  session.context.limits.strict = chosen(lang::k_exactness, opt.exact);
   session.settings.rationalize = opt.rationalize;
-  session.settings.degrees = opt.angles == "deg";
-  session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
-  session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii
-                            : opt.format == "latex" ? lang::OutputFormat::latex
-                            : opt.format == "json"  ? lang::OutputFormat::json
-                                                    : lang::OutputFormat::unicode;
+  session.settings.degrees = chosen(lang::k_angle_units, opt.angles);
+  session.settings.notation = chosen(lang::k_notations, opt.notation);
+  session.settings.format = chosen(lang::k_formats, opt.format);
   bool color = color_wanted(STDERR_FILENO);
   print::StreamOutput out(session, stdout, stderr, color);
 

@@ -5,11 +5,14 @@
 
 #include <string>
 
+#include "lang/eval/choices.hpp"
 #include "number/form.hpp"
 
 namespace qc::print {
 
-enum class Flavour { unicode, ascii, latex };
+// The output format, under the printers' name for the spelling it asks of text; json's text is
+// unicode (style_for).
+using Flavour = lang::OutputFormat;
 
 struct ScalarStyle {
   Flavour flavour = Flavour::unicode;

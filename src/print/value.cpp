@@ -259,12 +259,8 @@ const char* json_type(Kind k) {
 
 Style style_for(const lang::Settings& settings) {
   Style s;
-  switch (settings.format) {
-    case lang::OutputFormat::ascii: s.flavour = Flavour::ascii; break;
-    case lang::OutputFormat::latex: s.flavour = Flavour::latex; break;
-    default: s.flavour = Flavour::unicode; break;
-  }
-  s.notation = settings.notation == lang::Notation::sum ? Notation::sum : Notation::pair;
+  s.flavour = settings.format == lang::OutputFormat::json ? Flavour::unicode : settings.format;
+  s.notation = settings.notation;
   s.digits = settings.digits;
   s.rationalize = settings.rationalize;
   s.mark_approximate = !settings.approximate;

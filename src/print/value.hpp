@@ -13,7 +13,7 @@
 
 namespace qc::print {
 
-enum class Notation { pair, sum };
+using lang::Notation;
 
 struct Style {
   Flavour flavour = Flavour::unicode;

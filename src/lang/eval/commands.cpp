@@ -2,6 +2,7 @@
 #include "lang/eval/commands.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <utility>
 
@@ -13,25 +14,18 @@ namespace qc::lang {
 
 namespace {
 
-void expect_args(const std::vector<std::string>& args, std::size_t min, std::size_t max, std::string_view usage) {
-  if (args.size() < min || args.size() > max)
-    throw CommandError("usage: " + std::string(usage), args.size() > max ? static_cast<int>(max) : -1);
-}
+// The runner has checked the number of words and, for a command with values, that the word is
+// one of them (Runner::run(Command)), so a body reads its arguments directly.
 
 void cmd_help(Session& s, const std::vector<std::string>& args, Output& out) {
-  expect_args(args, 0, 1, ":help [TOPIC]");
   std::string text = help_text(args.empty() ? "" : args[0], s.settings.format == OutputFormat::ascii);
   if (text.empty()) throw CommandError("no help for '" + args[0] + "'; :help lists the topics", 0);
   out.text(text);
 }
 
-void cmd_quit(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 0, 0, ":quit");
-  s.quit_requested = true;
-}
+void cmd_quit(Session& s, const std::vector<std::string>&, Output&) { s.quit_requested = true; }
 
-void cmd_vars(Session& s, const std::vector<std::string>& args, Output& out) {
-  expect_args(args, 0, 0, ":vars");
+void cmd_vars(Session& s, const std::vector<std::string>&, Output& out) {
   if (s.variables.empty() && s.functions.empty()) out.text("no variables\n");
   for (const auto& [name, value] : s.variables) out.named_value(name, value);
   for (const auto& [name, fn] : s.functions) {
@@ -41,27 +35,23 @@ void cmd_vars(Session& s, const std::vector<std::string>& args, Output& out) {
   }
 }
 
-void cmd_clear(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 0, 0, ":clear");
+void cmd_clear(Session& s, const std::vector<std::string>&, Output&) {
   s.variables.clear();
   s.functions.clear();
   s.ans.reset();
 }
 
-template <typename T>
-T pick(const std::string& word, std::initializer_list<std::pair<const char*, T>> choices, std::string_view usage) {
-  for (const auto& [name, value] : choices)
-    if (word == name) return value;
-  throw CommandError("'" + word + "' is not one of the choices: usage: " + std::string(usage), 0);
+// The meaning of a word the runner has checked is one of the choices.
+template <typename T, std::size_t N>
+T chosen(const Choice<T> (&choices)[N], const std::string& word) {
+  return *find_choice(std::span<const Choice<T>>(choices), word);
 }
 
 void cmd_mode(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":mode exact|approx");
-  s.settings.approximate = pick<bool>(args[0], {{"exact", false}, {"approx", true}}, ":mode exact|approx");
+  s.settings.approximate = chosen(k_modes, args[0]);
 }
 
 void cmd_digits(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":digits N");
   const std::string& w = args[0];
   bool digits_only = !w.empty() && w.size() <= 4 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
   int n = digits_only ? std::stoi(w) : 0;
@@ -71,69 +61,49 @@ void cmd_digits(Session& s, const std::vector<std::string>& args, Output&) {
 }
 
 void cmd_exact(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":exact budget|strict");
-  s.context.limits.strict = pick<bool>(args[0], {{"budget", false}, {"strict", true}}, ":exact budget|strict");
+  s.context.limits.strict = chosen(k_exactness, args[0]);
 }
 
 void cmd_notation(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":notation pair|sum");
-  s.settings.notation = pick<Notation>(args[0], {{"pair", Notation::pair}, {"sum", Notation::sum}}, ":notation pair|sum");
+  s.settings.notation = chosen(k_notations, args[0]);
 }
 
 void cmd_format(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":format unicode|ascii|latex|json");
-  s.settings.format = pick<OutputFormat>(
-      args[0],
-      {{"unicode", OutputFormat::unicode}, {"ascii", OutputFormat::ascii}, {"latex", OutputFormat::latex}, {"json", OutputFormat::json}},
-      ":format unicode|ascii|latex|json");
+  s.settings.format = chosen(k_formats, args[0]);
 }
 
 void cmd_angles(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":angles rad|deg");
-  s.settings.degrees = pick<bool>(args[0], {{"rad", false}, {"deg", true}}, ":angles rad|deg");
+  s.settings.degrees = chosen(k_angle_units, args[0]);
 }
 
 void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) {
-  expect_args(args, 1, 1, ":rationalize on|off");
-  s.settings.rationalize = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":rationalize on|off");
+  s.settings.rationalize = chosen(k_switch, args[0]);
 }
 
-constexpr std::string_view k_mode_values[] = {"exact", "approx"};
-constexpr std::string_view k_exact_values[] = {"budget", "strict"};
-constexpr std::string_view k_notation_values[] = {"pair", "sum"};
-constexpr std::string_view k_format_values[] = {"unicode", "ascii", "latex", "json"};
-constexpr std::string_view k_on_off[] = {"on", "off"};
-constexpr std::string_view k_angle_values[] = {"rad", "deg"};
+constexpr auto k_mode_values = names_of(k_modes);
+constexpr auto k_exact_values = names_of(k_exactness);
+constexpr auto k_notation_values = names_of(k_notations);
+constexpr auto k_format_values = names_of(k_formats);
+constexpr auto k_on_off = names_of(k_switch);
+constexpr auto k_angle_values = names_of(k_angle_units);
 
 const CommandSpec k_commands[] = {
-    {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, cmd_help},
-    {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", {}, cmd_quit},
-    {"vars", ":vars", "list the variables and user functions with their values", {}, cmd_vars},
-    {"clear", ":clear", "forget every variable, user function and ans", {}, cmd_clear},
-    {"mode", ":mode exact|approx", "compute exactly where it is cheap (the default), or in balls throughout",
-     k_mode_values, cmd_mode},
-    {"exact", ":exact budget|strict", "keep exact work within the budget (the default), or exact however long it takes",
-     k_exact_values, cmd_exact},
-    {"digits", ":digits N", "significant digits of decimals, all of them correct (1 to 1000)", {}, cmd_digits},
-    {"notation", ":notation pair|sum", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k",
-     k_notation_values, cmd_notation},
-    {"format", ":format unicode|ascii|latex|json", "the output format", k_format_values, cmd_format},
-    {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
-    {"angles", ":angles rad|deg", "print the angles of euler, angle, rotvec and screw in radians or degrees",
-     k_angle_values, cmd_angles},
+    {"help", "[TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, 0, 1, cmd_help},
+    {"quit", "", "leave quatcalc (Ctrl-D on an empty line does too)", {}, 0, 0, cmd_quit},
+    {"vars", "", "list the variables and user functions with their values", {}, 0, 0, cmd_vars},
+    {"clear", "", "forget every variable, user function and ans", {}, 0, 0, cmd_clear},
+    {"mode", "", "compute exactly where it is cheap (the default), or in balls throughout", k_mode_values, 1, 1,
+     cmd_mode},
+    {"exact", "", "keep exact work within the budget (the default), or exact however long it takes", k_exact_values,
+     1, 1, cmd_exact},
+    {"digits", "N", "significant digits of decimals, all of them correct (1 to 1000)", {}, 1, 1, cmd_digits},
+    {"notation", "", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", k_notation_values, 1, 1,
+     cmd_notation},
+    {"format", "", "the output format", k_format_values, 1, 1, cmd_format},
+    {"rationalize", "", "print √2/2 rather than the document's 1/√2", k_on_off, 1, 1, cmd_rationalize},
+    {"angles", "", "print the angles of euler, angle, rotvec and screw in radians or degrees", k_angle_values, 1, 1,
+     cmd_angles},
 };
-
-const char* k_overview =
-    "quatcalc — exact quaternions and dual quaternions.\n"
-    "\n"
-    "Topics (:help TOPIC):\n"
-    "  syntax       numbers, operators, precedence, statements\n"
-    "  types        scalars, vectors, quaternions, dual quaternions and promotion\n"
-    "  conventions  Hamilton product, active rotations, the three conjugates\n"
-    "  exact        exact numbers, the budget, balls and their digits\n"
-    "  functions    the built-in functions (:help NAME explains one)\n"
-    "  constants    pi, i, j, k, eps, deg\n"
-    "  commands     the :commands\n";
 
 const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
@@ -197,17 +167,22 @@ const char* k_exact =
 
 std::span<const CommandSpec> commands() { return k_commands; }
 
+std::string CommandSpec::usage() const {
+  // appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string
+  std::string out(":");
+  out.append(name);
+  for (std::size_t i = 0; i < values.size(); ++i) out.append(i == 0 ? " " : "|").append(values[i]);
+  if (!argument.empty()) out.append(" ").append(argument);
+  return out;
+}
+
 const CommandSpec* find_command(std::string_view name) {
   for (const auto& c : k_commands)
     if (c.name == name) return &c;
   return nullptr;
 }
 
-namespace {
-constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exact", "functions", "constants", "commands"};
-}  // namespace
 
-std::span<const std::string_view> help_topics() { return k_topics; }
 
 std::string ascii_text(std::string_view text) {
   // longest spellings first: "⁻¹" before "⁻", "ℝ³" before "ℝ"
@@ -287,57 +262,91 @@ std::size_t display_width(std::string_view text) {
   return w;
 }
 
+// The cells of a table are spelt first, so that its columns line up in ASCII too.
+std::string spelt(std::string_view text, bool ascii) { return ascii ? ascii_text(text) : std::string(text); }
+
+std::string functions_table(bool ascii) {
+  // by library, the columns aligned by what a terminal shows
+  std::size_t column = 0;
+  for (const auto& b : builtins()) column = std::max(column, display_width(spelt(b.signature, ascii)) + 2);
+  std::string s;
+  for (const BuiltinLibrary& library : builtin_libraries()) {
+    if (!s.empty()) s += '\n';
+    s.append(library.title).append(":\n");
+    for (const Builtin& b : builtins()) {
+      if (b.library != library.title) continue;
+      std::string signature = spelt(b.signature, ascii);
+      s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b.summary, ascii) + "\n";
+    }
+  }
+  return s;
+}
+
+std::string constants_table(bool ascii) {
+  std::size_t column = 5;  // "ans" and two spaces
+  for (const auto& c : constants()) column = std::max(column, display_width(c.name) + 2);
+  std::string s;
+  for (const auto& c : constants()) {
+    if (ascii && spelt(c.name, ascii) != c.name) continue;  // π and ε: pi and eps are listed
+    s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + spelt(c.summary, ascii) + "\n";
+  }
+  return s + "  ans" + std::string(column - 3, ' ') + "the value of the last expression\n";
+}
+
+std::string commands_table(bool ascii) {
+  std::string s;
+  for (const auto& c : k_commands) {
+    std::string usage = c.usage();
+    s += "  " + usage + std::string(usage.size() < k_column ? k_column - usage.size() : 1, ' ') +
+         spelt(c.summary, ascii) + "\n";
+  }
+  return s;
+}
+
+// The topics of :help, in the overview's order: a fixed text, or a table made from a registry
+// (spelt in ASCII by the table itself, so its columns stay aligned).
+struct HelpTopic {
+  std::string_view name;
+  std::string_view summary;
+  const char* text;                  // or
+  std::string (*table)(bool ascii);  // when text is null
+};
+
+const HelpTopic k_help_topics[] = {
+    {"syntax", "numbers, operators, precedence, statements", k_syntax, nullptr},
+    {"types", "scalars, vectors, quaternions, dual quaternions and promotion", k_types, nullptr},
+    {"conventions", "Hamilton product, active rotations, the three conjugates", k_conventions, nullptr},
+    {"exact", "exact numbers, the budget, balls and their digits", k_exact, nullptr},
+    {"functions", "the built-in functions (:help NAME explains one)", nullptr, functions_table},
+    {"constants", "pi, i, j, k, eps, deg", nullptr, constants_table},
+    {"commands", "the :commands", nullptr, commands_table},
+};
+
+const auto k_help_topic_names = [] {
+  std::array<std::string_view, std::size(k_help_topics)> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = k_help_topics[i].name;
+  return names;
+}();
+
+std::string overview() {
+  std::string s = "quatcalc — exact quaternions and dual quaternions.\n\nTopics (:help TOPIC):\n";
+  std::size_t column = 0;
+  for (const HelpTopic& t : k_help_topics) column = std::max(column, t.name.size() + 2);
+  for (const HelpTopic& t : k_help_topics)
+    s += "  " + std::string(t.name) + std::string(column - t.name.size(), ' ') + std::string(t.summary) + "\n";
+  return s;
+}
+
 }  // namespace
 
+std::span<const std::string_view> help_topics() { return k_help_topic_names; }
+
 std::string help_text(std::string_view topic, bool ascii) {
-  // the cells of the tables are spelt first, so that their columns line up in ASCII too
-  auto spelt = [&](std::string_view text) { return ascii ? ascii_text(text) : std::string(text); };
   if (!topic.empty() && topic[0] == ':') topic.remove_prefix(1);
-  if (ascii) {
-    std::string text = help_text(topic, false);
-    bool table = topic == "functions" || topic == "constants" || topic == "commands";
-    if (!table) return ascii_text(text);
-  }
-  if (topic.empty()) return k_overview;
-  if (topic == "syntax") return k_syntax;
-  if (topic == "types") return k_types;
-  if (topic == "conventions") return k_conventions;
-  if (topic == "exact") return k_exact;
-  if (topic == "functions") {
-    // by topic, the columns aligned by what a terminal shows
-    std::size_t column = 0;
-    for (const auto& b : builtins()) column = std::max(column, display_width(spelt(b.signature)) + 2);
-    std::string s;
-    for (const BuiltinLibrary& library : builtin_libraries()) {
-      if (!s.empty()) s += '\n';
-      s.append(library.title).append(":\n");
-      for (const Builtin& b : builtins()) {
-        if (b.library != library.title) continue;
-        std::string signature = spelt(b.signature);
-        s += "  " + signature + std::string(column - display_width(signature), ' ') + spelt(b.summary) + "\n";
-      }
-    }
-    return s;
-  }
-  if (topic == "constants") {
-    std::size_t column = 5;  // "ans" and two spaces
-    for (const auto& c : constants()) column = std::max(column, display_width(c.name) + 2);
-    std::string s;
-    for (const auto& c : constants()) {
-      if (ascii && spelt(c.name) != c.name) continue;  // π and ε: pi and eps are listed
-      s += "  " + std::string(c.name) + std::string(column - display_width(c.name), ' ') + spelt(c.summary) + "\n";
-    }
-    return s + "  ans" + std::string(column - 3, ' ') + "the value of the last expression\n";
-  }
-  if (topic == "commands") {
-    std::string s;
-    for (const auto& c : k_commands) {
-      std::string usage(c.usage);
-      s += "  " + usage + std::string(usage.size() < k_column ? k_column - usage.size() : 1, ' ') +
-           spelt(c.summary) + "\n";
-    }
-    return s;
-  }
+  for (const HelpTopic& t : k_help_topics)
+    if (t.name == topic) return t.table != nullptr ? t.table(ascii) : spelt(t.text, ascii);
+  if (ascii) return ascii_text(help_text(topic, false));
+  if (topic.empty()) return overview();
   if (const Builtin* b = find_builtin(topic)) {
     // a result of several lines (a matrix) keeps its rows under its first one
     const std::string indent(14, ' ');
@@ -355,7 +364,7 @@ std::string help_text(std::string_view topic, bool ascii) {
   }
   if (const Constant* c = find_constant(topic)) return std::string(c->name) + " — " + std::string(c->summary) + "\n";
   if (topic == "ans") return "ans — the value of the last expression statement\n";
-  if (const CommandSpec* c = find_command(topic)) return std::string(c->usage) + " — " + std::string(c->summary) + "\n";
+  if (const CommandSpec* c = find_command(topic)) return c->usage() + " — " + std::string(c->summary) + "\n";
   return {};
 }
 

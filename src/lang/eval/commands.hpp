@@ -19,13 +19,21 @@ struct CommandError : std::runtime_error {
   int arg;
 };
 
+// A command declares its arguments once, as a built-in does: how many words it takes and, for a
+// setting, the words its argument can be (lang/eval/choices.hpp). The interpreter checks both
+// before `run`, and the usage line, :help and Tab completion are made from the same fields.
 struct CommandSpec {
   std::string_view name;
-  std::string_view usage;    // ":digits N"
-  std::string_view summary;  // one line
-  // The words its argument can be, for Tab completion (empty: any, or none).
+  std::string_view argument;  // "N", "[TOPIC]": how the usage line names a free argument
+  std::string_view summary;   // one line
+  // The words its argument can be (empty: any word, or none).
   std::span<const std::string_view> values;
+  int min_args;
+  int max_args;
   void (*run)(Session& session, const std::vector<std::string>& args, Output& out);
+
+  // ":digits N", ":format unicode|ascii|latex|json", ":quit"
+  std::string usage() const;
 };
 
 std::span<const CommandSpec> commands();

@@ -2,6 +2,7 @@
 // change settings; every failure becomes one diagnostic for its statement and the run goes on.
 #include "lang/eval/interpreter.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <new>
 
@@ -114,6 +115,15 @@ class Runner {
       for (const auto& spec : commands()) known += (known.empty() ? ":" : ", :") + std::string(spec.name);
       throw EvalError{source_, s.name_span, "unknown command ':" + s.name + "'; the commands are " + known};
     }
+    // the declaration's arity and values, checked here once for every command
+    const int n = static_cast<int>(s.args.size());
+    if (n < c->min_args || n > c->max_args) {
+      diag::Span at = n > c->max_args ? s.arg_spans[static_cast<std::size_t>(c->max_args)] : s.name_span;
+      throw EvalError{source_, at, "usage: " + c->usage()};
+    }
+    if (!c->values.empty() && n > 0 &&
+        std::find(c->values.begin(), c->values.end(), s.args[0]) == c->values.end())
+      throw EvalError{source_, s.arg_spans[0], "'" + s.args[0] + "' is not one of the choices: usage: " + c->usage()};
     try {
       c->run(session_, s.args, out_);
     } catch (const CommandError& e) {

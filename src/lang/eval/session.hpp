@@ -11,12 +11,10 @@
 
 #include "diag/source.hpp"
 #include "lang/ast.hpp"
+#include "lang/eval/choices.hpp"
 #include "lang/eval/value.hpp"
 
 namespace qc::lang {
-
-enum class Notation { pair, sum };
-enum class OutputFormat { unicode, ascii, latex, json };
 
 struct Settings {
   bool approximate = false;  // :mode approx — literals and results as doubles

@@ -334,17 +334,11 @@ Value power(const Value& a, const Value& b) {
     if (!rational) base = to_approximate(base);
   }
   if (n < 0) base = inverse(base);
-  // square and multiply
-  Value result = kind_of(base) == Kind::dual_quaternion
-                     ? Value(DualQuaternion::rotation(Quaternion::one(ctx)))
-                     : Value(Quaternion::one(ctx));
+  Value one = kind_of(base) == Kind::dual_quaternion ? Value(DualQuaternion::rotation(Quaternion::one(ctx)))
+                                                     : Value(Quaternion::one(ctx));
   unsigned long m = n < 0 ? 0UL - static_cast<unsigned long>(n) : static_cast<unsigned long>(n);
-  while (m != 0) {
-    if (m & 1) result = multiply(result, base);
-    m >>= 1;
-    if (m != 0) base = multiply(base, base);
-  }
-  return result;
+  return algebra::power_by_squaring(std::move(base), m, std::move(one),
+                                    [](const Value& x, const Value& y) { return multiply(x, y); });
 }
 
 namespace {

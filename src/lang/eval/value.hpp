@@ -10,6 +10,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -60,6 +61,15 @@ enum class Kind {
   scalar = 0, vector = 1, quaternion = 2, dual_quaternion = 3, matrix = 4, text = 5, record = 6, boolean = 7,
   degrees = 8
 };
+
+// Kind is the index of the variant's alternative: each checked here, so a reordered variant or
+// a new alternative without its Kind does not compile.
+template <Kind K, typename T>
+constexpr bool kind_is = std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(K), Value>, T>;
+static_assert(kind_is<Kind::scalar, Number> && kind_is<Kind::vector, Vector3> && kind_is<Kind::quaternion, Quaternion> &&
+              kind_is<Kind::dual_quaternion, DualQuaternion> && kind_is<Kind::matrix, Matrix> &&
+              kind_is<Kind::text, Text> && kind_is<Kind::record, Record> && kind_is<Kind::boolean, Boolean> &&
+              kind_is<Kind::degrees, Degrees> && std::variant_size_v<Value> == static_cast<std::size_t>(Kind::degrees) + 1);
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
 // "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record", "truth value"
