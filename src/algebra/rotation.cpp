@@ -156,27 +156,6 @@ Vector3 basis(Context& ctx, int axis) {
 
 // ---- matrices ----
 
-Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
-  Matrix3 out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
-  return out;
-}
-
-Vector3 multiply(const Matrix3& a, const Vector3& x) {
-  Vector3 out;
-  for (int i = 0; i < 3; ++i) out(i) = a(i, 0) * x(0) + a(i, 1) * x(1) + a(i, 2) * x(2);
-  return out;
-}
-
-Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
-  Matrix4 out;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      out(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j) + a(i, 3) * b(3, j);
-  return out;
-}
-
 Vector3 apply(const Matrix4& m, const Vector3& x) {
   Vector3 out;
   for (int i = 0; i < 3; ++i) out(i) = m(i, 0) * x(0) + m(i, 1) * x(1) + m(i, 2) * x(2) + m(i, 3);
@@ -223,7 +202,7 @@ Quaternion from_rotation_matrix(const Matrix3& m_in) {
   Context& ctx = m_in(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   Matrix3 m = m_in;
-  Matrix3 g = multiply(m.transpose(), m);
+  Matrix3 g = m.transpose() * m;
   Number det = m.determinant();
   // how far from a rotation: the largest entry of MᵀM − I, and |det M − 1|
   double off = 0.0;

@@ -42,9 +42,6 @@ std::string short_decimal(double x);
 
 // Products written out: Eigen's operator* on matrices sums through Scalar(0), which Number (having
 // no constructor from int) cannot provide. transpose(), block() and determinant() of Eigen work.
-Matrix3 multiply(const Matrix3& a, const Matrix3& b);
-Vector3 multiply(const Matrix3& a, const Vector3& x);
-Matrix4 multiply(const Matrix4& a, const Matrix4& b);
 // The point x moved by the homogeneous matrix m: the first three entries of m [x; 1].
 Vector3 apply(const Matrix4& m, const Vector3& x);
 

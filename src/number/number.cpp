@@ -324,7 +324,46 @@ void Number::release() {
   ctx_ = nullptr;
 }
 
+Number::Number(long value) : ctx_(nullptr), kind_(Kind::free) {
+  std::memcpy(storage_, &value, sizeof value);
+}
+
+long Number::free_value() const {
+  long v;
+  std::memcpy(&v, storage_, sizeof v);
+  return v;
+}
+
+bool Number::adopt_context(const Number& rhs, Number& holder, const Number*& operand) {
+  operand = &rhs;
+  if (kind_ != Kind::free && rhs.kind_ != Kind::free) return true;
+  if (kind_ == Kind::free && rhs.kind_ == Kind::free) return false;
+  if (kind_ == Kind::free) {
+    *this = integer(rhs.context(), free_value());
+  } else {
+    holder = integer(context(), rhs.free_value());
+    operand = &holder;
+  }
+  return true;
+}
+
+namespace {
+
+// Two free integers: their sum, difference or product while it fits, else a logic error (no
+// context to hold more).
+long free_arithmetic(long a, long b, char op) {
+  long r = 0;
+  bool overflow = op == '+' ? __builtin_add_overflow(a, b, &r)
+                  : op == '-' ? __builtin_sub_overflow(a, b, &r)
+                              : __builtin_mul_overflow(a, b, &r);
+  if (overflow) throw std::logic_error("arithmetic of two context-free numbers past a long");
+  return r;
+}
+
+}  // namespace
+
 Number::Number(const Number& other) : ctx_(nullptr), kind_(other.kind_) {
+  if (other.kind_ == Kind::free) std::memcpy(storage_, other.storage_, sizeof storage_);
   if (other.ctx_ == nullptr) return;
   if (other.kind_ == Kind::exact) {
     init_exact(*other.ctx_);
@@ -367,6 +406,7 @@ Number& Number::operator=(Number&& other) noexcept {
 Number::~Number() { release(); }
 
 Context& Number::context() const {
+  if (kind_ == Kind::free) throw std::logic_error("a context-free number used where a context is needed");
   if (ctx_ == nullptr) throw std::logic_error("use of an empty Number");
   return *ctx_;
 }
@@ -526,6 +566,7 @@ Number& Number::combine(const Number& rhs, ExactOp exact, BallOp ball) {
 }
 
 Number Number::operator-() const {
+  if (kind_ == Kind::free) return Number(free_arithmetic(0, free_value(), '-'));
   Number out(*this);
   if (out.kind_ == Kind::exact)
     ca_neg(Inspector::ca(out), Inspector::ca(out), raw(context()));
@@ -535,16 +576,28 @@ Number Number::operator-() const {
 }
 
 Number& Number::operator+=(const Number& rhs) {
-  return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_add(a, a, b, c); },
+  Number holder;
+  const Number* b = nullptr;
+  if (!adopt_context(rhs, holder, b)) return *this = Number(free_arithmetic(free_value(), rhs.free_value(), '+'));
+  const Number& rhs_ = *b;
+  return combine(rhs_, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_add(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_add(r, a, b, p); });
 }
 
 Number& Number::operator-=(const Number& rhs) {
-  return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_sub(a, a, b, c); },
+  Number holder;
+  const Number* b = nullptr;
+  if (!adopt_context(rhs, holder, b)) return *this = Number(free_arithmetic(free_value(), rhs.free_value(), '-'));
+  const Number& rhs_ = *b;
+  return combine(rhs_, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_sub(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_sub(r, a, b, p); });
 }
 
-Number& Number::operator*=(const Number& rhs) {
+Number& Number::operator*=(const Number& other) {
+  Number holder;
+  const Number* b = nullptr;
+  if (!adopt_context(other, holder, b)) return *this = Number(free_arithmetic(free_value(), other.free_value(), '*'));
+  const Number& rhs = *b;
   // 0·x = 0 exactly for every finite x, ball or not: a zero axis component of a rotation stays 0.
   if (is_exact() && is_zero()) return *this;
   if (rhs.is_exact() && rhs.is_zero()) return *this = rhs;
@@ -552,7 +605,15 @@ Number& Number::operator*=(const Number& rhs) {
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_mul(r, a, b, p); });
 }
 
-Number& Number::operator/=(const Number& rhs) {
+Number& Number::operator/=(const Number& other) {
+  Number holder;
+  const Number* b = nullptr;
+  if (!adopt_context(other, holder, b)) {
+    if (other.free_value() == 0) throw NumberError("division by zero");
+    if (free_value() % other.free_value() != 0) throw std::logic_error("a fraction of two context-free numbers");
+    return *this = Number(free_value() / other.free_value());
+  }
+  const Number& rhs = *b;
   if (rhs.is_zero()) {
     throw NumberError(rhs.is_exact() ? "division by zero"
                                      : "division by zero (the divisor is 0 to within the working precision)");
@@ -565,6 +626,7 @@ Number& Number::operator/=(const Number& rhs) {
 // ---- comparison ----
 
 int Number::sign() const {
+  if (kind_ == Kind::free) return free_value() > 0 ? 1 : free_value() < 0 ? -1 : 0;
   if (kind_ == Kind::approximate) {
     const arb_struct* b = Inspector::ball(*this);
     return arb_is_positive(b) ? 1 : arb_is_negative(b) ? -1 : 0;
@@ -594,6 +656,7 @@ int Number::sign() const {
 }
 
 bool Number::is_zero() const {
+  if (kind_ == Kind::free) return free_value() == 0;
   if (kind_ == Kind::approximate) return arb_contains_zero(Inspector::ball(*this));
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -605,6 +668,7 @@ bool Number::is_zero() const {
 }
 
 bool Number::is_one() const {
+  if (kind_ == Kind::free) return free_value() == 1;
   if (kind_ == Kind::approximate) return arb_contains_si(Inspector::ball(*this), 1);
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -614,6 +678,10 @@ bool Number::is_one() const {
 }
 
 int compare(const Number& a, const Number& b) {
+  if (a.kind_ == Number::Kind::free && b.kind_ == Number::Kind::free)
+    return a.free_value() < b.free_value() ? -1 : a.free_value() > b.free_value() ? 1 : 0;
+  if (a.kind_ == Number::Kind::free) return -compare(b, a);
+  if (b.kind_ == Number::Kind::free) return compare(a, Number::integer(a.context(), b.free_value()));
   if (a.is_exact() && b.is_exact()) {
     ca_ctx_struct* ctx = ctx_of(a);
     const ca_struct* x = Inspector::ca(a);
@@ -624,6 +692,7 @@ int compare(const Number& a, const Number& b) {
 }
 
 bool Number::is_rational() const {
+  if (kind_ == Kind::free) return true;
   if (kind_ != Kind::exact) return false;
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -633,6 +702,10 @@ bool Number::is_rational() const {
 }
 
 bool Number::to_long(long& out) const {
+  if (kind_ == Kind::free) {
+    out = free_value();
+    return true;
+  }
   if (kind_ != Kind::exact) return false;
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -645,6 +718,7 @@ bool Number::to_long(long& out) const {
 }
 
 double Number::to_double() const {
+  if (kind_ == Kind::free) return static_cast<double>(free_value());
   if (kind_ == Kind::approximate) return ball_to_double(Inspector::ball(*this));
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());

@@ -93,6 +93,11 @@ class Number {
   // An empty Number has no value; it exists so that containers (Eigen) can default-construct.
   // Any arithmetic on it is a logic error.
   Number() = default;
+  // A small integer that has no context yet: Eigen's Scalar(0) and Scalar(1). It takes the
+  // context of the first number it meets in + − × ÷ or a comparison (two of them stay free
+  // while the result is an integer); anything that needs a context of its own (printing, sqrt,
+  // approx) is a logic error on it.
+  explicit Number(long value);
   Number(const Number& other);
   Number(Number&& other) noexcept;
   Number& operator=(const Number& other);
@@ -109,8 +114,8 @@ class Number {
   // A ball of radius zero at the double's value.
   static Number approximate(Context& ctx, double value);
 
-  bool empty() const { return ctx_ == nullptr; }
-  bool is_exact() const { return kind_ == Kind::exact; }
+  bool empty() const { return ctx_ == nullptr && kind_ != Kind::free; }
+  bool is_exact() const { return kind_ == Kind::exact || kind_ == Kind::free; }
   Context& context() const;
 
   // The same number in the same kind of context, zero and one.
@@ -172,7 +177,12 @@ class Number {
   friend Number pow(const Number& x, long n);
 
  private:
-  enum class Kind : std::uint8_t { exact, approximate };
+  // free: the small integer of Number(long), a long in storage_, ctx_ null.
+  enum class Kind : std::uint8_t { exact, approximate, free };
+  long free_value() const;
+  // Makes a free operand of a binary operation the other's kind of number: false when both are
+  // free, so that the caller computes in longs.
+  bool adopt_context(const Number& rhs, Number& holder, const Number*& operand);
   void* ca() { return storage_; }
   const void* ca() const { return storage_; }
   void init_exact(Context& ctx);

@@ -102,7 +102,7 @@ struct Rot {
 };
 
 Matrix3 mul3(const Matrix3& a, const Matrix3& b, const Matrix3& c) {
-  return algebra::multiply(algebra::multiply(a, b), c);
+  return Matrix3(a * b * c);
 }
 
 bool equal(const Matrix3& a, const Matrix3& b) {
@@ -163,9 +163,9 @@ TEST_CASE_METHOD(Rot, "R x equals rotate(q, x), Rᵀ R = I and det R = 1 for ran
     Quaternion qq = rnd.nonzero_quaternion();
     Vector3 x = rnd.vector();
     Matrix3 r = algebra::rotation_matrix(qq);
-    Vector3 rx = algebra::multiply(r, x);
+    Vector3 rx = r * x;
     CHECK(algebra::equal(rx, algebra::rotate(qq, x)));
-    CHECK(equal(algebra::multiply(Matrix3(r.transpose()), r), id));
+    CHECK(equal(Matrix3(r.transpose() * r), id));
     CHECK(r.determinant() == n(1));
   }
 }

@@ -16,6 +16,11 @@ TEST_CASE("matrix literals, operators and their errors", "[eval][matrix]") {
   // det by hand: 2·(3·5 − 1·0) − 0 + 1·(1·0 − 3·4) = 30 − 12 = 18
   CHECK(eval1("det([[2, 0, 1], [1, 3, 1], [4, 0, 5]])") == "18");
   CHECK(eval1("det([[1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 3, 0], [0, 0, 0, 4]])") == "24");
+  // exact through Eigen's closed forms: expanded by hand along the last row, √2·1·1·π − 0
+  CHECK(eval1("det([[√2, 1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, π]])") == "π√2");
+  CHECK(eval1("det([[1, √3], [√3, 1]])") == "-2");
+  CHECK(eval1("[[1, 2], [3, 4]] * [[0, 1], [1, 0]]") == "[[2, 1],\n [4, 3]]");
+  CHECK(eval1("[[1, 0, 0], [0, 0, -1], [0, 1, 0]] * [1, 2, 3]") == "(1, -3, 2)");
   CHECK(eval1("transpose([[1, 2, 3], [4, 5, 6]])") == "[[1, 4],\n [2, 5],\n [3, 6]]");
   CHECK(eval1("[[1, 2], [3]]") == "error: row 2 has 1 entries, row 1 has 2");
   CHECK(eval1("[[1, i], [3, 4]]") == "error: a matrix entry must be a scalar, got a quaternion");

@@ -278,3 +278,36 @@ TEST_CASE_METHOD(Numbers, "regression: to_double of an exact rational is the nea
   CHECK(digits17(q(1, 10).to_approximate().to_double()) == "0.10000000000000001");
   CHECK(digits17(dec("0.3").to_double()) == "0.29999999999999999");  // the nearest is below here
 }
+
+TEST_CASE_METHOD(Numbers, "a number without a context takes the context of the number it meets", "[number][free]") {
+  // Eigen's Scalar(0) and Scalar(1)
+  Number zero(0), one(1), two(2);
+  CHECK(zero.is_exact());
+  CHECK(zero.is_zero());
+  CHECK(one.is_one());
+  CHECK_FALSE(one.empty());
+  CHECK(Number().empty());
+  // free with free stays free while it is an integer
+  Number six = two * Number(3);
+  long v = 0;
+  REQUIRE(six.to_long(v));
+  CHECK(v == 6);
+  CHECK((-six).sign() == -1);
+  CHECK(compare(two, Number(3)) < 0);
+  // free with an exact or a ball: the result is that number's kind, in its context
+  Number third = one / q(3, 1);
+  CHECK(&third.context() == &ctx);
+  CHECK(third == q(1, 3));
+  CHECK(q(1, 2) + one == q(3, 2));
+  CHECK((zero * Number::approximate(ctx, 2.5)).is_exact());  // 0·x is exactly 0
+  Number ball = Number::approximate(ctx, 2.5) - two;
+  CHECK_FALSE(ball.is_exact());
+  CHECK(ball.to_double() == 0.5);
+  CHECK(compare(two, q(5, 2)) < 0);
+  CHECK(compare(q(5, 2), two) > 0);
+  // what needs a context of its own is a logic error, never a wrong value
+  CHECK_THROWS_AS(two.context(), std::logic_error);
+  CHECK_THROWS_AS(one / Number(3), std::logic_error);
+  CHECK_THROWS_AS(Number(1L << 62) * Number(4), std::logic_error);
+  CHECK_THROWS_AS(one / zero, NumberError);
+}

@@ -7,6 +7,8 @@
 #include <array>
 #include <stdexcept>
 
+#include <Eigen/LU>
+
 #include "algebra/rotation.hpp"
 #include "lang/eval/session.hpp"
 
@@ -171,25 +173,16 @@ Value frommatrix_fn(std::span<const Value> args, Session&) {
 
 Value transpose_fn(std::span<const Value> args, Session&) { return Matrix(std::get<Matrix>(args[0]).transpose()); }
 
-// Laplace expansion along the first row: at most 4×4, and exact.
-Number determinant(const Matrix& m) {
-  if (m.rows() == 1) return m(0, 0);
-  Number sum = m(0, 0).zero();
-  for (Eigen::Index c = 0; c < m.cols(); ++c) {
-    Matrix minor(m.rows() - 1, m.cols() - 1);
-    for (Eigen::Index r = 1; r < m.rows(); ++r)
-      for (Eigen::Index k = 0, j = 0; k < m.cols(); ++k)
-        if (k != c) minor(r - 1, j++) = m(r, k);
-    Number term = m(0, c) * determinant(minor);
-    sum = c % 2 == 0 ? sum + term : sum - term;
-  }
-  return sum;
-}
-
 Value det_fn(std::span<const Value> args, Session&) {
   const Matrix& m = std::get<Matrix>(args[0]);
   if (m.rows() != m.cols()) throw TypeError("det takes a square matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
-  return determinant(m);
+  // Eigen's closed forms for a fixed size (cofactors, no pivoting), so an exact matrix stays exact
+  switch (m.rows()) {
+    case 1: return m(0, 0);
+    case 2: return square_matrix<2>(m).determinant();
+    case 3: return square_matrix<3>(m).determinant();
+    default: return square_matrix<4>(m).determinant();
+  }
 }
 
 Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(rotation(args, 0)); }

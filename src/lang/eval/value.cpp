@@ -273,24 +273,14 @@ Value multiply(const Value& a, const Value& b) {
       if (m.rows() != 3 || m.cols() != 3)
         throw TypeError("a matrix times a vector needs a 3×3 matrix, not " + std::to_string(m.rows()) + "×" +
                         std::to_string(m.cols()));
-      const Vector3& x = std::get<Vector3>(b);
-      return algebra::make_vector(m(0, 0) * x(0) + m(0, 1) * x(1) + m(0, 2) * x(2),
-                                  m(1, 0) * x(0) + m(1, 1) * x(1) + m(1, 2) * x(2),
-                                  m(2, 0) * x(0) + m(2, 1) * x(1) + m(2, 2) * x(2));
+      return Vector3(m.lazyProduct(std::get<Vector3>(b)));
     }
     const Matrix& n = std::get<Matrix>(b);
     if (m.cols() != n.rows())
       throw TypeError("cannot multiply a " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()) + " and a " +
                       std::to_string(n.rows()) + "×" + std::to_string(n.cols()) + " matrix");
-    // by hand: Eigen's dynamic-size product wants Scalar(0) and Scalar(1), which a Number is not
-    Matrix out(m.rows(), n.cols());
-    for (Eigen::Index r = 0; r < m.rows(); ++r)
-      for (Eigen::Index c = 0; c < n.cols(); ++c) {
-        Number sum = m(r, 0) * n(0, c);
-        for (Eigen::Index k = 1; k < m.cols(); ++k) sum += m(r, k) * n(k, c);
-        out(r, c) = std::move(sum);
-      }
-    return out;
+    // coefficient by coefficient (no blocked product for at most 4×4)
+    return Matrix(m.lazyProduct(n));
   }
   check_combinable(a, b, "multiply");
   if (ka == Kind::matrix || kb == Kind::matrix) throw TypeError("cannot multiply " + a_kind(a) + " and " + a_kind(b));
