@@ -119,6 +119,8 @@ long trig_order(const Number& x);
 // For x in a field of trigonometry: the t with x = cos(tπ), t ∈ [0, 1], when there is one
 // (proposed by the ball, checked exactly).
 bool trig_field_acos(const Number& x, Fmpq& turns);
+// The rational r with x = r·π, if there is one (x exact; 0 is 0·π).
+bool as_pi_multiple(const Number& x, Fmpq& r);
 // cos(kπ/N) in the field Q(cos(π/N)), written into out (a ca_t of x's context).
 void trig_value(ca_t out, Context& ctx, long k, long n);
 // Decimal text of an arb ball's midpoint with `digits` significant digits, in our style.

@@ -217,9 +217,6 @@ void to_ball(arb_t out, const Number& x, slong bits) {
   arb_set(out, acb_realref(z.v));
 }
 
-namespace {
-
-// The rational r with x = r·π, if there is one (x exact).
 bool as_pi_multiple(const Number& x, Fmpq& r) {
   ca_ctx_struct* ctx = ctx_of(x);
   if (ca_is_qq_elem(Inspector::ca(x), ctx)) {
@@ -237,6 +234,8 @@ bool as_pi_multiple(const Number& x, Fmpq& r) {
   ca_clear(q, ctx);
   return ok;
 }
+
+namespace {
 
 // p and q of r = p/q, p reduced modulo 2q (sin and cos have period 2π), when q fits in a long.
 bool small_fraction(const Fmpq& r, slong& p, long& q) {

@@ -725,17 +725,7 @@ Form Number::form(int digits, bool rationalize) const {
     }
   }
   Fmpq r;
-  if (!ca_is_nf_elem(x, ctx)) {
-    ca_t pi, t;
-    ca_init(pi, ctx);
-    ca_init(t, ctx);
-    ca_pi(pi, ctx);
-    ca_div(t, x, pi, ctx);
-    bool rational = ca_is_qq_elem(t, ctx) && ca_get_fmpq(r.v, t, ctx);
-    ca_clear(pi, ctx);
-    ca_clear(t, ctx);
-    if (rational) return pi_form(fmpq_numref(r.v), fmpq_denref(r.v));
-  }
+  if (!ca_is_nf_elem(x, ctx) && as_pi_multiple(*this, r)) return pi_form(fmpq_numref(r.v), fmpq_denref(r.v));
   return decimal_form(*this, digits);
 }
 
