@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    auto to_ms = [](const timeval& t) { return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) / 1e3; };
+    auto to_ms = [](const timeval& t) {
+      return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) / 1e3;
+    };
     cpu.push_back(to_ms(usage.ru_utime) + to_ms(usage.ru_stime));
     peak_kib = std::max(peak_kib, usage.ru_maxrss);
   }

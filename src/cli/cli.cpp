@@ -187,7 +187,8 @@ int run(int argc, char** argv) {
       ro.color = color_wanted(STDOUT_FILENO);
       // a person at a terminal gets the banner; stdout redirected to a file gets values only
       if (stdin_terminal && isatty(STDOUT_FILENO) != 0)
-        ro.banner = std::string("quatcalc ") + k_version + ", exact quaternions. :help for help, :quit or Ctrl-D to leave.";
+        ro.banner =
+            std::string("quatcalc ") + k_version + ", exact quaternions. :help for help, :quit or Ctrl-D to leave.";
       return repl::run(session, ro);
     }
     opt.files.push_back("-");

@@ -18,7 +18,14 @@
 
 namespace qc::lang {
 
-enum class UnaryOp { neg, plus, sqrt /* prefix √x */, cube_root /* ∛x */, fourth_root /* ∜x */, degree /* postfix x° */ };
+enum class UnaryOp {
+  neg,
+  plus,
+  sqrt /* prefix √x */,
+  cube_root /* ∛x */,
+  fourth_root /* ∜x */,
+  degree /* postfix x° */
+};
 enum class BinaryOp {
   add, sub, mul /* '*', '·' and implicit */, div, pow, cross /* '×' */,
   eq /* == */, ne /* != */, same_rotation /* ~=: equal up to sign */

@@ -79,16 +79,16 @@ struct Spelling {
 
 // "==" before "=": the first spelling that matches is taken.
 constexpr std::array<Spelling, 28> operators{{
-    {"==", TokenKind::equal_equal}, {"!=", TokenKind::not_equal},    {"~=", TokenKind::tilde_equal},
-    {".", TokenKind::period},       {"+", TokenKind::plus},         {"-", TokenKind::minus},         {"−", TokenKind::minus},
-    {"*", TokenKind::star},         {"·", TokenKind::middle_dot},   {"⋅", TokenKind::middle_dot},
-    {"/", TokenKind::slash},        {"×", TokenKind::cross},
-    {"^", TokenKind::caret},        {"°", TokenKind::degree},        {"√", TokenKind::sqrt},
-    {"∛", TokenKind::cube_root},    {"∜", TokenKind::fourth_root},
-    {"=", TokenKind::equals},       {",", TokenKind::comma},         {";", TokenKind::semicolon},
-    {":", TokenKind::colon},        {"(", TokenKind::left_paren},    {")", TokenKind::right_paren},
-    {"[", TokenKind::left_bracket}, {"]", TokenKind::right_bracket}, {"⟨", TokenKind::left_angle},
-    {"⟩", TokenKind::right_angle},  {"‖", TokenKind::double_bar},
+    {"==", TokenKind::equal_equal},  {"!=", TokenKind::not_equal},  {"~=", TokenKind::tilde_equal},
+    {".", TokenKind::period},        {"+", TokenKind::plus},        {"-", TokenKind::minus},
+    {"−", TokenKind::minus},         {"*", TokenKind::star},        {"·", TokenKind::middle_dot},
+    {"⋅", TokenKind::middle_dot},    {"/", TokenKind::slash},       {"×", TokenKind::cross},
+    {"^", TokenKind::caret},         {"°", TokenKind::degree},      {"√", TokenKind::sqrt},
+    {"∛", TokenKind::cube_root},     {"∜", TokenKind::fourth_root}, {"=", TokenKind::equals},
+    {",", TokenKind::comma},         {";", TokenKind::semicolon},   {":", TokenKind::colon},
+    {"(", TokenKind::left_paren},    {")", TokenKind::right_paren}, {"[", TokenKind::left_bracket},
+    {"]", TokenKind::right_bracket}, {"⟨", TokenKind::left_angle},  {"⟩", TokenKind::right_angle},
+    {"‖", TokenKind::double_bar},
 }};
 
 constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
@@ -215,7 +215,8 @@ class Lexer {
   bool name_start(std::size_t at, std::uint32_t& length) const {
     const CodePoint c = decode(text_, at);
     length = c.length;
-    return c.length > 0 && (is_letter(static_cast<char>(c.value < 0x80 ? c.value : 0)) || c.value == '_' || is_greek(c.value));
+    return c.length > 0 &&
+           (is_letter(static_cast<char>(c.value < 0x80 ? c.value : 0)) || c.value == '_' || is_greek(c.value));
   }
 
   std::size_t identifier_length() const {
@@ -225,7 +226,8 @@ class Lexer {
     while (end < text_.size()) {
       const CodePoint c = decode(text_, end);
       if (c.length == 0) break;
-      if (!(name_start(end, length) || (c.value < 0x80 && is_digit(static_cast<char>(c.value))) || is_mark(c.value))) break;
+      if (!(name_start(end, length) || (c.value < 0x80 && is_digit(static_cast<char>(c.value))) || is_mark(c.value)))
+        break;
       end += c.length;
     }
     return end - pos_;

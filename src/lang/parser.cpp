@@ -555,7 +555,9 @@ class Parser {
         return advance();
       } else {
         const diag::Location at = source_.locate(open.span.begin);
-        const char* spelt = closer == TokenKind::right_paren ? "')'" : closer == TokenKind::right_bracket ? "']'" : "'⟩'";
+        const char* spelt = closer == TokenKind::right_paren     ? "')'"
+                            : closer == TokenKind::right_bracket ? "']'"
+                                                                 : "'⟩'";
         expected(std::string(spelt) + " to close '" + std::string(open.text) + "' at " +
                      std::to_string(at.line) + ':' + std::to_string(at.column),
                  next);
@@ -621,8 +623,9 @@ class Parser {
   [[noreturn]] void expected(const std::string& what, const Token& found, std::string_view hint = {}) {
     const bool at_end = found.kind == TokenKind::newline || found.kind == TokenKind::end_of_input;
     const diag::Span span = at_end ? diag::Span{found.span.begin, found.span.begin} : found.span;
-    throw SyntaxError{{diag::Severity::error, span, "expected " + what + ", found " + describe(found) + std::string(hint)},
-                      found.kind == TokenKind::end_of_input && (depth_ > 0 || continues())};
+    throw SyntaxError{
+        {diag::Severity::error, span, "expected " + what + ", found " + describe(found) + std::string(hint)},
+        found.kind == TokenKind::end_of_input && (depth_ > 0 || continues())};
   }
 
   [[noreturn]] void fail(diag::Span span, std::string message) {

@@ -1104,7 +1104,8 @@ Number pow(const Number& x, const Number& y) {
     Arb e;
     to_ball(e.v, y, ctx.precision());
     Fmpz k;
-    if (!y.is_exact() && arb_get_unique_fmpz(k.v, e.v) && fmpz_fits_si(k.v)) return pow(x, fmpz_get_si(k.v)).to_approximate();
+    if (!y.is_exact() && arb_get_unique_fmpz(k.v, e.v) && fmpz_fits_si(k.v))
+      return pow(x, fmpz_get_si(k.v)).to_approximate();
     throw NumberError("a negative number to an irrational power has no real value");
   }
   // x > 0: x^y = exp(y log x) in balls

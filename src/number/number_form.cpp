@@ -491,7 +491,8 @@ std::optional<Form> polynomial_form(const fmpz_mpoly_struct* p, const std::vecto
   }
   if (parts.size() == 1) return std::move(parts[0]);
   // 2√2 - 1 rather than -1 + 2√2
-  if (parts[0].kind == Kind::neg && parts[1].kind != Kind::neg) std::rotate(parts.begin(), parts.begin() + 1, parts.end());
+  if (parts[0].kind == Kind::neg && parts[1].kind != Kind::neg)
+    std::rotate(parts.begin(), parts.begin() + 1, parts.end());
   return Form::make(Kind::add, std::move(parts));
 }
 
@@ -761,7 +762,8 @@ Form scaled(const Form& base, const fmpq_t r) {
   fmpz_divexact(n.c.v, n.c.v, g.v);
   fmpz_divexact(d.c.v, d.c.v, g.v);
   Form out = join_coefficient(n.c, std::move(n.rest));
-  if (d.rest || !fmpz_is_one(d.c.v)) out = Form::make(Kind::div, {std::move(out), join_coefficient(d.c, std::move(d.rest))});
+  if (d.rest || !fmpz_is_one(d.c.v))
+    out = Form::make(Kind::div, {std::move(out), join_coefficient(d.c, std::move(d.rest))});
   return negative ? negate(std::move(out)) : out;
 }
 

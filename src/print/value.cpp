@@ -98,7 +98,8 @@ class ValueWriter {
   // An angle x in radians as x/(π/180) degrees: 30°, -45°, and (45/2)° where the number is more than
   // a signed integer or decimal, so that the text reads back as the same angle.
   std::string degrees(const Number& x) const {
-    number::Form f = (x / (Number::pi(x.context()) / Number::integer(x.context(), 180))).form(style_.digits, style_.rationalize);
+    number::Form f =
+        (x / (Number::pi(x.context()) / Number::integer(x.context(), 180))).form(style_.digits, style_.rationalize);
     const number::Form& body = f.kind == number::Form::Kind::neg ? f.args[0] : f;
     bool simple = body.kind == number::Form::Kind::integer || body.kind == number::Form::Kind::decimal;
     std::string written = text(f);
@@ -146,7 +147,9 @@ class ValueWriter {
     const Vector3 &v = d.real().vector(), &w = d.dual().vector();
     if (style_.notation == Notation::sum) {
       bool real_zero = quaternion_zero(d.real()), dual_zero = quaternion_zero(d.dual());
-      std::string eps = style_.flavour == Flavour::ascii ? "eps" : style_.flavour == Flavour::latex ? "\\varepsilon" : "ε";
+      std::string eps = style_.flavour == Flavour::ascii   ? "eps"
+                        : style_.flavour == Flavour::latex ? "\\varepsilon"
+                                                           : "ε";
       std::string mul = style_.flavour == Flavour::latex ? " " : "*";
       std::string dual_part = eps + mul + open() + sum(d.dual()) + close();
       if (dual_zero) return sum(d.real());

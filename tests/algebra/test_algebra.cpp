@@ -117,7 +117,8 @@ TEST_CASE_METHOD(Algebra, "quaternion addition, norm, conjugate and inverse", "[
   CHECK_FALSE(algebra::equal(vec(1, 2, 3), vec(1, 2, 4)));
 }
 
-TEST_CASE_METHOD(Algebra, "Example 1: rotating (1, 0, 0) by π/2 about (1/√2, 0, 1/√2)", "[algebra][rotation][example]") {
+TEST_CASE_METHOD(Algebra, "Example 1: rotating (1, 0, 0) by π/2 about (1/√2, 0, 1/√2)",
+                 "[algebra][rotation][example]") {
   Number r = n(1) / sqrt(n(2));  // 1/√2
   Number half = q(1, 2);
   Number theta = Number::pi(ctx) / n(2);

@@ -248,7 +248,8 @@ TEST_CASE_METHOD(Rot, "from_rotation_matrix in doubles: accurate near 180°, tol
   // (MᵀM − I)₀₀ = 2·10⁻⁶ + 10⁻¹², said once on the context's events
   std::vector<qc::diag::Event> said = m(0, 0).context().events.take();
   REQUIRE(said.size() == 1);
-  CHECK(said[0].diagnostic.message == "the matrix is 2e-06 away from a rotation; it is read as the rotation it approximates");
+  CHECK(said[0].diagnostic.message ==
+        "the matrix is 2e-06 away from a rotation; it is read as the rotation it approximates");
   // off by 1e-4: no rotation
   m(0, 0) = approx(1 + 1e-4);
   CHECK_THROWS_WITH(algebra::from_rotation_matrix(m),
@@ -267,7 +268,8 @@ TEST_CASE_METHOD(Rot, "non-rotations are rejected", "[rotation][matrix]") {
   Matrix4 m = algebra::homogeneous_matrix(DualQuaternion::translation(vec(1, 2, 3)));
   CHECK(algebra::from_homogeneous_matrix(m) == DualQuaternion::translation(vec(1, 2, 3)));
   m(3, 0) = n(1);
-  CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m), "not a homogeneous transform: the last row is not (0, 0, 0, 1)");
+  CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m),
+                    "not a homogeneous transform: the last row is not (0, 0, 0, 1)");
   m(3, 0) = n(0);
   m(0, 0) = n(2);
   CHECK_THROWS_WITH(algebra::from_homogeneous_matrix(m),
@@ -351,7 +353,8 @@ TEST_CASE_METHOD(Rot, "from_euler against the elementary matrices, all 24 sequen
   for (const char* seq : k_sequences) {
     std::string s = seq;
     INFO(s);
-    Number a = pi_times(rnd.integer(-5, 6), 6), b = pi_times(rnd.integer(-5, 6), 6), c = pi_times(rnd.integer(-5, 6), 6);
+    Number a = pi_times(rnd.integer(-5, 6), 6), b = pi_times(rnd.integer(-5, 6), 6),
+           c = pi_times(rnd.integer(-5, 6), 6);
     Matrix3 want = s[0] >= 'X' && s[0] <= 'Z'
                        ? mul3(elementary(s[0], a), elementary(s[1], b), elementary(s[2], c))   // intrinsic
                        : mul3(elementary(s[2], c), elementary(s[1], b), elementary(s[0], a));  // extrinsic
@@ -489,7 +492,8 @@ TEST_CASE_METHOD(Rot, "exp and log of quaternions", "[rotation][exp]") {
   // log(2 + 2i) = (ln √8, π/4 î)
   Quaternion l = algebra::log(quat(2, 2, 0, 0));
   CHECK_FALSE(l.is_exact());
-  CHECK(close(l, Quaternion::from_components(approx(0.5 * std::log(8.0)), approx(std::numbers::pi / 4), approx(0), approx(0))));
+  CHECK(close(
+      l, Quaternion::from_components(approx(0.5 * std::log(8.0)), approx(std::numbers::pi / 4), approx(0), approx(0))));
   CHECK_THROWS_AS(algebra::log(quat(0, 0, 0, 0)), NumberError);
   // exp(log q) = q for random rational q
   Random rnd(ctx, 41);
@@ -662,14 +666,15 @@ TEST_CASE_METHOD(Rot, "powers of dual quaternions and sclerp", "[rotation][screw
   CHECK(algebra::sclerp(dual_one(), up * r, q(1, 2)) == half);
   CHECK(algebra::sclerp(r, up * r, n(0)) == r);
   CHECK(algebra::sclerp(r, up * r, n(1)) == up * r);
-  CHECK(algebra::sclerp(DualQuaternion::translation(vec(2, 0, 0)), DualQuaternion::translation(vec(0, 4, 6)), q(1, 4)) ==
-        DualQuaternion::translation(vec(q(3, 2), n(1), q(3, 2))));
+  CHECK(algebra::sclerp(DualQuaternion::translation(vec(2, 0, 0)), DualQuaternion::translation(vec(0, 4, 6)),
+                        q(1, 4)) == DualQuaternion::translation(vec(q(3, 2), n(1), q(3, 2))));
   // the shortest path: −d is the same motion
   CHECK(algebra::sclerp(dual_one(), -(up * r), q(1, 2)) == half);
   // the point on the axis stays on it, moving up at constant speed
-  Vector3 on_axis = algebra::transform(algebra::sclerp(dual_one(), up * r, q(1, 4)), DualQuaternion::point(vec(1, 0, 0)))
-                        .dual()
-                        .vector();
+  Vector3 on_axis =
+      algebra::transform(algebra::sclerp(dual_one(), up * r, q(1, 4)), DualQuaternion::point(vec(1, 0, 0)))
+          .dual()
+          .vector();
   CHECK(algebra::equal(on_axis, vec(1, 0, 1)));
   // a random pair: d(t) = d0 (d0⁻¹ d1)^t passes the endpoints
   Random rnd(ctx, 62);

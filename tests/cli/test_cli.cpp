@@ -105,7 +105,8 @@ TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {
         "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
         "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3]}\n"
         "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0]}\n"
-        "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, 1, 0]}\n"
+        "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, "
+        "1, 0]}\n"
         "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977}\n"
         "{\"error\": \"division by zero\", \"source\": \"-e\", \"line\": 1, \"column\": 48}\n");
   CHECK(r.err.empty());
@@ -164,7 +165,8 @@ TEST_CASE("hostile input fails cleanly", "[cli][robust]") {
   CHECK(r.err.find("too large") != std::string::npos);
 }
 
-TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and screw in degrees, in every format", "[cli]") {
+TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and screw in degrees, in every format",
+          "[cli]") {
   // fromeuler with 30°, 45°, 60° gives back exactly those angles; π/8 is 180/8 = 45/2 degrees
   const std::string program =
       "euler(fromeuler(\"ZYX\", 30°, 45°, 60°), \"ZYX\"); angle(rot([0, 0, 1], π/8)); "
@@ -173,7 +175,8 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
   auto r = quatcalc({"--angles", "deg", "-e", program});
   CHECK(r.status == 0);
   CHECK(r.out == "(30°, 45°, 60°)\n(45/2)°\n(0°, 0°, -90°)\n90°\nπ/4\n");
-  r = quatcalc({"--angles", "deg", "--format", "ascii", "-e", "angle(rot([0, 0, 1], π/8)); rotvec(rot([1, 0, 0], 90°))"});
+  r = quatcalc(
+      {"--angles", "deg", "--format", "ascii", "-e", "angle(rot([0, 0, 1], π/8)); rotvec(rot([1, 0, 0], 90°))"});
   CHECK(r.out == "(45/2)deg\n(90deg, 0deg, 0deg)\n");
   r = quatcalc({"--angles", "deg", "--format", "latex", "-e", "angle(rot([0, 0, 1], π/8))"});
   CHECK(r.out == "\\left(\\frac{45}{2}\\right)^\\circ\n");

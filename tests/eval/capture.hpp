@@ -17,14 +17,18 @@ struct Capture : lang::Output {
   std::vector<std::string> diagnostics;
   std::string texts;
 
-  void value(const lang::Value& v) override { values.push_back(print::format_value(v, print::style_for(session.settings))); }
+  void value(const lang::Value& v) override {
+    values.push_back(print::format_value(v, print::style_for(session.settings)));
+  }
   void named_value(const std::string& name, const lang::Value& v) override {
     values.push_back(name + " = " + print::format_value(v, print::style_for(session.settings)));
   }
   void text(std::string_view t) override { texts += t; }
   void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override {
     diag::Location at = source.locate(d.span.begin);
-    const char* sev = d.severity == diag::Severity::error ? "error" : d.severity == diag::Severity::warning ? "warning" : "note";
+    const char* sev = d.severity == diag::Severity::error     ? "error"
+                      : d.severity == diag::Severity::warning ? "warning"
+                                                              : "note";
     diagnostics.push_back(std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + sev + ": " + d.message);
   }
 };

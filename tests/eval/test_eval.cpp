@@ -79,14 +79,18 @@ TEST_CASE("tuples take their meaning from their items", "[eval]") {
   CHECK(eval1("(rot([0, 0, 1], π), 0)") == "(0, (0, 0, 1), 0, 0)");
   CHECK(eval1("(1, 2, 3, 4, 5, 6, 7, 8)") == "(1, (2, 3, 4), 5, (6, 7, 8))");
   CHECK(eval1("(1, 2)").rfind("error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v)", 0) == 0);
-  CHECK(eval1("(1, 2, 3, 4, 5)").rfind("error: a tuple of (scalar, scalar, scalar, scalar, scalar) has no meaning", 0) == 0);
-  CHECK(eval1("(1, 5, 0, [1, 2, 3])").rfind("error: a tuple of (scalar, scalar, scalar, vector) has no meaning", 0) == 0);
+  CHECK(
+      eval1("(1, 2, 3, 4, 5)").rfind("error: a tuple of (scalar, scalar, scalar, scalar, scalar) has no meaning", 0) ==
+      0);
+  CHECK(eval1("(1, 5, 0, [1, 2, 3])").rfind("error: a tuple of (scalar, scalar, scalar, vector) has no meaning", 0) ==
+        0);
   CHECK(eval1("[1, 2]") == "error: a vector [x, y, z] takes three scalars, got 2 items");
   CHECK(eval1("[1, 2, i]") == "error: a vector [x, y, z] takes three scalars, got 3 items that are not all scalars");
 }
 
 TEST_CASE("type errors name both kinds", "[eval]") {
-  CHECK(eval1("[1, 0, 0] × (1 + i)") == "error: × needs two vectors or pure quaternions (0, v), got a quaternion whose scalar part is not 0");
+  CHECK(eval1("[1, 0, 0] × (1 + i)") ==
+        "error: × needs two vectors or pure quaternions (0, v), got a quaternion whose scalar part is not 0");
   CHECK(eval1("2 × [1, 0, 0]") == "error: × needs two vectors or pure quaternions (0, v), got a scalar");
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: x must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: axis must be a vector, got a scalar");
@@ -225,9 +229,10 @@ TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take 
   CHECK(eval1("[180, -90, 30]°") == "(π, -π/2, π/6)");
   CHECK(eval1("i°") == "error: ° takes a scalar angle or a vector of angles, got a quaternion");
   CHECK(eval1("(0, 0)") == "(0, (0, 0, 0))");
-  CHECK(eval1("(2, 1)") ==
-        "error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v) with a scalar and a vector (0 for the zero "
-        "vector), (x, y, z), (w, x, y, z), (a, v, aε, vε), (q, qε) with two quaternions, or eight scalars");
+  CHECK(
+      eval1("(2, 1)") ==
+      "error: a tuple of (scalar, scalar) has no meaning: a tuple is (a, v) with a scalar and a vector (0 for the zero "
+      "vector), (x, y, z), (w, x, y, z), (a, v, aε, vε), (q, qε) with two quaternions, or eight scalars");
   CHECK(eval1("k × i") == "(0, (0, 1, 0))");
   CHECK(eval1("cross(j, k)") == "(0, (1, 0, 0))");
   CHECK(eval1("[0, 1, 0] × [0, 0, 1]") == "(1, 0, 0)");  // vectors stay vectors

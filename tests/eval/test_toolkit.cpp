@@ -29,7 +29,8 @@ TEST_CASE("matrix literals, operators and their errors", "[eval][matrix]") {
   CHECK(eval1("[[1, 2], [3, 4]] + i") == "error: cannot add a matrix and a quaternion");
   CHECK(eval1("[[1, 2], [3, 4]] * [1, 2, 3]") == "error: a matrix times a vector needs a 3×3 matrix, not 2×2");
   CHECK(eval1("det([[1, 2, 3]])") == "error: det takes a square matrix, got 1×3");
-  CHECK(eval1("conj([[1]])") == "error: conj: x must be a scalar, a vector, a quaternion or a dual quaternion, got a matrix");
+  CHECK(eval1("conj([[1]])") ==
+        "error: conj: x must be a scalar, a vector, a quaternion or a dual quaternion, got a matrix");
 }
 
 TEST_CASE("matrices of rotations, and back", "[eval][matrix]") {
@@ -105,7 +106,8 @@ TEST_CASE("screws, and exp and log of dual quaternions", "[eval][screw]") {
   // a pure translation by T: log is (0, 0, 0, T/2) and exp brings it back
   CHECK(eval1("log(trans([2, 4, 6]))") == "(0, 0, 0, (1, 2, 3))");
   CHECK(eval1("exp((0, 0, 0, [1, 2, 3]))") == "(1, 0, 0, (1, 2, 3))");
-  CHECK(eval1("exp((1, 0, 0, [1, 0, 0]))") == "error: exp takes a pure dual quaternion (0, w, 0, u), the logarithm of a screw");
+  CHECK(eval1("exp((1, 0, 0, [1, 0, 0]))") ==
+        "error: exp takes a pure dual quaternion (0, w, 0, u), the logarithm of a screw");
   CHECK(eval1("screw(1 + 0i)") == "(axis: (1, 0, 0), angle: 0, displacement: 0, moment: (0, 0, 0))");
   CHECK(eval1("screw(trans([0, 0, 2])) + 1") == "error: cannot add a record and a scalar");
 }
@@ -116,7 +118,8 @@ TEST_CASE("sclerp promotes as slerp does, and pow is x^t", "[eval][interpolation
   CHECK(eval1("sclerp(1, trans([2, 4, 6]), 1/2)") == "(1, 0, 0, (1/2, 1, 3/2))");
   // k, then k·trans([0, 0, 2]): halfway is k·trans([0, 0, 1]) = (k, k·(1/2)k) = (k, −1/2)
   CHECK(eval1("sclerp(k, k * trans([0, 0, 2]), 1/2)") == "(0, (0, 0, 1), -1/2, 0)");
-  CHECK(eval1("sclerp([1, 2, 3], k, 1/2)") == "error: sclerp: q̌0 must be a scalar, a quaternion or a dual quaternion, got a vector");
+  CHECK(eval1("sclerp([1, 2, 3], k, 1/2)") ==
+        "error: sclerp: q̌0 must be a scalar, a quaternion or a dual quaternion, got a vector");
   CHECK(eval1("pow(2, 10)") == "1024");
   CHECK(eval1("pow(rot([0, 0, 1], π/2), 1/2)") == eval1("rot([0, 0, 1], π/4)"));
   CHECK(eval1("pow(trans([1, 2, 3]), 2)") == eval1("trans([2, 4, 6])"));
@@ -141,7 +144,8 @@ TEST_CASE("frommatrix reads a matrix printed by another tool", "[eval][matrix]")
   auto values = eval_in(s, "frommatrix([[0.866025, -0.5, 0], [0.5, 0.866025, 0], [0, 0, 1]])\n", &diagnostics);
   CHECK(values == std::vector<std::string>{"(≈0.965925812287767, (≈0, ≈0, ≈0.258819097356082))"});
   REQUIRE(diagnostics.size() == 1);
-  CHECK(diagnostics[0] == "1:1: warning: the matrix is 7e-07 away from a rotation; it is read as the rotation it approximates");
+  CHECK(diagnostics[0] ==
+        "1:1: warning: the matrix is 7e-07 away from a rotation; it is read as the rotation it approximates");
   // numpy's full precision: off by about 1e-16, no warning
   values = eval_in(s, "frommatrix([[0.8660254037844387, -0.49999999999999994, 0], "
                       "[0.49999999999999994, 0.8660254037844387, 0], [0, 0, 1]])\n",

@@ -58,7 +58,8 @@ bool compare(const char* what, const std::vector<std::string>& want, const std::
     std::cerr << what << " differ:\n";
     for (std::size_t i = 0; i < std::max(want.size(), got.size()); ++i) {
       std::string w = i < want.size() ? want[i] : "<nothing>", g = i < got.size() ? got[i] : "<nothing>";
-      std::cerr << (w == g ? "    " : "  ! ") << "expected: " << w << "\n" << (w == g ? "    " : "  ! ") << "got:      " << g << "\n";
+      std::cerr << (w == g ? "    " : "  ! ") << "expected: " << w << "\n"
+                << (w == g ? "    " : "  ! ") << "got:      " << g << "\n";
     }
   }
   return ok;

@@ -30,7 +30,8 @@ bool within_last_place(Context& ctx, const std::string& printed, const Number& x
   }
   // the place of the last printed digit: 10^(exponent − digits after the point)
   long after_point = 0;
-  if (auto dot = mantissa.find('.'); dot != std::string::npos) after_point = static_cast<long>(mantissa.size() - dot - 1);
+  if (auto dot = mantissa.find('.'); dot != std::string::npos)
+    after_point = static_cast<long>(mantissa.size() - dot - 1);
   long place = std::stol(exponent) - after_point;
   Number ulp = pow(Number::integer(ctx, 10), place);
   return compare(abs(shown - x), ulp) <= 0;
@@ -121,7 +122,8 @@ TEST_CASE_METHOD(Numbers, "every elementary function gives 50 correct digits", "
       {"√2 of a ball", sqrt(n(2).to_approximate()), "1.41421356237309504880168872420969807856967187537694807317668"},
       {"sin(10^100)", sin(pow(n(10), 100)), "-0.372376123661276688262086695553164295719667883567434702364415"},
       {"cos(10^1000)", cos(pow(n(10), 1000)), "-0.757047537531497939601285654564174989851828265288668472483415"},
-      {"sin(√2·10^60)", sin(sqrt(n(2)) * pow(n(10), 60)), "0.738327856230218898314897375017664207383371815209290735767892"},
+      {"sin(√2·10^60)", sin(sqrt(n(2)) * pow(n(10), 60)),
+       "0.738327856230218898314897375017664207383371815209290735767892"},
   };
   for (const Case& c : cases) {
     std::string printed = c.value.decimal(50);

@@ -17,7 +17,9 @@ using qc::number::NumberError;
 using qc::test::Numbers;
 
 // |x − expected| ≤ tolerance, as a double
-bool near(const Number& x, double expected, double tolerance) { return std::abs(x.to_double() - expected) <= tolerance; }
+bool near(const Number& x, double expected, double tolerance) {
+  return std::abs(x.to_double() - expected) <= tolerance;
+}
 
 }  // namespace
 
@@ -79,7 +81,8 @@ TEST_CASE_METHOD(Numbers, "tan is exact and undefined at odd multiples of π/2",
   CHECK(ctx.events.pending().empty());
 }
 
-TEST_CASE_METHOD(Numbers, "trig past the budget is a ball; :exact strict computes it exactly", "[number][trig][limits]") {
+TEST_CASE_METHOD(Numbers, "trig past the budget is a ball; :exact strict computes it exactly",
+                 "[number][trig][limits]") {
   // cos(π/N) has degree φ(2N)/2: 32 for N = 120, within the budget; 48 for N = 144, past it
   CHECK(ctx.limits.max_degree == 32);
   Number inside = cos(pi() / n(120));
@@ -219,7 +222,8 @@ TEST_CASE_METHOD(Numbers, "regression: cos and sin of a huge rational multiple o
   CHECK(near(s, 0.5, 1e-15));
 }
 
-TEST_CASE_METHOD(Numbers, "tan of a high-degree angle is a ball, and exact only under :exact strict", "[number][trig][regression]") {
+TEST_CASE_METHOD(Numbers, "tan of a high-degree angle is a ball, and exact only under :exact strict",
+                 "[number][trig][regression]") {
   // tan(π/359) by sin/cos divided in a field of degree ~179 took about 10 s. Past the budget it
   // is a ball; under :exact strict it is exact, in Q(cos(π/718)) (about a second). The value
   // agrees with the double tan(π/359).
@@ -233,4 +237,3 @@ TEST_CASE_METHOD(Numbers, "tan of a high-degree angle is a ball, and exact only 
   CHECK(tan(pi() * q(3, 4)) == n(-1));
   CHECK_THROWS_AS(tan(pi() * q(3, 2)), NumberError);
 }
-

@@ -33,7 +33,8 @@ std::string read_text(const std::string& path) {
 
 // quatcalc on a terminal, at its first prompt.
 struct Repl {
-  explicit Repl(const TempDir& home, const std::vector<std::string>& args = {}, const std::vector<std::string>& env = {})
+  explicit Repl(const TempDir& home, const std::vector<std::string>& args = {},
+                const std::vector<std::string>& env = {})
       : terminal(qc::test::quatcalc_path(), args, home.path(), env) {
     terminal.expect("> ");
   }
@@ -387,7 +388,8 @@ TEST_CASE("a one-line banner names the version, :help and :quit; scripts print n
   // with --format json every line of standard output is JSON, the banner too
   TempDir json_home;
   Terminal json(qc::test::quatcalc_path(), {"--format", "json"}, json_home.path());
-  json.expect("{\"text\": \"quatcalc " QUATCALC_VERSION ", exact quaternions. :help for help, :quit or Ctrl-D to leave.\\n\"}\r\n> ");
+  json.expect("{\"text\": \"quatcalc " QUATCALC_VERSION
+              ", exact quaternions. :help for help, :quit or Ctrl-D to leave.\\n\"}\r\n> ");
 }
 
 TEST_CASE("help, quit and exit without the ':' get a hint, and the session goes on", "[repl][terminal]") {

@@ -71,7 +71,8 @@ const Grammar& grammar() {
         current_section = m[1];
       } else if (std::regex_match(line, m, rule)) {
         if (current_section.empty()) g.problems.push_back("rule outside a section: " + line);
-        if (!g.rules[current_section].emplace(m[1], normalize(m[2])).second) g.problems.push_back("rule twice: " + line);
+        if (!g.rules[current_section].emplace(m[1], normalize(m[2])).second)
+          g.problems.push_back("rule twice: " + line);
         current_rule = m[1];
       } else if (line.starts_with("(* example")) {
         const std::string body = std::regex_match(line, m, example) ? std::string(m[1]) : "";
@@ -97,7 +98,8 @@ std::map<std::string, std::string> rules_in(const std::string& relative, std::ve
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::smatch m;
     if (!std::regex_match(lines[i], m, comment)) continue;
-    if (i == 0 || !lines[i - 1].ends_with('{')) problems.push_back(relative + ": does not open a function: " + lines[i]);
+    if (i == 0 || !lines[i - 1].ends_with('{'))
+      problems.push_back(relative + ": does not open a function: " + lines[i]);
     if (!rules.emplace(m[1], normalize(m[2])).second) problems.push_back(relative + ": rule twice: " + lines[i]);
   }
   return rules;
@@ -121,12 +123,14 @@ std::vector<std::string> lines_of(const std::map<std::string, std::string>& rule
 TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
   CHECK(grammar().problems == std::vector<std::string>{});
   CHECK(names(grammar().rules.at("syntax")) ==
-        std::vector<std::string>{"assignment", "bracket", "call", "command", "comparison", "expression",
-                                 "function_def", "group", "implicit_factor", "inner", "member", "norm", "postfix", "power", "prefix", "primary", "program", "separator",
-                                 "statement", "sum", "term", "unary"});
-  CHECK(names(grammar().rules.at("lexical")) ==
-        std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "string",
-                                 "superscript", "token"});
+        std::vector<std::string>{"assignment", "bracket",      "call",      "command",         "comparison",
+                                 "expression", "function_def", "group",     "implicit_factor", "inner",
+                                 "member",     "norm",         "postfix",   "power",           "prefix",
+                                 "primary",    "program",      "separator", "statement",       "sum",
+                                 "term",       "unary"});
+  CHECK(names(grammar().rules.at("lexical")) == std::vector<std::string>{"blank", "comment", "exponent", "identifier",
+                                                                         "newline", "number", "operator", "string",
+                                                                         "superscript", "token"});
   CHECK(names(grammar().rules.at("commands")) == std::vector<std::string>{"command_line", "word"});
 }
 

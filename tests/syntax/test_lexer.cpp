@@ -234,7 +234,8 @@ TEST_CASE("lexer: a ':' that starts a statement begins a command line of words",
   CHECK(tokens(":help rot") == "colon:: identifier:help word:rot");
   CHECK(tokens(": load my-file.qc  ../b # note\n1") ==
         "colon:: identifier:load word:my-file.qc word:../b newline:\n number:1");
-  CHECK(tokens("x; :digits 20;y") == "identifier:x semicolon:; colon:: identifier:digits word:20 semicolon:; identifier:y");
+  CHECK(tokens("x; :digits 20;y") ==
+        "identifier:x semicolon:; colon:: identifier:digits word:20 semicolon:; identifier:y");
   CHECK(tokens(":20 π") == "colon:: word:20 word:π");
   CHECK(tokens(":a b\r\n") == "colon:: identifier:a word:b newline:\r\n");
 }

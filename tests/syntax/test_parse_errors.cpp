@@ -70,7 +70,8 @@ TEST_CASE("errors: a missing operand where no operator asks for one", "[errors]"
 }
 
 TEST_CASE("errors: a signed operand of '√' needs parentheses", "[errors]") {
-  CHECK(located("√-2") == "1:2 expected an expression after '√', found '-' (put a signed operand in parentheses: √(-x))");
+  CHECK(located("√-2") ==
+        "1:2 expected an expression after '√', found '-' (put a signed operand in parentheses: √(-x))");
   CHECK(dump_all("√(-2)") == "(sqrt (neg 2))");
 }
 
@@ -120,7 +121,8 @@ TEST_CASE("errors: lexer errors become the statement's diagnostic", "[errors]") 
   CHECK(located("π\xC3(") == "1:2 invalid UTF-8 byte 0xC3");
   CHECK(located("1 # caf\xE9\n2") == "1:8 invalid UTF-8 byte 0xE9");
   CHECK(located(std::string(100001, '1') + "\n2") == "1:1 line too long (100001 bytes; the limit is 100000)");
-  CHECK(dump_all(std::string(100001, '1') + "\n2") == "(error \"line too long (100001 bytes; the limit is 100000)\") 2");
+  CHECK(dump_all(std::string(100001, '1') + "\n2") ==
+        "(error \"line too long (100001 bytes; the limit is 100000)\") 2");
 }
 
 TEST_CASE("errors: the caret sits under multibyte characters and tabs", "[errors][render]") {
@@ -219,7 +221,8 @@ TEST_CASE("errors: the end of input right after an operator makes the parse inco
   CHECK(incomplete("√"));
 }
 
-TEST_CASE("errors: other errors, and the end of input after a complete operand, are not incomplete", "[errors][incomplete]") {
+TEST_CASE("errors: other errors, and the end of input after a complete operand, are not incomplete",
+          "[errors][incomplete]") {
   CHECK_FALSE(incomplete("1 +\n)"));
   CHECK_FALSE(incomplete("v."));
   CHECK_FALSE(incomplete("(1 2"));
@@ -234,13 +237,16 @@ TEST_CASE("errors: other errors, and the end of input after a complete operand, 
 
 TEST_CASE("errors: nesting is limited to 200 levels", "[errors][limits]") {
   CHECK(dump_all(std::string(200, '(') + "1" + std::string(200, ')')) == "1");
-  CHECK(located(std::string(201, '(') + "1" + std::string(201, ')')) == "1:201 expression nested too deeply (limit 200)");
-  CHECK(dump_all(std::string(200, '[') + "1" + std::string(200, ']')) == repeat("(bracket ", 200) + "1" + std::string(200, ')'));
+  CHECK(located(std::string(201, '(') + "1" + std::string(201, ')')) ==
+        "1:201 expression nested too deeply (limit 200)");
+  CHECK(dump_all(std::string(200, '[') + "1" + std::string(200, ']')) ==
+        repeat("(bracket ", 200) + "1" + std::string(200, ')'));
   CHECK(dump_all(repeat("-", 200) + "x") == repeat("(neg ", 200) + "x" + std::string(200, ')'));
   CHECK(located(repeat("√", 201) + "2") == "1:201 expression nested too deeply (limit 200)");
   CHECK(located(repeat("2^", 201) + "2") == "1:402 expression nested too deeply (limit 200)");
   CHECK(located(repeat("f(", 201) + "x") == "1:402 expression nested too deeply (limit 200)");
-  CHECK(located(std::string(100, '(') + std::string(101, '-') + "1") == "1:201 expression nested too deeply (limit 200)");
+  CHECK(located(std::string(100, '(') + std::string(101, '-') + "1") ==
+        "1:201 expression nested too deeply (limit 200)");
 }
 
 TEST_CASE("errors: very deep input is an error, not a stack overflow", "[errors][limits]") {
@@ -257,11 +263,14 @@ TEST_CASE("errors: trees are limited to 1000 levels of operations", "[errors][li
   const ParseResult sum = parse(Source("t", std::string("1").append(repeat("+1", 999))));
   REQUIRE(sum.statements.size() == 1);
   CHECK(std::holds_alternative<lang::ExprStmt>(sum.statements[0].node));
-  CHECK(located(std::string("1").append(repeat("+1", 1000))) == "1:2000 expression too complex (more than 1000 nested operations)");
+  CHECK(located(std::string("1").append(repeat("+1", 1000))) ==
+        "1:2000 expression too complex (more than 1000 nested operations)");
   CHECK(dump_all(std::string("x").append(repeat("°", 999))).starts_with("(deg (deg "));
-  CHECK(located(std::string("x").append(repeat("°", 1000))) == "1:1001 expression too complex (more than 1000 nested operations)");
+  CHECK(located(std::string("x").append(repeat("°", 1000))) ==
+        "1:1001 expression too complex (more than 1000 nested operations)");
   // A chain over many lines inside brackets: no line is long, the tree would be.
-  CHECK(located(std::string("(1").append(repeat("\n+1", 5000)).append(")")) == "1001:1 expression too complex (more than 1000 nested operations)");
+  CHECK(located(std::string("(1").append(repeat("\n+1", 5000)).append(")")) ==
+        "1001:1 expression too complex (more than 1000 nested operations)");
 }
 
 TEST_CASE("errors: a :command typed without its ':' gets a hint", "[errors]") {

@@ -160,7 +160,8 @@ Matrix language_matrix(const M& m) {
 }
 
 Value matrix_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) == Kind::quaternion) return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
+  if (kind_of(args[0]) == Kind::quaternion)
+    return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
   return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
 }
 
@@ -168,14 +169,16 @@ Value frommatrix_fn(std::span<const Value> args, Session&) {
   const Matrix& m = std::get<Matrix>(args[0]);
   if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
   if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
-  throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+  throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" +
+                  std::to_string(m.cols()));
 }
 
 Value transpose_fn(std::span<const Value> args, Session&) { return Matrix(std::get<Matrix>(args[0]).transpose()); }
 
 Value det_fn(std::span<const Value> args, Session&) {
   const Matrix& m = std::get<Matrix>(args[0]);
-  if (m.rows() != m.cols()) throw TypeError("det takes a square matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+  if (m.rows() != m.cols())
+    throw TypeError("det takes a square matrix, got " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
   // Eigen's closed forms for a fixed size (cofactors, no pivoting), so an exact matrix stays exact
   switch (m.rows()) {
     case 1: return m(0, 0);
@@ -253,7 +256,8 @@ Value mdh_fn(std::span<const Value> args, Session&) {
 }
 
 const BuiltinRow k_parts[] = {
-    {"re(q: scalar|vector|quaternion)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1", re_fn},
+    {"re(q: scalar|vector|quaternion)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1",
+     re_fn},
     {"vec(q: scalar|vector|quaternion)", "the vector part v of q = (a, v)", "vec((a, v)) = v", "vec((1, (2, 3, 4)))",
      "(2, 3, 4)", vec_fn},
     {"real(q̌: algebraic)", "the real (quaternion) part q of q̌ = q + ε qε", "real(q + ε qε) = q",
@@ -262,25 +266,26 @@ const BuiltinRow k_parts[] = {
      "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
     {"conj(x: algebraic)", "conjugate; for a dual quaternion the document's combined conjugate",
      "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
-    {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion",
-     "(q, qε) ↦ (q̄, q̄ε)", "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
+    {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion", "(q, qε) ↦ (q̄, q̄ε)",
+     "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
     {"dconj(x: algebraic)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
      "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
 };
 
 const BuiltinRow k_products[] = {
-    {"norm(x: algebraic)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖",
-     "‖q‖ = √(a² + ⟨v, v⟩)", "norm((1, (1, 1, 1)))", "2", norm_fn},
+    {"norm(x: algebraic)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖", "‖q‖ = √(a² + ⟨v, v⟩)",
+     "norm((1, (1, 1, 1)))", "2", norm_fn},
     {"norm2(x: scalar|vector|quaternion)", "squared norm ‖x‖² (stays rational for rational input)",
      "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
-    {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)",
-     "q / ‖q‖", "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
+    {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)", "q / ‖q‖",
+     "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
     {"inv(x: algebraic)", "inverse; of a dual quaternion too (its real part must not be 0)",
      "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
-    {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions", "⟨v, u⟩",
-     "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
-    {"cross(a: vector|quaternion, b: vector|quaternion)", "cross product of two vectors or pure quaternions (also written a × b)", "v × u",
-     "cross([1, 0, 0], [0, 1, 0])", "(0, 0, 1)", cross_fn},
+    {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions",
+     "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
+    {"cross(a: vector|quaternion, b: vector|quaternion)",
+     "cross product of two vectors or pure quaternions (also written a × b)", "v × u", "cross([1, 0, 0], [0, 1, 0])",
+     "(0, 0, 1)", cross_fn},
 };
 
 const BuiltinRow k_rotations[] = {
@@ -292,20 +297,19 @@ const BuiltinRow k_rotations[] = {
      "axis(rot([0, 0, 2], π/2))", "(0, 0, 1)", axis_fn},
     {"angle(q: rotation)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
      "angle(rot([0, 0, 1], π/2))", "π/2", angle_fn},
-    {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)",
-     rotvec_fn},
-    {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)",
-     "fromrotvec([0, 0, π/2])", "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
+    {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)", rotvec_fn},
+    {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)", "fromrotvec([0, 0, π/2])",
+     "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
     {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
      "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
-    {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)", "the quaternion of Euler angles a, b, c about a sequence of axes",
-     "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)", "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))",
-     fromeuler_fn},
+    {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)",
+     "the quaternion of Euler angles a, b, c about a sequence of axes", "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)",
+     "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))", fromeuler_fn},
 };
 
 const BuiltinRow k_motions[] = {
-    {"trans(T: vector)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)",
-     "trans([0, 2, 4])", "(1, 0, 0, (0, 1, 2))", trans_fn},
+    {"trans(T: vector)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)", "trans([0, 2, 4])",
+     "(1, 0, 0, (0, 1, 2))", trans_fn},
     {"point(x: vector)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
      "(1, 0, 0, (3, 1, 0))", point_fn},
     {"F(q̌: transform, x: vector|dual)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
@@ -316,7 +320,8 @@ const BuiltinRow k_motions[] = {
     {"dh(θ: scalar, d: scalar, a: scalar, α: scalar)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
      dh_fn},
-    {"mdh(α: scalar, a: scalar, θ: scalar, d: scalar)", "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
+    {"mdh(α: scalar, a: scalar, θ: scalar, d: scalar)",
+     "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
      "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
      mdh_fn},
 };
@@ -342,11 +347,11 @@ const BuiltinRow k_interpolation[] = {
      "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
     {"nlerp(q0: rotation, q1: rotation, t: scalar)", "normalised linear interpolation on the shorter arc",
      "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
-    {"squad(q0: rotation, q1: rotation, s0: rotation, s1: rotation, t: scalar)", "spherical quadrangle interpolation (Shoemake)",
-     "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))", "squad(1, k, 1, k, 1)", "(0, (0, 0, 1))",
-     squad_fn},
-    {"sclerp(q̌0: transform, q̌1: transform, t: scalar)", "screw linear interpolation of unit dual quaternions", "q̌0 (q̌0⁻¹ q̌1)ᵗ",
-     "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
+    {"squad(q0: rotation, q1: rotation, s0: rotation, s1: rotation, t: scalar)",
+     "spherical quadrangle interpolation (Shoemake)", "slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))",
+     "squad(1, k, 1, k, 1)", "(0, (0, 0, 1))", squad_fn},
+    {"sclerp(q̌0: transform, q̌1: transform, t: scalar)", "screw linear interpolation of unit dual quaternions",
+     "q̌0 (q̌0⁻¹ q̌1)ᵗ", "sclerp(trans([0, 0, 0]), trans([2, 4, 6]), 1/2)", "(1, 0, 0, (1/2, 1, 3/2))", sclerp_fn},
 };
 
 const BuiltinRow k_scalars[] = {

@@ -31,7 +31,9 @@ void cmd_vars(Session& s, const std::vector<std::string>&, Output& out) {
   for (const auto& [name, fn] : s.functions) {
     std::string params;
     for (std::size_t i = 0; i < fn.params.size(); ++i) params += (i ? ", " : "") + fn.params[i];
-    out.text(name + "(" + params + ") = " + std::string(fn.source->text().substr(fn.body->span.begin, fn.body->span.end - fn.body->span.begin)) + "\n");
+    out.text(name + "(" + params + ") = " +
+             std::string(fn.source->text().substr(fn.body->span.begin, fn.body->span.end - fn.body->span.begin)) +
+             "\n");
   }
 }
 
@@ -53,7 +55,8 @@ void cmd_mode(Session& s, const std::vector<std::string>& args, Output&) {
 
 void cmd_digits(Session& s, const std::vector<std::string>& args, Output&) {
   const std::string& w = args[0];
-  bool digits_only = !w.empty() && w.size() <= 4 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+  bool digits_only =
+      !w.empty() && w.size() <= 4 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
   int n = digits_only ? std::stoi(w) : 0;
   if (n < 1 || n > 1000) throw CommandError("the number of digits must be a whole number from 1 to 1000", 0);
   s.settings.digits = n;

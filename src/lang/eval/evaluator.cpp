@@ -34,7 +34,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     for (std::size_t j = 1; j <= b.size(); ++j) {
       std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[a.size()][b.size()];
@@ -345,7 +346,8 @@ Value Evaluator::eval_member_of(Value object, const Member& member) {
     case Kind::quaternion: {
       const Quaternion& q = std::get<Quaternion>(object);
       if (n == "w") return q.scalar();
-      if (axis() < 0) fail(member.name_span, "a quaternion (w, x, y, z) has the components w, x, y and z, not '" + n + "'");
+      if (axis() < 0)
+        fail(member.name_span, "a quaternion (w, x, y, z) has the components w, x, y and z, not '" + n + "'");
       return q.vector()(axis());
     }
     case Kind::record: {
@@ -444,8 +446,8 @@ Value Evaluator::eval_matrix(const Expr& expr, const Bracket& bracket) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& row = std::get<Bracket>(rows[r]->node).items;
     if (row.size() != columns)
-      fail(rows[r]->span, "row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) + " entries, row 1 has " +
-                              std::to_string(columns));
+      fail(rows[r]->span, "row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
+                              " entries, row 1 has " + std::to_string(columns));
     for (std::size_t c = 0; c < columns; ++c) {
       Value v = eval(*row[c]);
       if (kind_of(v) != Kind::scalar) fail(row[c]->span, "a matrix entry must be a scalar, got " + a_kind(v));

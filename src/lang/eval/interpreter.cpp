@@ -27,7 +27,8 @@ class Runner {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
       report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
-      for (const EvalNote& n : e.notes) report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
+      for (const EvalNote& n : e.notes)
+        report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
     } catch (const std::bad_alloc&) {
       report(*source_, diag::Severity::error, stmt.span, "out of memory: the statement needs more than there is");
     } catch (const std::exception& e) {

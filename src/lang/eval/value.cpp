@@ -35,7 +35,8 @@ number::Context& context_of(const Value& v) {
         else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return x(0).context();
         else if constexpr (std::is_same_v<T, Text>) throw std::logic_error("a string has no number context");
         else if constexpr (std::is_same_v<T, Boolean>) throw std::logic_error("a truth value has no number context");
-        else if constexpr (std::is_same_v<T, Degrees>) return std::visit([](const auto& a) -> number::Context& { return context_of(Value(a)); }, x.angle);
+        else if constexpr (std::is_same_v<T, Degrees>)
+          return std::visit([](const auto& a) -> number::Context& { return context_of(Value(a)); }, x.angle);
         else if constexpr (std::is_same_v<T, Record>) return context_of(x.fields.at(0).value);
         else return x.context();
       },
@@ -77,7 +78,8 @@ bool is_exact(const Value& v) {
             if (!x(i).is_exact()) return false;
           return true;
         } else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Boolean>) return true;
-        else if constexpr (std::is_same_v<T, Degrees>) return std::visit([](const auto& a) { return is_exact(Value(a)); }, x.angle);
+        else if constexpr (std::is_same_v<T, Degrees>)
+          return std::visit([](const auto& a) { return is_exact(Value(a)); }, x.angle);
         else if constexpr (std::is_same_v<T, Record>) {
           for (const Field& f : x.fields)
             if (!is_exact(f.value)) return false;

@@ -66,10 +66,11 @@ enum class Kind {
 // a new alternative without its Kind does not compile.
 template <Kind K, typename T>
 constexpr bool kind_is = std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(K), Value>, T>;
-static_assert(kind_is<Kind::scalar, Number> && kind_is<Kind::vector, Vector3> && kind_is<Kind::quaternion, Quaternion> &&
-              kind_is<Kind::dual_quaternion, DualQuaternion> && kind_is<Kind::matrix, Matrix> &&
-              kind_is<Kind::text, Text> && kind_is<Kind::record, Record> && kind_is<Kind::boolean, Boolean> &&
-              kind_is<Kind::degrees, Degrees> && std::variant_size_v<Value> == static_cast<std::size_t>(Kind::degrees) + 1);
+static_assert(kind_is<Kind::scalar, Number> && kind_is<Kind::vector, Vector3> &&
+              kind_is<Kind::quaternion, Quaternion> && kind_is<Kind::dual_quaternion, DualQuaternion> &&
+              kind_is<Kind::matrix, Matrix> && kind_is<Kind::text, Text> && kind_is<Kind::record, Record> &&
+              kind_is<Kind::boolean, Boolean> && kind_is<Kind::degrees, Degrees> &&
+              std::variant_size_v<Value> == static_cast<std::size_t>(Kind::degrees) + 1);
 
 inline Kind kind_of(const Value& v) { return static_cast<Kind>(v.index()); }
 // "scalar", "vector", "quaternion", "dual quaternion", "matrix", "string", "record", "truth value"

@@ -1,0 +1,1 @@
+quatcalc_unit_test(test_style SOURCES test_style.cpp LIBS quatcalc_test_support)
