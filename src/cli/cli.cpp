@@ -14,11 +14,13 @@
 #include <iostream>
 #include <optional>
 
-#include "print/stream_output.hpp"
+#include "cli/options.hpp"
+#include "cli/serve.hpp"
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/parser.hpp"
 #include "repl/repl.hpp"
+#include "print/stream_output.hpp"
 
 namespace qc::cli {
 
@@ -27,20 +29,6 @@ namespace {
 constexpr int k_exit_usage = 2;  // also a FILE that cannot be read, or output that cannot be written
 constexpr const char* k_version = QUATCALC_VERSION;  // from CMake's project(VERSION)
 
-struct Options {
-  std::vector<std::string> expressions;
-  std::vector<std::string> files;
-  std::string format = "unicode";
-  std::string notation = "pair";
-  std::string angles = "rad";
-  int digits = 15;
-  std::string exact = "budget";
-  bool approx = false;
-  bool rationalize = false;
-  bool no_history = false;
-  bool dump_ast = false;
-  bool interactive = false;
-};
 
 // Colour only on a terminal, and never when NO_COLOR is set to anything but the empty string
 // (no-color.org).
@@ -92,38 +80,45 @@ int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
   return errors;
 }
 
+// The CLI11 options, one for each row of option_table().
+void set_up(CLI::App& app, Options& opt) {
+  for (const OptionSpec& o : option_table()) {
+    CLI::Option* added = nullptr;
+    if (const Builtin* b = std::get_if<Builtin>(&o.field)) {
+      if (*b == Builtin::help) {
+        added = app.set_help_flag(o.names, o.help);
+      } else {
+        // the number library's version is asked for only when it is shown
+        added = app.set_version_flag(
+            o.names, [] { return std::string("quatcalc ") + k_version + " (" + number::engine_version() + ")"; }, o.help);
+      }
+    } else if (auto flag = std::get_if<bool Options::*>(&o.field)) {
+      added = app.add_flag(o.names, opt.*(*flag), o.help);
+    } else {
+      std::visit(
+          [&](auto field) {
+            if constexpr (!std::is_same_v<decltype(field), Builtin> && !std::is_same_v<decltype(field), bool Options::*>)
+              added = app.add_option(o.names, opt.*field, o.help);
+          },
+          o.field);
+      if (!o.choices.empty()) added->check(CLI::IsMember(o.choices));
+      if (o.max > o.min) added->check(CLI::Range(o.min, o.max));
+      if (!o.choices.empty() || o.max > o.min || o.positional())
+        added->option_text(o.value_text());
+      else
+        added->type_name(o.value_name);
+      if (o.repeatable() && !o.positional()) added->allow_extra_args(false);
+    }
+    if (o.hidden) added->group("");
+  }
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
   Options opt;
   CLI::App app{"quatcalc — an exact calculator for quaternions and dual quaternions", "quatcalc"};
-  app.set_version_flag("--version", std::string("quatcalc ") + k_version + " (" + number::engine_version() + ")");
-  app.add_option("-e,--expression", opt.expressions, "evaluate STMTS (repeatable; run before FILEs)")
-      ->type_name("STMTS")
-      ->allow_extra_args(false);
-  app.add_option("FILE", opt.files, "script files to run in order, after the -e strings (- is stdin)")
-      ->option_text("...");
-  app.add_option("--format", opt.format, "output format")
-      ->check(CLI::IsMember({"unicode", "ascii", "latex", "json"}))
-      ->option_text("unicode|ascii|latex|json");
-  app.add_flag("--approx", opt.approx, "compute in balls (proven decimals) instead of exactly");
-  app.add_option("--exact", opt.exact, "exact work within the budget, or exact however long it takes")
-      ->check(CLI::IsMember({"budget", "strict"}))
-      ->option_text("budget|strict");
-  app.add_option("--digits", opt.digits, "significant digits of decimals, all correct (default 15)")
-      ->check(CLI::Range(1, 1000))
-      ->option_text("N (1 to 1000)");
-  app.add_option("--notation", opt.notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k")
-      ->check(CLI::IsMember({"pair", "sum"}))
-      ->option_text("pair|sum");
-  app.add_option("--angles", opt.angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
-      ->check(CLI::IsMember({"rad", "deg"}))
-      ->option_text("rad|deg");
-  app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
-  app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
-  app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
-  app.add_flag("--interactive", opt.interactive, "run the REPL loop on standard input even if it is not a terminal")
-      ->group("");
+  set_up(app, opt);
   app.footer(
       "With neither -e nor FILE, a terminal starts the interactive REPL and any other standard input is "
       "read as a script.\n"
@@ -144,6 +139,11 @@ int run(int argc, char** argv) {
     return k_exit_usage;
   }
 
+  if (!opt.completion.empty()) {
+    std::cout << completion_script(opt.completion);
+    return written(0);
+  }
+
   lang::Session session;
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
@@ -156,6 +156,14 @@ int run(int argc, char** argv) {
                             : opt.format == "latex" ? lang::OutputFormat::latex
                             : opt.format == "json"  ? lang::OutputFormat::json
                                                     : lang::OutputFormat::unicode;
+  if (opt.serve) {
+    if (!opt.expressions.empty() || !opt.files.empty() || opt.dump_ast || opt.interactive) {
+      std::cerr << "quatcalc: --serve reads its requests from standard input and takes no -e, FILE or other mode\n"
+                   "Try 'quatcalc --help'.\n";
+      return k_exit_usage;
+    }
+    return serve(session);
+  }
   bool color = color_wanted(STDERR_FILENO);
   print::StreamOutput out(session, stdout, stderr, color);
 

@@ -1,0 +1,81 @@
+// The option table. The help lines are what `quatcalc --help` prints; the man page's OPTIONS
+// section documents each visible row (tests/man checks it against --help).
+#include "cli/options.hpp"
+
+namespace qc::cli {
+
+std::vector<std::string> OptionSpec::flags() const {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from <= names.size()) {
+    std::size_t comma = names.find(',', from);
+    if (comma == std::string::npos) comma = names.size();
+    if (comma > from) out.push_back(names.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return out;
+}
+
+std::string OptionSpec::value_text() const {
+  if (!choices.empty()) {
+    std::string out;
+    for (const std::string& c : choices) out += (out.empty() ? "" : "|") + c;
+    return out;
+  }
+  if (max > min) return value_name + " (" + std::to_string(min) + " to " + std::to_string(max) + ")";
+  return value_name;
+}
+
+const std::vector<std::string>& completion_shells() {
+  static const std::vector<std::string> shells{"bash", "zsh", "fish"};
+  return shells;
+}
+
+const std::vector<OptionSpec>& option_table() {
+  static const std::vector<OptionSpec> table = [] {
+    std::vector<OptionSpec> t;
+    auto row = [&t](std::string names, Field field, std::string help) -> OptionSpec& {
+      OptionSpec& r = t.emplace_back();
+      r.names = std::move(names);
+      r.field = field;
+      r.help = std::move(help);
+      return r;
+    };
+    row("-h,--help", Builtin::help, "print this help and exit");
+    row("--version", Builtin::version, "print the version of quatcalc and of its number library, and exit");
+    row("-e,--expression", &Options::expressions, "evaluate STMTS (repeatable; run before FILEs)").value_name = "STMTS";
+    {
+      OptionSpec& r = row("FILE", &Options::files, "script files to run in order, after the -e strings (- is stdin)");
+      r.value_name = "...";
+      r.completes = Completes::scripts;
+    }
+    row("--format", &Options::format, "output format").choices = {"unicode", "ascii", "latex", "json"};
+    row("--approx", &Options::approx, "compute in balls (proven decimals) instead of exactly");
+    row("--exact", &Options::exact, "exact work within the budget, or exact however long it takes").choices = {"budget",
+                                                                                                              "strict"};
+    {
+      OptionSpec& r = row("--digits", &Options::digits, "significant digits of decimals, all correct (default 15)");
+      r.value_name = "N";
+      r.min = 1;
+      r.max = 1000;
+    }
+    row("--notation", &Options::notation, "quaternions as (a, (x, y, z)) or as a + x i + y j + z k").choices = {"pair",
+                                                                                                                 "sum"};
+    row("--angles", &Options::angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
+        .choices = {"rad", "deg"};
+    row("--rationalize", &Options::rationalize, "print √2/2 rather than the document's 1/√2");
+    row("--no-history", &Options::no_history, "do not read or write the REPL's history file");
+    row("--serve", &Options::serve,
+        "answer JSON requests on stdin, one a line (the Jupyter kernel's protocol; see quatcalc(1))");
+    row("--completion", &Options::completion, "print the shell's completion script and exit").choices = completion_shells();
+    row("--dump-ast", &Options::dump_ast, "print parse trees as S-expressions instead of evaluating").hidden = true;
+    row("--interactive", &Options::interactive, "run the REPL loop on standard input even if it is not a terminal")
+        .hidden = true;
+    for (OptionSpec& r : t)
+      if (!r.choices.empty()) r.completes = Completes::choices;
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace qc::cli
