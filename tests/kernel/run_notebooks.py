@@ -1,0 +1,168 @@
+"""Runs notebooks through the quatcalc kernel with nbclient, as Jupyter would, and checks every
+output's text/plain and text/latex.
+
+    run_notebooks.py QUATCALC SOURCE_DIR
+
+The kernel spec is written by `python3 -m quatcalc_kernel install --prefix TMP --binary QUATCALC`
+into a temporary Jupyter data directory, so the kernel runs the built binary. Then:
+  - a notebook made here: the lecture's Example 1 and Example 2, an error (its line and caret),
+    a variable defined in one cell and used in another, :help through the kernel's text stream,
+    and the kernel's complete and inspect requests;
+  - examples/notebooks/lecture.ipynb: each output must be what the notebook has stored.
+Exit status 0 if all holds, 1 otherwise (77 when nbclient or ipykernel is not installed).
+"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+try:
+    import nbformat
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError  # noqa: F401
+    import ipykernel  # noqa: F401
+except ImportError as e:
+    print(f"run_notebooks: {e}; skipping", file=sys.stderr)
+    sys.exit(77)
+
+failures = []
+
+
+def check(what, got, want):
+    if got != want:
+        failures.append(f"{what}:\n  got  {got!r}\n  want {want!r}")
+
+
+def outputs_of(cell):
+    """(kind, text/plain, text/latex) for each output; errors as (ename, traceback)."""
+    out = []
+    for o in cell.get("outputs", []):
+        if o["output_type"] in ("display_data", "execute_result"):
+            out.append(("value", o["data"].get("text/plain"), o["data"].get("text/latex")))
+        elif o["output_type"] == "error":
+            out.append(("error", o["evalue"], "\n".join(o["traceback"])))
+        elif o["output_type"] == "stream":
+            out.append((o["name"], o["text"], None))
+    return out
+
+
+def run(nb, data_dir):
+    client = NotebookClient(nb, kernel_name="quatcalc", timeout=60, allow_errors=False,
+                            resources={"metadata": {"path": data_dir}})
+    client.execute()
+    return nb
+
+
+def main():
+    qc, source_dir = sys.argv[1], sys.argv[2]
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, PYTHONPATH=os.path.join(source_dir, "kernel"))
+        subprocess.run([sys.executable, "-m", "quatcalc_kernel", "install", "--prefix", tmp, "--binary", qc],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        spec_file = os.path.join(tmp, "share", "jupyter", "kernels", "quatcalc", "kernel.json")
+        with open(spec_file, encoding="utf-8") as f:
+            spec = json.load(f)
+        check("the kernel spec's binary", spec.get("env", {}).get("QUATCALC_BINARY"), os.path.abspath(qc))
+        os.environ["JUPYTER_PATH"] = os.path.join(tmp, "share", "jupyter")
+        os.environ["PYTHONPATH"] = env["PYTHONPATH"]
+        os.environ["JUPYTER_RUNTIME_DIR"] = os.path.join(tmp, "runtime")
+        os.environ["NO_COLOR"] = "1"
+
+        made(tmp)
+        lecture(source_dir, tmp)
+        complete_and_inspect(tmp)
+    if failures:
+        print("run_notebooks: FAILED\n" + "\n".join(failures), file=sys.stderr)
+        return 1
+    print("run_notebooks: every output holds")
+    return 0
+
+
+def made(tmp):
+    cells = [
+        # Example 1: x = (1, 0, 0) turned by π/2 about (1/√2, 0, 1/√2)
+        "q = rot([1/√2, 0, 1/√2], π/2)\nx = (0, [1, 0, 0])\nq * x * inv(q)",
+        # Example 2: x = (3, 1, 0) moved by T = (0, 2, 4)
+        "F(trans([0, 2, 4]), [3, 1, 0])",
+        # an error in the middle of a cell: later statements still run
+        "1 + 2\ninv(0*i)\nr = 5",
+        # variables of earlier cells
+        "q\nr^2",
+        ":help norm",
+    ]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.cells[2].metadata["tags"] = ["raises-exception"]
+    run(nb, tmp)
+    got = [outputs_of(c) for c in nb.cells]
+    check("Example 1", got[0], [("value", "(0, (1/2, 1/√2, 1/2))",
+                                 "$\\left(0, \\left(\\frac{1}{2}, \\frac{1}{\\sqrt{2}}, \\frac{1}{2}\\right)\\right)$")])
+    check("Example 2", got[1], [("value", "(1, 0, 0, (3, 3, 4))", "$\\left(1, 0, 0, \\left(3, 3, 4\\right)\\right)$")])
+    check("the error cell", got[2], [
+        ("value", "3", "$3$"),
+        ("error", "the zero quaternion has no inverse",
+         "[3]:2:1: error: the zero quaternion has no inverse\ninv(0*i)\n^~~~~~~~"),
+    ])
+    check("variables across cells", got[3], [
+        ("value", "(1/√2, (1/2, 0, 1/2))",
+         "$\\left(\\frac{1}{\\sqrt{2}}, \\left(\\frac{1}{2}, 0, \\frac{1}{2}\\right)\\right)$"),
+        ("value", "25", "$25$"),
+    ])
+    help_text = got[4][0][1] if got[4] and got[4][0][0] == "stdout" else ""
+    check(":help norm through the stream", help_text.split("\n")[0][:7], "norm(x)")
+    statuses = [c.get("execution_count") for c in nb.cells]
+    check("execution counts", statuses, [1, 2, 3, 4, 5])
+
+
+def lecture(source_dir, tmp):
+    path = os.path.join(source_dir, "examples", "notebooks", "lecture.ipynb")
+    stored = nbformat.read(path, as_version=4)
+    fresh = nbformat.read(path, as_version=4)
+    for c in fresh.cells:
+        if c.cell_type == "code":
+            c.outputs = []
+    run(fresh, tmp)
+    n = 0
+    for i, (want, got) in enumerate(zip(stored.cells, fresh.cells)):
+        if want.cell_type != "code":
+            continue
+        n += 1
+        check(f"lecture.ipynb cell {i + 1}", outputs_of(got), outputs_of(want))
+    check("lecture.ipynb has code cells with outputs", n > 0 and all(
+        outputs_of(c) for c in stored.cells if c.cell_type == "code"), True)
+    values = [o[1] for c in fresh.cells if c.cell_type == "code" for o in outputs_of(c)]
+    check("lecture.ipynb reaches Example 1's result", "(0, (1/2, 1/√2, 1/2))" in values, True)
+    check("lecture.ipynb reaches Example 2's result", "(1, 0, 0, (3, 3, 4))" in values, True)
+
+
+def complete_and_inspect(tmp):
+    from jupyter_client.manager import start_new_kernel
+
+    km, kc = start_new_kernel(kernel_name="quatcalc")
+    try:
+        kc.execute_interactive("rotation_axis = [0, 0, 1]", timeout=30)
+        reply = kc.complete("norm(rotation_a", 15, reply=True, timeout=30)["content"]
+        check("complete a variable", (reply["matches"], reply["cursor_start"], reply["cursor_end"]),
+              (["rotation_axis"], 5, 15))
+        reply = kc.complete("√sl", 3, reply=True, timeout=30)["content"]
+        check("complete after √ (cursor in code points)", (reply["matches"], reply["cursor_start"], reply["cursor_end"]),
+              (["slerp("], 1, 3))
+        reply = kc.complete(":form", 5, reply=True, timeout=30)["content"]
+        check("complete a :command (with the space after it)", reply["matches"], [":format "])
+        reply = kc.inspect("q = slerp(a, b, t)", 6, reply=True, timeout=30)["content"]
+        check("inspect slerp under the cursor", reply["data"].get("text/plain", "").split("(")[0], "slerp")
+        reply = kc.inspect("q = slerp(norm(a), b, t)", 20, reply=True, timeout=30)["content"]
+        check("inspect the call the cursor is in", reply["data"].get("text/plain", "").split("(")[0], "slerp")
+        reply = kc.inspect("norm(rotation_axis)", 8, reply=True, timeout=30)["content"]
+        check("inspect a variable: the call around it", reply["data"].get("text/plain", "").split("(")[0], "norm")
+        reply = kc.inspect("nosuchname", 3, reply=True, timeout=30)["content"]
+        check("inspect an unknown name", reply["found"], False)
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
