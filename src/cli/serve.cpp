@@ -40,8 +40,11 @@ class RequestReader {
  public:
   explicit RequestReader(std::string_view text) : s_(text) {}
 
+  // The members read so far (the id of a request that turns out malformed after it).
+  const std::map<std::string, Field>& members() const { return members_; }
+
   std::map<std::string, Field> object() {
-    std::map<std::string, Field> members;
+    std::map<std::string, Field>& members = members_;
     blank();
     expect('{');
     blank();
@@ -212,6 +215,7 @@ class RequestReader {
 
   std::string_view s_;
   std::size_t i_ = 0;
+  std::map<std::string, Field> members_;
 };
 
 // ---- the replies ----------------------------------------------------------------------------
@@ -249,8 +253,15 @@ class Server {
   void request(const std::string& line) {
     std::string id = "null";
     int errors = 0;
+    RequestReader reader(line);
     try {
-      std::map<std::string, Field> req = RequestReader(line).object();
+      std::map<std::string, Field> req;
+      try {
+        req = reader.object();
+      } catch (const std::string&) {
+        if (auto it = reader.members().find("id"); it != reader.members().end()) id = it->second.raw;
+        throw;
+      }
       if (auto it = req.find("id"); it != req.end()) id = it->second.raw;
       if (const std::string* code = text_of(req, "code")) {
         errors = run(id, *code);

@@ -6,3 +6,7 @@ foreach(shell bash zsh fish)
                    ${QUATCALC_COMPLETION_DIR})
   set_tests_properties("completion: ${shell}" PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()
+
+# the option table against --help, the scripts and the parser
+quatcalc_unit_test(test_options SOURCES test_options.cpp LIBS quatcalc_cli quatcalc_test_support)
+add_dependencies(test_options quatcalc)

@@ -16,3 +16,7 @@ set_tests_properties("kernel: replies" PROPERTIES TIMEOUT 60
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/kernel;PYTHONDONTWRITEBYTECODE=1")
 set_tests_properties("kernel: notebooks" PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
                      ENVIRONMENT "PYDEVD_DISABLE_FILE_VALIDATION=1;PYTHONDONTWRITEBYTECODE=1")
+
+# the protocol under the kernel, through the real binary
+quatcalc_unit_test(test_serve SOURCES test_serve.cpp LIBS quatcalc_test_support)
+add_dependencies(test_serve quatcalc)

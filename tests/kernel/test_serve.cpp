@@ -1,0 +1,114 @@
+// quatcalc --serve, the protocol under the Jupyter kernel, through the real binary: one JSON
+// request a line in, the --format json objects (with "id", "latex", "rendered") and an end marker
+// per request out; variables persist; a bad line is answered and the next one still served.
+#include <catch2/catch.hpp>
+
+#include "subprocess.hpp"
+
+using qc::test::Completed;
+
+namespace {
+
+Completed serve(const std::string& requests) {
+  return qc::test::run_process(qc::test::quatcalc_path(), {"--serve"}, requests, {"NO_COLOR=1"});
+}
+
+}  // namespace
+
+TEST_CASE("serve: one reply a statement, with latex, then the end marker", "[serve]") {
+  auto r = serve(R"j({"id": 1, "code": "q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])"})j" "\n");
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out ==
+        R"j({"id": 1, "type": "vector", "text": "(1/2, 1/√2, 1/2)", "exact": true, "value": [0.5, 0.70710678118654757, 0.5], )j"
+        R"j("latex": "\\left(\\frac{1}{2}, \\frac{1}{\\sqrt{2}}, \\frac{1}{2}\\right)"})j" "\n"
+        R"j({"id": 1, "done": true, "errors": 0})j" "\n");
+}
+
+TEST_CASE("serve: errors carry line, column and the rendered caret; the statements after run", "[serve]") {
+  auto r = serve(R"j({"id": "a", "code": "1 +\n inv(0*i)\n2"})j" "\n");
+  CHECK(r.status == 0);
+  CHECK(r.out ==
+        R"j({"id": "a", "error": "the zero quaternion has no inverse", "source": "[1]", "line": 2, "column": 2, )j"
+        R"j("rendered": "[1]:2:2: error: the zero quaternion has no inverse\n inv(0*i)\n ^~~~~~~~\n"})j" "\n"
+        R"j({"id": "a", "type": "scalar", "text": "2", "exact": true, "value": 2, "latex": "2"})j" "\n"
+        R"j({"id": "a", "done": true, "errors": 1})j" "\n");
+}
+
+TEST_CASE("serve: variables and functions persist across requests; each request is a source [N]", "[serve]") {
+  auto r = serve(R"j({"id": 1, "code": "x = 3\nf(t) = t^2"})j" "\n"
+                 R"j({"id": 2, "code": "f(x) + 1"})j" "\n"
+                 R"j({"id": 3, "code": "y"})j" "\n");
+  CHECK(r.out ==
+        R"j({"id": 1, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 2, "type": "scalar", "text": "10", "exact": true, "value": 10, "latex": "10"})j" "\n"
+        R"j({"id": 2, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 3, "error": "unknown variable 'y'", "source": "[3]", "line": 1, "column": 1, )j"
+        R"j("rendered": "[3]:1:1: error: unknown variable 'y'\ny\n^\n"})j" "\n"
+        R"j({"id": 3, "done": true, "errors": 1})j" "\n");
+}
+
+TEST_CASE("serve: completion counts code points, as Jupyter does", "[serve]") {
+  auto r = serve(R"j({"id": 1, "code": "rotation_axis = [0, 0, 1]"})j" "\n"
+                 R"j({"id": 2, "complete": "√rotation_a", "cursor": 11})j" "\n"
+                 R"j({"id": 3, "complete": "x = 1\nsle", "cursor": 9})j" "\n"
+                 R"j({"id": 4, "complete": ":nota"})j" "\n");
+  CHECK(r.out ==
+        R"j({"id": 1, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 2, "matches": ["rotation_axis"], "cursor_start": 1, "cursor_end": 11})j" "\n"
+        R"j({"id": 2, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 3, "matches": ["slerp("], "cursor_start": 6, "cursor_end": 9})j" "\n"
+        R"j({"id": 3, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 4, "matches": [":notation "], "cursor_start": 0, "cursor_end": 5})j" "\n"
+        R"j({"id": 4, "done": true, "errors": 0})j" "\n");
+}
+
+TEST_CASE("serve: inspect is :help NAME", "[serve]") {
+  auto r = serve(R"j({"id": 1, "inspect": "norm"})j" "\n" R"j({"id": 2, "inspect": "nosuch"})j" "\n");
+  CHECK(r.out.rfind(R"j({"id": 1, "found": true, "help": "norm()j", 0) == 0);
+  CHECK(r.out.find(R"j({"id": 2, "found": false, "help": ""})j" "\n" R"j({"id": 2, "done": true, "errors": 0})j") !=
+        std::string::npos);
+}
+
+TEST_CASE("serve: a bad line is answered and the next one served", "[serve][robust]") {
+  auto r = serve("not json\n"
+                 R"j({"id": 7})j" "\n"
+                 R"j({"id": 8, "code": 5})j" "\n"
+                 R"j({"id": 9, "code": "1"} trailing)j" "\n"
+                 R"j({"id": 10, "code": "\ud800"})j" "\n" +
+                 std::string(10000, '[') + "\n"
+                 "\n"
+                 R"j({"id": 11, "code": "\u221a2 \/ 2"})j" "\n");
+  CHECK(r.status == 0);
+  CHECK(r.out ==
+        R"j({"id": null, "error": "the request is not one JSON object: expected '{' at byte 1"})j" "\n"
+        R"j({"id": null, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 7, "error": "the request has none of \"code\", \"complete\" and \"inspect\" as a string"})j" "\n"
+        R"j({"id": 7, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 8, "error": "\"code\" must be a string"})j" "\n"
+        R"j({"id": 8, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 9, "error": "the request is not one JSON object: text after the object at byte 24"})j" "\n"
+        R"j({"id": 9, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 10, "error": "the request is not one JSON object: a lone surrogate at byte 27"})j" "\n"
+        R"j({"id": 10, "done": true, "errors": 1})j" "\n"
+        R"j({"id": null, "error": "the request is not one JSON object: expected '{' at byte 1"})j" "\n"
+        R"j({"id": null, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 11, "type": "scalar", "text": "1/√2", "exact": true, "value": 0.70710678118654757, "latex": "\\frac{1}{\\sqrt{2}}"})j" "\n"
+        R"j({"id": 11, "done": true, "errors": 0})j" "\n");
+}
+
+TEST_CASE("serve: :format cannot turn the answers into text", "[serve]") {
+  auto r = serve(R"j({"id": 1, "code": ":format ascii\n√2\n:help"})j" "\n");
+  CHECK(r.out.rfind(R"j({"id": 1, "type": "scalar", "text": "√2", "exact": true, "value": 1.4142135623730951, "latex": "\\sqrt{2}"})j" "\n"
+                    R"j({"id": 1, "text": )j", 0) == 0);
+}
+
+TEST_CASE("serve: the options of a run apply, and -e or FILE is a usage error", "[serve]") {
+  auto r = qc::test::run_process(qc::test::quatcalc_path(), {"--serve", "--notation", "sum"},
+                                 R"j({"id": 1, "code": "rot([0, 0, 1], π/2)"})j" "\n");
+  CHECK(r.out.rfind(R"j({"id": 1, "type": "quaternion", "text": "1/√2 + 1/√2 k", )j", 0) == 0);
+  r = qc::test::run_process(qc::test::quatcalc_path(), {"--serve", "-e", "1"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("--serve reads its requests from standard input") != std::string::npos);
+}
