@@ -6,3 +6,12 @@ add_executable(bench_measure measure.cpp)
 
 add_executable(bench_budget bench_budget.cpp)
 target_link_libraries(bench_budget PRIVATE quatcalc_algebra quatcalc_print)
+
+# The start-up floor (bench/startup): an empty main() that loads what quatcalc loads.
+add_executable(bench_startup_floor startup_floor.cpp)
+target_link_libraries(bench_startup_floor PRIVATE -Wl,--no-as-needed ${CALCIUM_LIBRARY} ${ANTIC_LIBRARY} ${ARB_LIBRARY}
+                      ${FLINT_LIBRARY} ${GMP_LIBRARY} ${READLINE_LIBRARY})
+# ... and the same without GNU readline (which only the interactive session uses): the FLINT stack alone.
+add_executable(bench_startup_floor_core startup_floor.cpp)
+target_link_libraries(bench_startup_floor_core PRIVATE -Wl,--no-as-needed ${CALCIUM_LIBRARY} ${ANTIC_LIBRARY}
+                      ${ARB_LIBRARY} ${FLINT_LIBRARY} ${GMP_LIBRARY})
