@@ -112,29 +112,35 @@ class QuatcalcKernel(Kernel):
     def _stream(self, name, text):
         self.send_response(self.iopub_socket, "stream", {"name": name, "text": text})
 
+    def _show(self, kind, reply):
+        """Sends one reply of a code request to the front end; returns its error content if it is
+        an error."""
+        if kind in ("value", "named"):
+            data = value_bundle(reply) if kind == "value" else named_bundle(reply)
+            self.send_response(self.iopub_socket, "display_data", {"data": data, "metadata": {}})
+        elif kind == "text":
+            self._stream("stdout", reply["text"])
+        elif kind == "error":
+            content = error_content(reply)
+            self.send_response(self.iopub_socket, "error", content)
+            return content
+        elif kind in ("warning", "note"):
+            self._stream("stderr", reply.get("rendered") or f"{kind}: {reply[kind]}\n")
+        return None
+
     def do_execute(self, code, silent, store_history=True, user_expressions=None, allow_stdin=False):
-        first_error = None
+        errors = []
         try:
             for kind, reply in self._requests(code=code):
-                if kind == "done" or silent:
-                    continue
-                if kind in ("value", "named"):
-                    data = value_bundle(reply) if kind == "value" else named_bundle(reply)
-                    self.send_response(self.iopub_socket, "display_data", {"data": data, "metadata": {}})
-                elif kind == "text":
-                    self._stream("stdout", reply["text"])
-                elif kind == "error":
-                    content = error_content(reply)
-                    first_error = first_error or content
-                    self.send_response(self.iopub_socket, "error", content)
-                elif kind in ("warning", "note"):
-                    self._stream("stderr", reply.get("rendered") or f"{kind}: {reply[kind]}\n")
+                if kind != "done" and not silent:
+                    errors.append(self._show(kind, reply))
         except KeyboardInterrupt:
+            # quatcalc stops the request at its next step ("interrupted"); its last replies follow
             self.engine.interrupt()
-            # the statement running fails with "interrupted"; the rest of the replies are read
-            for _ in self._drain():
-                pass
-            first_error = first_error or {"ename": "interrupted", "evalue": "interrupted", "traceback": []}
+            for reply in self._drain():
+                if not silent:
+                    errors.append(self._show(classify(reply), reply))
+            errors.append({"ename": "interrupted", "evalue": "interrupted", "traceback": ["interrupted"]})
         except EOFError:
             content = {
                 "ename": "quatcalc stopped",
@@ -142,19 +148,23 @@ class QuatcalcKernel(Kernel):
                 "traceback": ["quatcalc stopped; it is started again, without the session's variables"],
             }
             self.send_response(self.iopub_socket, "error", content)
-            first_error = first_error or content
+            errors.append(content)
             self.engine.start()
-        if first_error is not None:
-            return {"status": "error", "execution_count": self.execution_count, **first_error}
+        errors = [e for e in errors if e is not None]
+        if errors:
+            return {"status": "error", "execution_count": self.execution_count, **errors[0]}
         return {"status": "ok", "execution_count": self.execution_count, "payload": [], "user_expressions": {}}
 
     def _drain(self):
+        """The rest of the current request's replies, after an interrupt."""
         while True:
             line = self.engine.process.stdout.readline()
             if not line:
                 return
             reply = json.loads(line)
-            if reply.get("done") and reply.get("id") == self.engine.next_id:
+            if reply.get("id") != self.engine.next_id:
+                continue
+            if reply.get("done"):
                 return
             yield reply
 

@@ -15,8 +15,9 @@
 //
 // and after each request's replies its end marker {"id": ID, "done": true, "errors": N}. ID is
 // echoed as it was written (a number or a string). A line that is no such request gets an error
-// reply and its end marker, and the next line is read. SIGINT stops the statement running (it
-// fails with "interrupted") and the session goes on. The man page's OUTPUT FORMATS has all this.
+// reply and its end marker, and the next line is read. SIGINT stops the request as Ctrl-C stops
+// a REPL entry (the statement running fails with "interrupted", the rest do not run) and the
+// session goes on with the next request. The man page's OUTPUT FORMATS has all this.
 #pragma once
 
 #include "lang/eval/session.hpp"

@@ -159,9 +159,45 @@ def complete_and_inspect(tmp):
         check("inspect a variable: the call around it", reply["data"].get("text/plain", "").split("(")[0], "norm")
         reply = kc.inspect("nosuchname", 3, reply=True, timeout=30)["content"]
         check("inspect an unknown name", reply["found"], False)
+        interrupt(km, kc)
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
+
+
+# f21(x) sums 2^21 copies of x through user functions: seconds of work, well inside the step limit
+SLOW = "\n".join(["f0(x) = x"] + [f"f{n}(x) = f{n - 1}(x) + f{n - 1}(x)" for n in range(1, 22)]
+                 + ["f21(rot([1, 2, 3], 1))", "after = 1"])
+
+
+def interrupt(km, kc):
+    """Jupyter's interrupt stops the running cell with quatcalc's "interrupted" at its statement;
+    the statements after it do not run, and the session keeps its variables."""
+    import time
+
+    outputs = []
+    msg_id = kc.execute(SLOW)
+    time.sleep(1.0)
+    km.interrupt_kernel()
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        msg = kc.get_iopub_msg(timeout=30)
+        if msg["parent_header"].get("msg_id") != msg_id:
+            continue
+        if msg["msg_type"] == "error":
+            outputs.append((msg["content"]["evalue"], msg["content"]["traceback"][0]))
+        if msg["msg_type"] == "status" and msg["content"]["execution_state"] == "idle":
+            break
+    reply = kc.get_shell_msg(timeout=30)
+    while reply["parent_header"].get("msg_id") != msg_id:
+        reply = kc.get_shell_msg(timeout=30)
+    reply = reply["content"]
+    check("an interrupted cell fails", reply["status"], "error")
+    check("the interrupted statement", outputs[:1], [("interrupted", "[2]:23:1: error: interrupted")])
+    values = []
+    kc.execute_interactive("rotation_axis\nafter", timeout=30, output_hook=lambda m: values.append(
+        m["content"]["data"]["text/plain"]) if m["msg_type"] == "display_data" else None)
+    check("after the interrupt: the variables kept, the statement after it not run", values, ["(0, 0, 1)"])
 
 
 if __name__ == "__main__":
