@@ -53,6 +53,15 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL quatcalc jupyter)
+# An install rule of a component that no package takes (one made before the top-level
+# CMAKE_INSTALL_DEFAULT_COMPONENT_NAME, in a subdirectory, lands in "Unspecified") would be left
+# out of the packages without a word: stop here instead.
+get_cmake_property(quatcalc_components COMPONENTS)
+list(REMOVE_ITEM quatcalc_components ${CPACK_COMPONENTS_ALL})
+if(quatcalc_components)
+  message(FATAL_ERROR "quatcalc: install rules of component(s) ${quatcalc_components} go into no Debian package; "
+                      "give them COMPONENT quatcalc (or jupyter)")
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION math)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
