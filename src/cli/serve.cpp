@@ -337,21 +337,34 @@ class Server {
     // wrote with the id in front and `extra` members at the end.
     template <class Write>
     void forward(Write write, const std::string& extra) {
-      char* buffer = nullptr;
-      std::size_t size = 0;
-      std::FILE* memory = open_memstream(&buffer, &size);
-      if (memory == nullptr) throw std::bad_alloc();
-      lang::Settings& settings = server_.session_.settings;
-      const lang::OutputFormat format = settings.format;
-      settings.format = lang::OutputFormat::json;  // whatever :format said, the protocol is JSON
+      std::string lines;
       {
+        char* buffer = nullptr;
+        std::size_t size = 0;
+        std::FILE* memory = open_memstream(&buffer, &size);
+        if (memory == nullptr) throw std::bad_alloc();
+        // closed and freed however `write` ends; what it wrote is kept
+        struct Memory {
+          std::FILE* file;
+          char*& buffer;
+          std::size_t& size;
+          std::string& into;
+          ~Memory() {
+            std::fclose(file);
+            if (buffer != nullptr) into.assign(buffer, size);
+            std::free(buffer);
+          }
+        } guard{memory, buffer, size, lines};
+        // whatever :format said, the protocol is JSON; the user's format is back afterwards
+        struct JsonFor {
+          lang::Settings& settings;
+          lang::OutputFormat saved;
+          explicit JsonFor(lang::Settings& s) : settings(s), saved(s.format) { settings.format = lang::OutputFormat::json; }
+          ~JsonFor() { settings.format = saved; }
+        } json(server_.session_.settings);
         print::StreamOutput out(server_.session_, memory, memory, false);
         write(out);
       }
-      settings.format = format;
-      std::fclose(memory);
-      std::string lines(buffer, size);
-      std::free(buffer);
       std::size_t from = 0;
       while (from < lines.size()) {
         std::size_t nl = lines.find('\n', from);
