@@ -11,6 +11,12 @@
 # The version is project(VERSION). The documentation Debian requires (copyright, changelog.gz)
 # and the gzipped manual pages are made at build time into ${PROJECT_BINARY_DIR}/packaging;
 # tests/package builds both packages, runs lintian on them and installs them with dpkg.
+#
+# lintian 2.116 (Debian 12) reports no error and no warning on either package. Below warnings, at
+# info level (lintian -I), it notes for quatcalc hardening-no-bindnow and
+# hardening-no-fortify-functions (the Release build is not compiled with dpkg-buildflags'
+# hardening flags; that is the project's compile options' call, not the package's) and, pedantic,
+# binary-has-unneeded-section .comment.
 
 set(QUATCALC_MAINTAINER "quatcalc developers <quatcalc@example.org>" CACHE STRING
     "The Maintainer field of the Debian packages")
