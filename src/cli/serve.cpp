@@ -133,12 +133,32 @@ class RequestReader {
     } else if (c == 'n') {
       literal("null");
     } else if (c == '-' || (c >= '0' && c <= '9')) {
-      std::size_t from = i_;
-      if (peek() == '-') ++i_;
-      while (std::strchr("0123456789.eE+-", peek()) != nullptr && peek() != '\0') ++i_;
-      if (i_ == from + (s_[from] == '-' ? 1 : 0)) fail("a number without digits");
+      number();
     } else {
       fail("unexpected character");
+    }
+  }
+
+  // -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, so that an id echoed as written is JSON
+  void number() {
+    auto digits = [&] {
+      std::size_t from = i_;
+      while (peek() >= '0' && peek() <= '9') ++i_;
+      if (i_ == from) fail("a malformed number");
+    };
+    if (peek() == '-') ++i_;
+    if (peek() == '0')
+      ++i_;
+    else
+      digits();
+    if (peek() == '.') {
+      ++i_;
+      digits();
+    }
+    if (peek() == 'e' || peek() == 'E') {
+      ++i_;
+      if (peek() == '+' || peek() == '-') ++i_;
+      digits();
     }
   }
 

@@ -97,6 +97,23 @@ TEST_CASE("serve: a bad line is answered and the next one served", "[serve][robu
         R"j({"id": 11, "done": true, "errors": 0})j" "\n");
 }
 
+TEST_CASE("serve: an id is echoed as written, and only a JSON value is one", "[serve][robust]") {
+  auto r = serve(R"j({"id": -1.5e+3, "complete": "zzz"})j" "\n"
+                 R"j({"id": 1-2, "code": "1"})j" "\n"
+                 R"j({"id": 01, "code": "1"})j" "\n"
+                 R"j({"id": [1, {"a": "}"}], "complete": "zzz"})j" "\n");
+  CHECK(r.out ==
+        R"j({"id": -1.5e+3, "matches": [], "cursor_start": 0, "cursor_end": 3})j" "\n"
+        R"j({"id": -1.5e+3, "done": true, "errors": 0})j" "\n"
+        // the id read before the fault is kept: 1 of 1-2, 0 of 01
+        R"j({"id": 1, "error": "the request is not one JSON object: expected '}' at byte 9"})j" "\n"
+        R"j({"id": 1, "done": true, "errors": 1})j" "\n"
+        R"j({"id": 0, "error": "the request is not one JSON object: expected '}' at byte 9"})j" "\n"
+        R"j({"id": 0, "done": true, "errors": 1})j" "\n"
+        R"j({"id": [1, {"a": "}"}], "matches": [], "cursor_start": 0, "cursor_end": 3})j" "\n"
+        R"j({"id": [1, {"a": "}"}], "done": true, "errors": 0})j" "\n");
+}
+
 TEST_CASE("serve: :format cannot turn the answers into text", "[serve]") {
   auto r = serve(R"j({"id": 1, "code": ":format ascii\n√2\n:help"})j" "\n");
   CHECK(r.out.rfind(R"j({"id": 1, "type": "scalar", "text": "√2", "exact": true, "value": 1.4142135623730951, "latex": "\\sqrt{2}"})j" "\n"
