@@ -1,5 +1,6 @@
-// Option parsing and dispatch. Usage errors (CLI11's own codes are 100–127) all exit 2; --
-// ends the options, so a file named like an option can still be run.
+// Option parsing and dispatch: CLI11 set up from the option table (cli/options.hpp), then
+// --completion, --serve, -e strings, FILEs, stdin or the REPL. Usage errors (CLI11's own codes
+// are 100–127) all exit 2; -- ends the options, so a file named like an option can still be run.
 #include "cli/cli.hpp"
 
 #include <fcntl.h>
@@ -28,7 +29,6 @@ namespace {
 
 constexpr int k_exit_usage = 2;  // also a FILE that cannot be read, or output that cannot be written
 constexpr const char* k_version = QUATCALC_VERSION;  // from CMake's project(VERSION)
-
 
 // Colour only on a terminal, and never when NO_COLOR is set to anything but the empty string
 // (no-color.org).
