@@ -113,6 +113,15 @@ struct Command {
   std::vector<diag::Span> arg_spans;
 };
 
+// sym a b θ, sym v u : vector: declares symbols (a scalar each, or a vector, quaternion or dual
+// quaternion of symbols, by the word after ':', which the parser does not check).
+struct SymDecl {
+  std::vector<std::string> names;
+  std::vector<diag::Span> name_spans;
+  std::string kind;  // empty for scalars
+  diag::Span kind_span;
+};
+
 // A statement that failed to parse, kept in its place so later statements still run in order.
 struct Invalid {
   diag::Diagnostic diagnostic;
@@ -120,7 +129,7 @@ struct Invalid {
 
 struct Stmt {
   diag::Span span;
-  std::variant<ExprStmt, Assign, FunctionDef, Command, Invalid> node;
+  std::variant<ExprStmt, Assign, FunctionDef, Command, SymDecl, Invalid> node;
 };
 
 }  // namespace qc::lang

@@ -91,6 +91,12 @@ std::string dump(const Stmt& stmt) {
                           for (const std::string& a : s.args) out += ' ' + a;
                           return out + ')';
                         },
+                        [](const SymDecl& s) {
+                          std::string out = "(sym";
+                          for (const std::string& n : s.names) out += ' ' + n;
+                          if (!s.kind.empty()) out += " : " + s.kind;
+                          return out + ')';
+                        },
                         [](const Invalid& s) { return "(error " + quoted(s.diagnostic.message) + ')'; },
                     },
                     stmt.node);

@@ -156,10 +156,15 @@ class Parser {
   }
 
   Stmt statement() {
-    // grammar: statement ::= command | function_def | assignment | expression
+    // grammar: statement ::= command | sym_declaration | function_def | assignment | expression
     // The lexer has made a ':' at the start of a statement a command's, with words after it.
     const Token& first = peek();
     if (first.kind == TokenKind::colon) return command();
+    // `sym` followed by a name (two names side by side are nothing else): `sym = 2` is still an
+    // assignment and sym(x) a call
+    if (first.kind == TokenKind::identifier && first.text == "sym" &&
+        tokens_.at(pos_ + 1).kind == TokenKind::identifier)
+      return sym_declaration();
     if (first.kind == TokenKind::identifier) {
       if (function_def_ahead()) return function_def();
       if (tokens_.at(pos_ + 1).kind == TokenKind::equals) return assignment();
@@ -182,6 +187,26 @@ class Parser {
       command.arg_spans.push_back(word.span);
     }
     return {join(colon.span, previous_->span), std::move(command)};
+  }
+
+  Stmt sym_declaration() {
+    // grammar: sym_declaration ::= 'sym' identifier { identifier } [ ':' identifier ]
+    const Token& keyword = advance();
+    SymDecl decl;
+    while (peek().kind == TokenKind::identifier) {
+      const Token& name = advance();
+      decl.names.emplace_back(name.text);
+      decl.name_spans.push_back(name.span);
+    }
+    if (peek().kind == TokenKind::colon) {
+      advance();
+      const Token& kind = peek();
+      if (kind.kind != TokenKind::identifier) expected("a kind after ':' (vector, quaternion or dual)", kind);
+      advance();
+      decl.kind = std::string(kind.text);
+      decl.kind_span = kind.span;
+    }
+    return {join(keyword.span, previous_->span), std::move(decl)};
   }
 
   // Whether the statement is a name, '(', parameter names, ')' and '=': f(x) alone is a call, so

@@ -28,6 +28,7 @@ inline AnyPointer flint_calloc_any(std::size_t n, std::size_t size) { return {fl
 #include <calcium/fexpr.h>
 #include <calcium/fexpr_builtin.h>
 #include <calcium/qqbar.h>
+#include <calcium/fmpz_mpoly_q.h>
 #undef flint_malloc
 #undef flint_realloc
 #undef flint_calloc

@@ -24,6 +24,8 @@ struct Form {
               // radical form Calcium finds
     sin,      // sin(args[0]), likewise (the lecture's sin θ/2)
     decimal,  // text: a decimal numeral (may start with '-'); approximate says it is rounded
+    symbol,   // text: a symbol's name as declared (θ, v, q); args[0], if any, its integer
+              // subscript (v₁). A form with a symbol in it prints as an expression in symbols.
   };
   Kind kind = Kind::integer;
   std::string text;

@@ -26,6 +26,7 @@
 #include <flint/ulong_extras.h>
 
 #include "number/calcium_access.hpp"
+#include "number/symbolic.hpp"
 
 static_assert(sizeof(ca_struct) <= 48, "Number's opaque storage must hold a ca_struct");
 static_assert(sizeof(arb_struct) <= 48, "Number's opaque storage must hold an arb_struct");
@@ -187,7 +188,7 @@ void embed_trig(ca_t out, const ca_struct* x, long n, long l, Context& c) {
 double field_degree(const ca_struct* a) { return union_degree(a, a); }
 
 long trig_order(const Number& x) {
-  if (!x.is_exact()) return 0;
+  if (!x.is_exact() || x.is_symbolic()) return 0;
   const ca_struct* v = Inspector::ca(x);
   ca_ctx_struct* ctx = ctx_of(x);
   if (!ca_is_nf_elem(v, ctx)) return 0;
@@ -202,6 +203,7 @@ void trig_value(ca_t out, Context& ctx, long k, long n) {
 }
 
 void to_ball(arb_t out, const Number& x, slong bits) {
+  if (x.is_symbolic()) needs_numbers(x);
   if (!x.is_exact()) {
     arb_set(out, Inspector::ball(x));
     return;
@@ -282,6 +284,7 @@ Context::Context() {
   ca_ctx_set_option(ctx, CA_OPT_QQBAR_DEG_LIMIT, 120);
   ctx_ = ctx;
   trig_ = new TrigFields(ctx);
+  symbols_ = new Symbols;
   // Q(√2) = Q(cos(π/4)) and Q(√3) = Q(cos(π/6)), however a value got there (√2 from normalising
   // an axis, say), mix with the other fields of trigonometry by rewriting rather than by search.
   trig_->generator(4);
@@ -291,6 +294,7 @@ Context::Context() {
 
 Context::~Context() {
   auto* ctx = static_cast<ca_ctx_struct*>(ctx_);
+  delete symbols_;  // its polynomials hold Numbers of this context
   delete trig_;
   ca_ctx_clear(ctx);
   delete ctx;
@@ -318,6 +322,8 @@ void Number::release() {
   if (ctx_ != nullptr) {
     if (kind_ == Kind::exact)
       ca_clear(static_cast<ca_struct*>(ca()), raw(*ctx_));
+    else if (kind_ == Kind::symbolic)
+      SymbolicAccess::release(*this);
     else
       arb_clear(Inspector::ball(*this));
   }
@@ -326,7 +332,11 @@ void Number::release() {
 
 Number::Number(const Number& other) : ctx_(nullptr), kind_(other.kind_) {
   if (other.ctx_ == nullptr) return;
-  if (other.kind_ == Kind::exact) {
+  if (other.kind_ == Kind::symbolic) {
+    ctx_ = other.ctx_;
+    std::memcpy(storage_, other.storage_, sizeof storage_);
+    SymbolicAccess::retain(*this);
+  } else if (other.kind_ == Kind::exact) {
     init_exact(*other.ctx_);
     ca_set(static_cast<ca_struct*>(ca()), Inspector::ca(other), raw(*ctx_));
   } else {
@@ -343,7 +353,7 @@ Number::Number(Number&& other) noexcept : ctx_(other.ctx_), kind_(other.kind_) {
 
 Number& Number::operator=(const Number& other) {
   if (this == &other) return *this;
-  if (ctx_ != nullptr && other.ctx_ == ctx_ && other.kind_ == kind_) {
+  if (ctx_ != nullptr && other.ctx_ == ctx_ && other.kind_ == kind_ && kind_ != Kind::symbolic) {
     if (kind_ == Kind::exact)
       ca_set(static_cast<ca_struct*>(ca()), Inspector::ca(other), raw(*ctx_));
     else
@@ -526,6 +536,7 @@ Number& Number::combine(const Number& rhs, ExactOp exact, BallOp ball) {
 }
 
 Number Number::operator-() const {
+  if (kind_ == Kind::symbolic) return symbolic_neg(*this);
   Number out(*this);
   if (out.kind_ == Kind::exact)
     ca_neg(Inspector::ca(out), Inspector::ca(out), raw(context()));
@@ -535,11 +546,13 @@ Number Number::operator-() const {
 }
 
 Number& Number::operator+=(const Number& rhs) {
+  if (kind_ == Kind::symbolic || rhs.kind_ == Kind::symbolic) return *this = symbolic_add(*this, rhs, false);
   return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_add(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_add(r, a, b, p); });
 }
 
 Number& Number::operator-=(const Number& rhs) {
+  if (kind_ == Kind::symbolic || rhs.kind_ == Kind::symbolic) return *this = symbolic_add(*this, rhs, true);
   return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_sub(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_sub(r, a, b, p); });
 }
@@ -548,6 +561,7 @@ Number& Number::operator*=(const Number& rhs) {
   // 0·x = 0 exactly for every finite x, ball or not: a zero axis component of a rotation stays 0.
   if (is_exact() && is_zero()) return *this;
   if (rhs.is_exact() && rhs.is_zero()) return *this = rhs;
+  if (kind_ == Kind::symbolic || rhs.kind_ == Kind::symbolic) return *this = symbolic_mul(*this, rhs);
   return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_mul(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_mul(r, a, b, p); });
 }
@@ -558,6 +572,7 @@ Number& Number::operator/=(const Number& rhs) {
                                      : "division by zero (the divisor is 0 to within the working precision)");
   }
   if (is_exact() && is_zero()) return *this;
+  if (kind_ == Kind::symbolic || rhs.kind_ == Kind::symbolic) return *this = symbolic_div(*this, rhs);
   return combine(rhs, [](ca_struct* a, const ca_struct* b, ca_ctx_struct* c) { ca_div(a, a, b, c); },
                  [](arb_t r, const arb_t a, const arb_t b, slong p) { arb_div(r, a, b, p); });
 }
@@ -565,6 +580,7 @@ Number& Number::operator/=(const Number& rhs) {
 // ---- comparison ----
 
 int Number::sign() const {
+  if (kind_ == Kind::symbolic) needs_numbers(*this);
   if (kind_ == Kind::approximate) {
     const arb_struct* b = Inspector::ball(*this);
     return arb_is_positive(b) ? 1 : arb_is_negative(b) ? -1 : 0;
@@ -594,6 +610,7 @@ int Number::sign() const {
 }
 
 bool Number::is_zero() const {
+  if (kind_ == Kind::symbolic) return false;  // a symbolic value that reduces to a constant is a number
   if (kind_ == Kind::approximate) return arb_contains_zero(Inspector::ball(*this));
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -605,6 +622,7 @@ bool Number::is_zero() const {
 }
 
 bool Number::is_one() const {
+  if (kind_ == Kind::symbolic) return false;
   if (kind_ == Kind::approximate) return arb_contains_si(Inspector::ball(*this), 1);
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -613,7 +631,16 @@ bool Number::is_one() const {
   return compare(*this, one()) == 0;
 }
 
+bool operator==(const Number& a, const Number& b) {
+  if (a.is_symbolic() || b.is_symbolic()) return symbolic_equal(a, b);
+  return compare(a, b) == 0;
+}
+
 int compare(const Number& a, const Number& b) {
+  if (a.is_symbolic() || b.is_symbolic()) {
+    if (symbolic_equal(a, b)) return 0;
+    needs_numbers(a.is_symbolic() ? a : b);
+  }
   if (a.is_exact() && b.is_exact()) {
     ca_ctx_struct* ctx = ctx_of(a);
     const ca_struct* x = Inspector::ca(a);
@@ -624,7 +651,7 @@ int compare(const Number& a, const Number& b) {
 }
 
 bool Number::is_rational() const {
-  if (kind_ != Kind::exact) return false;
+  if (kind_ != Kind::exact) return false;  // a ball, or symbolic
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
   if (ca_is_qq_elem(x, ctx)) return true;
@@ -645,6 +672,7 @@ bool Number::to_long(long& out) const {
 }
 
 double Number::to_double() const {
+  if (kind_ == Kind::symbolic) needs_numbers(*this);
   if (kind_ == Kind::approximate) return ball_to_double(Inspector::ball(*this));
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -661,6 +689,7 @@ double Number::to_double() const {
 }
 
 Number Number::to_approximate() const {
+  if (kind_ == Kind::symbolic) needs_numbers(*this);
   Context& ctx = context();
   if (kind_ == Kind::approximate) return *this;
   Arb ball;
@@ -710,6 +739,7 @@ bool get_algebraic(const Number& x, Qqbar& out, double max_degree) {
 }  // namespace
 
 Number sqrt(const Number& x) {
+  if (x.is_symbolic()) return symbolic_sqrt(x);
   int s = x.sign();
   if (s < 0) throw NumberError("square root of a negative number");
   if (s == 0 && x.is_exact()) return x.zero();
@@ -737,11 +767,13 @@ Number sqrt(const Number& x) {
 Number abs(const Number& x) { return x.sign() < 0 ? -x : x; }
 
 Number exp(const Number& x) {
+  if (x.is_symbolic()) needs_numbers(x);
   if (x.is_exact() && x.is_zero()) return x.one();
   return ball_function(x, [](arb_t r, const arb_t a, slong p) { arb_exp(r, a, p); });
 }
 
 Number log(const Number& x) {
+  if (x.is_symbolic()) needs_numbers(x);
   if (x.sign() <= 0) throw NumberError("log needs a positive argument");
   if (x.is_exact() && x.is_one()) return x.zero();
   return ball_function(x, [](arb_t r, const arb_t a, slong p) { arb_log(r, a, p); });
@@ -800,6 +832,10 @@ bool exact_trig(Number& out, Context& ctx, Trig which, slong p, long q) {
 }
 
 Number trig(const Number& x, Trig which) {
+  if (x.is_symbolic()) {
+    if (which == Trig::tan) needs_numbers(x);
+    return symbolic_trig(x, which == Trig::sin);
+  }
   if (x.is_exact()) {
     Fmpq r;
     slong p;
@@ -874,6 +910,7 @@ namespace {
 // degree or in a field of exact trigonometry; otherwise a ball.
 template <typename ArbFn>
 Number inverse_trig(const Number& x, int (*pi_fraction)(slong*, ulong*, const qqbar_t), Trig which, ArbFn in_balls) {
+  if (x.is_symbolic()) needs_numbers(x);
   if (x.is_exact()) {
     Context& ctx = x.context();
     Fmpq angle;
@@ -941,6 +978,7 @@ Number atan2(const Number& y, const Number& x) {
 }
 
 Number pow(const Number& x, long n) {
+  if (x.is_symbolic()) return symbolic_pow(x, n);
   Context& ctx = x.context();
   if (n < 0 && x.is_zero()) throw NumberError("division by zero (0 to a negative power)");
   auto in_balls = [n](arb_t out, const arb_t a, slong prec) {
@@ -980,6 +1018,7 @@ Number pow(const Number& x, long n) {
 }
 
 Number pow(const Number& x, const Number& y) {
+  if (y.is_symbolic()) needs_numbers(y);
   Context& ctx = x.context();
   long n;
   if (y.to_long(n)) return pow(x, n);

@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "number/form.hpp"
@@ -30,6 +31,20 @@ class NumberError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// An operation that needs a number (a sign, a branch, a decimal) met a symbol: "needs numbers: q₀
+// is a symbol". The evaluator puts the name of what needed it in front ("euler needs numbers: …").
+class SymbolicError : public NumberError {
+ public:
+  explicit SymbolicError(std::string detail) : NumberError("this " + detail), detail_(std::move(detail)) {}
+  // "needs numbers: q₀ is a symbol", to follow the name of what needed it
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string detail_;
+};
+
+struct Symbols;  // symbolic.hpp: the symbols of a context, their atoms and the relations among them
 
 struct Limits {
   // The budget: the largest degree of a number field that exact arithmetic works in (an estimate
@@ -67,6 +82,7 @@ class Context {
   // The ca_ctx_struct*, for number/*.cpp only.
   void* raw() const { return ctx_; }
   TrigFields& trig_fields() const { return *trig_; }
+  Symbols& symbols() const { return *symbols_; }
 
   Limits limits;
   // How many zero tests the exact engine could not decide and that were decided from a 4096-bit
@@ -82,6 +98,7 @@ class Context {
  private:
   void* ctx_;
   TrigFields* trig_;
+  Symbols* symbols_;
   long precision_ = 0;
 };
 
@@ -106,8 +123,16 @@ class Number {
   // A ball of radius zero at the double's value.
   static Number approximate(Context& ctx, double value);
 
+  // A symbol declared by `sym NAME` (the same symbol each time for one name in one context): the
+  // polynomial NAME. `subscript` is a decimal index written below the name (v₁), or empty.
+  static Number symbol(Context& ctx, std::string_view name, std::string_view subscript = {});
+
   bool empty() const { return ctx_ == nullptr; }
-  bool is_exact() const { return kind_ == Kind::exact; }
+  // Exact numbers and symbolic values (whose coefficients are exact) are exact; balls are not.
+  bool is_exact() const { return kind_ != Kind::approximate; }
+  // A value with symbols in it: a polynomial in the symbols, or a fraction of two, with exact
+  // coefficients (symbolic.hpp). A symbolic result free of symbols is an exact number again.
+  bool is_symbolic() const { return kind_ == Kind::symbolic; }
   Context& context() const;
 
   // The same number in the same kind of context, zero and one.
@@ -132,7 +157,9 @@ class Number {
   bool is_one() const;
   // Exact comparison of exact values; with an approximate operand, the sign of the difference.
   friend int compare(const Number& a, const Number& b);
-  friend bool operator==(const Number& a, const Number& b) { return compare(a, b) == 0; }
+  // Equality: of numbers, compare(a, b) == 0; of symbolic values, identity as rational functions
+  // (modulo the relations in force: cos² + sin² = 1, (√x)² = x, the :assume'd norms).
+  friend bool operator==(const Number& a, const Number& b);
 
   // True when the value is an exact rational; then num/den give it (for small values).
   bool is_rational() const;
@@ -169,7 +196,7 @@ class Number {
   friend Number pow(const Number& x, long n);
 
  private:
-  enum class Kind : std::uint8_t { exact, approximate };
+  enum class Kind : std::uint8_t { exact, approximate, symbolic };
   void* ca() { return storage_; }
   const void* ca() const { return storage_; }
   void init_exact(Context& ctx);
@@ -181,10 +208,12 @@ class Number {
 
   Context* ctx_ = nullptr;
   Kind kind_ = Kind::exact;
-  // A ca_struct (40 bytes) or an arb_struct (48 bytes), by kind_.
+  // A ca_struct (40 bytes), an arb_struct (48 bytes) or a pointer to a shared, immutable
+  // symbolic value (symbolic.hpp), by kind_.
   alignas(8) unsigned char storage_[48];
 
   friend class Inspector;
+  friend class SymbolicAccess;
 };
 
 // The forms of a tuple's components, written alike: a component that is a rational multiple of an
@@ -208,6 +237,29 @@ Number exp(const Number& x);
 Number log(const Number& x);
 Number pow(const Number& x, const Number& y);
 Number pow(const Number& x, long n);
+bool operator==(const Number& a, const Number& b);
+
+// ---- symbolic values (symbolic.cpp) ----
+
+// x with each symbol of `bindings` (pairs of a symbol and its value) replaced, and evaluated: an
+// atom such as cos(θ/2) is computed again from its argument. The value may be symbolic itself.
+Number substitute(const Number& x, const std::vector<std::pair<Number, Number>>& bindings);
+// The coefficient of symbol^power in x, the other symbols kept (x a polynomial, or a fraction
+// whose denominator is free of the symbol).
+Number coefficient(const Number& x, const Number& symbol, long power);
+// x printed multiplied out (no common factor in front of parentheses).
+Number expanded(const Number& x);
+// x printed as a product of irreducible factors over the rationals (where its coefficients are
+// rational), numerator and denominator apart.
+Number factored(const Number& x);
+// The symbols and atoms in x, as written ("q₀", "cos(θ/2)"), in their order.
+std::vector<std::string> symbol_names(const Number& x);
+// Adds the relation x₁² + … + xₙ² = 1 (:assume unit q) to the reduction: the first of the
+// symbols, which must be distinct declared symbols without such a relation yet, is eliminated
+// in its square. Returns false (and adds nothing) when it cannot be added.
+bool assume_unit(Context& ctx, const std::vector<Number>& symbols);
+// Removes every :assume'd relation (values computed under them keep their form).
+void clear_assumptions(Context& ctx);
 
 }  // namespace qc::number
 

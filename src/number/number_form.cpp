@@ -14,6 +14,7 @@
 #include <flint/fmpz_vec.h>
 
 #include "number/calcium_access.hpp"
+#include "number/symbolic.hpp"
 
 namespace qc::number {
 
@@ -384,7 +385,8 @@ bool evaluate(ca_t out, const Form& f, ca_ctx_struct* ctx) {
     }
     case Kind::cos:
     case Kind::sin:
-    case Kind::decimal: return false;
+    case Kind::decimal:
+    case Kind::symbol: return false;
   }
   return false;
 }
@@ -610,6 +612,7 @@ std::optional<Form> generic_field_form(const ca_struct* x, ca_ctx_struct* ctx, b
 }  // namespace
 
 std::string Number::decimal(int digits) const {
+  if (kind_ == Kind::symbolic) needs_numbers(*this);
   Arb ball;
   if (kind_ == Kind::approximate)
     arb_set(ball.v, Inspector::ball(*this));
@@ -678,6 +681,7 @@ constexpr double k_print_qqbar_degree = 16.0;
 }  // namespace
 
 Form Number::form(int digits, bool rationalize) const {
+  if (kind_ == Kind::symbolic) return symbolic_form(*this, digits, rationalize);
   if (kind_ == Kind::approximate) return decimal_form(*this, digits);
   const ca_struct* x = static_cast<const ca_struct*>(ca());
   ca_ctx_struct* ctx = raw(context());
@@ -782,7 +786,7 @@ std::vector<Form> forms_alike(const std::vector<const Number*>& xs, int digits, 
   std::vector<std::size_t> irrational;  // exact components that are not rational
   for (std::size_t i = 0; i < xs.size(); ++i) {
     forms.push_back(xs[i]->form(digits, rationalize));
-    if (xs[i]->is_exact() && !xs[i]->is_rational()) irrational.push_back(i);
+    if (xs[i]->is_exact() && !xs[i]->is_symbolic() && !xs[i]->is_rational()) irrational.push_back(i);
   }
   // a rational multiple of an earlier component with a closed form is written from that one's
   std::vector<bool> done(xs.size(), false);

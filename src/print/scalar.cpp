@@ -2,6 +2,7 @@
 #include "print/scalar.hpp"
 
 #include <cctype>
+#include <string_view>
 
 namespace qc::print {
 
@@ -25,6 +26,78 @@ Level level_of(const Form& f) {
   }
 }
 
+// Whether a form has a symbol in it: such a form prints as an expression in symbols, with spaced
+// sums at every level, a space between letters (a b), and powers as superscripts (a²).
+bool symbolic(const Form& f) {
+  if (f.kind == Kind::symbol) return true;
+  for (const Form& a : f.args)
+    if (symbolic(a)) return true;
+  return false;
+}
+
+struct Letter {
+  std::string_view glyph, ascii, latex;
+};
+constexpr Letter k_greek[] = {
+    {"α", "alpha", "\\alpha"}, {"β", "beta", "\\beta"},     {"γ", "gamma", "\\gamma"},   {"δ", "delta", "\\delta"},
+    {"ε", "eps", "\\varepsilon"}, {"ζ", "zeta", "\\zeta"},  {"η", "eta", "\\eta"},       {"θ", "theta", "\\theta"},
+    {"ι", "iota", "\\iota"},   {"κ", "kappa", "\\kappa"},   {"λ", "lambda", "\\lambda"}, {"μ", "mu", "\\mu"},
+    {"ν", "nu", "\\nu"},       {"ξ", "xi", "\\xi"},         {"ρ", "rho", "\\rho"},       {"σ", "sigma", "\\sigma"},
+    {"τ", "tau", "\\tau"},     {"υ", "upsilon", "\\upsilon"}, {"φ", "phi", "\\varphi"},  {"χ", "chi", "\\chi"},
+    {"ψ", "psi", "\\psi"},     {"ω", "omega", "\\omega"},   {"Γ", "Gamma", "\\Gamma"},   {"Δ", "Delta", "\\Delta"},
+    {"Θ", "Theta", "\\Theta"}, {"Λ", "Lambda", "\\Lambda"}, {"Ξ", "Xi", "\\Xi"},         {"Σ", "Sigma", "\\Sigma"},
+    {"Φ", "Phi", "\\Phi"},     {"Ψ", "Psi", "\\Psi"},       {"Ω", "Omega", "\\Omega"},
+};
+constexpr std::string_view k_subscripts[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+constexpr std::string_view k_superscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+// A symbol's name and subscript digits: the name's own trailing subscripts (x₁ typed as such)
+// and the declared index (v₁ of sym v : vector).
+void split_name(const Form& f, std::string& base, std::string& digits) {
+  base = f.text;
+  for (bool found = true; found;) {
+    found = false;
+    for (int d = 0; d < 10; ++d)
+      if (base.size() > k_subscripts[d].size() && std::string_view(base).ends_with(k_subscripts[d])) {
+        base.erase(base.size() - k_subscripts[d].size());
+        digits.insert(digits.begin(), static_cast<char>('0' + d));
+        found = true;
+      }
+  }
+  if (!f.args.empty()) digits += f.args[0].text;
+}
+
+std::string spelt(const std::string& name, bool latex) {
+  std::string out;
+  std::size_t letters = 0;
+  for (std::size_t i = 0; i < name.size();) {
+    bool found = false;
+    for (const Letter& l : k_greek)
+      if (std::string_view(name).substr(i).starts_with(l.glyph)) {
+        out += latex ? std::string(l.latex) + " " : std::string(l.ascii);
+        i += l.glyph.size();
+        found = true;
+        break;
+      }
+    if (!found) out += name[i++];
+    ++letters;
+  }
+  if (latex) {
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    if (letters > 1 && out.find('\\') == std::string::npos) out = "\\mathit{" + out + "}";
+  }
+  return out;
+}
+
+// The last code point of s is a subscript or superscript digit (v₁, a²): a letter may follow it
+// without a space.
+bool ends_in_script(const std::string& s) {
+  for (const auto* table : {k_subscripts, k_superscripts})
+    for (int d = 0; d < 10; ++d)
+      if (std::string_view(s).ends_with(table[d])) return true;
+  return false;
+}
+
 class Writer {
  public:
   explicit Writer(const ScalarStyle& style) : style_(style) {}
@@ -32,6 +105,7 @@ class Writer {
   std::string write(const Form& f, bool nested) {
     switch (f.kind) {
       case Kind::integer: return f.text;
+      case Kind::symbol: return symbol(f);
       case Kind::decimal: return decimal(f);
       case Kind::pi: return latex() ? "\\pi" : ascii() ? "pi" : "π";
       case Kind::neg: return std::string("-").append(wrap(f.args[0], level_product, true));
@@ -41,6 +115,11 @@ class Writer {
       case Kind::sqrt: return root(f.args[0], "2");
       case Kind::root: return root(f.args[0], f.text);
       case Kind::pow:
+        if (!latex() && !ascii() && symbolic(f) && f.args[1].kind == Kind::integer) {
+          std::string power;
+          for (char c : f.args[1].text) power += k_superscripts[c - '0'];
+          return wrap(f.args[0], level_atom, true) + power;
+        }
         if (latex()) return wrap(f.args[0], level_atom, true) + "^{" + write(f.args[1], true) + "}";
         return wrap(f.args[0], level_atom, true) + "^" + wrap(f.args[1], level_atom, true);
       case Kind::cos:
@@ -76,7 +155,18 @@ class Writer {
     return ascii() ? "~" + text : "≈" + text;
   }
 
+  std::string symbol(const Form& f) {
+    std::string base, digits;
+    split_name(f, base, digits);
+    if (latex()) return spelt(base, true) + (digits.empty() ? "" : "_{" + digits + "}");
+    if (ascii()) return spelt(base, false) + digits;
+    std::string out = base;
+    for (char c : digits) out += k_subscripts[c - '0'];
+    return out;
+  }
+
   std::string sum(const Form& f, bool nested) {
+    if (symbolic(f)) nested = false;
     std::string plus = nested ? "+" : " + ", minus = nested ? "-" : " - ";
     std::string out = write(f.args[0], true);
     for (std::size_t i = 1; i < f.args.size(); ++i) {
@@ -90,6 +180,7 @@ class Writer {
   }
 
   std::string product(const Form& f) {
+    if (symbolic(f)) return symbolic_product(f);
     std::string out;
     for (std::size_t i = 0; i < f.args.size(); ++i) {
       const Form& a = f.args[i];
@@ -99,6 +190,25 @@ class Writer {
         if (ascii()) out += "*";
         else if (digit_next) out += latex() ? " \\cdot " : "·";
         else if (latex()) out += " ";
+      }
+      out += s;
+    }
+    return out;
+  }
+
+  // a b, v₁u₁, 2a, 2(v₂u₃ - v₃u₂), cos(θ/2) sin(θ/2), √2 a; ascii a*b; LaTeX a b.
+  std::string symbolic_product(const Form& f) {
+    std::string out;
+    for (std::size_t i = 0; i < f.args.size(); ++i) {
+      const Form& a = f.args[i];
+      std::string s = wrap(a, level_power, true);
+      if (i > 0) {
+        bool digit_next = !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) != 0);
+        const Form& left = f.args[i - 1];
+        if (ascii()) out += "*";
+        else if (digit_next) out += latex() ? " \\cdot " : "·";
+        else if (latex()) out += " ";
+        else if (left.kind != Kind::integer && !ends_in_script(out)) out += " ";
       }
       out += s;
     }

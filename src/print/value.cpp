@@ -17,6 +17,43 @@ using lang::Value;
 using lang::Vector3;
 using number::Number;
 
+// Whether any number of the value has a symbol in it.
+bool has_symbol(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> bool {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) return x.is_symbolic();
+        else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, lang::Matrix>) {
+          for (Eigen::Index i = 0; i < x.size(); ++i)
+            if (x(i).is_symbolic()) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, Quaternion> || std::is_same_v<T, DualQuaternion>) {
+          for (const Number& n : x.components())
+            if (n.is_symbolic()) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, lang::Record>) {
+          for (const lang::Field& f : x.fields)
+            if (has_symbol(f.value)) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, lang::Degrees>) {
+          return has_symbol(lang::decay(x));
+        } else {
+          return false;
+        }
+      },
+      v);
+}
+
+// Code points, the width a terminal gives the text (combining marks aside).
+std::size_t width(const std::string& s) {
+  std::size_t w = 0;
+  for (unsigned char c : s) w += (c & 0xC0) != 0x80 ? 1 : 0;
+  return w;
+}
+
+// A tuple of symbolic components longer than this is written one component a line.
+constexpr std::size_t k_wrap_width = 80;
+
 class ValueWriter {
  public:
   explicit ValueWriter(const Style& style) : style_(style) {}
@@ -110,7 +147,18 @@ class ValueWriter {
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
 
-  std::string vector(const Vector3& x) const { return triple(forms({&x(0), &x(1), &x(2)}), 0); }
+  std::string vector(const Vector3& x) const {
+    auto f = forms({&x(0), &x(1), &x(2)});
+    std::string line = triple(f, 0);
+    if (!wraps(line)) return line;
+    return tall_triple(f, 0, 1);
+  }
+  bool wraps(const std::string& line) const { return width(line) > k_wrap_width && style_.flavour != Flavour::latex; }
+  // (x,\n y,\n z) with the components under each other, `indent` columns in
+  std::string tall_triple(const std::vector<number::Form>& f, std::size_t i, std::size_t indent) const {
+    std::string pad = ",\n" + std::string(indent, ' ');
+    return open() + text(f[i]) + pad + text(f[i + 1]) + pad + text(f[i + 2]) + close();
+  }
   // (f[i], f[i+1], f[i+2])
   std::string triple(const std::vector<number::Form>& f, std::size_t i) const {
     return open() + text(f[i]) + ", " + text(f[i + 1]) + ", " + text(f[i + 2]) + close();
@@ -139,7 +187,9 @@ class ValueWriter {
   std::string quaternion(const Quaternion& q) {
     if (style_.notation == Notation::sum) return sum(q);
     auto f = forms(q);
-    return open() + text(f[0]) + ", " + triple(f, 1) + close();
+    std::string line = open() + text(f[0]) + ", " + triple(f, 1) + close();
+    if (!wraps(line)) return line;
+    return open() + text(f[0]) + ",\n " + tall_triple(f, 1, 2) + close();
   }
 
   std::string dual_quaternion(const DualQuaternion& d) {
@@ -160,7 +210,13 @@ class ValueWriter {
     auto slot = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
       return vector_zero(x) && !(both_zero && first) ? std::string("0") : triple(f, 1);
     };
-    return open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
+    std::string line = open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
+    if (!wraps(line)) return line;
+    auto tall = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      return vector_zero(x) && !(both_zero && first) ? std::string("0") : tall_triple(f, 1, 2);
+    };
+    return open() + text(fr[0]) + ",\n " + tall(v, fr, true) + ",\n " + text(fd[0]) + ",\n " + tall(w, fd, false) +
+           close();
   }
 
   bool vector_zero(const Vector3& x) const {
@@ -299,7 +355,8 @@ std::string format_json(const lang::Value& value, const Style& style) {
   Style text_style = style;
   text_style.flavour = Flavour::unicode;
   std::string numbers;
-  std::visit(
+  const bool symbolic = has_symbol(value);
+  if (!symbolic) std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, Number>) {
@@ -338,13 +395,14 @@ std::string format_json(const lang::Value& value, const Style& style) {
         }
       },
       value);
+  if (symbolic) numbers = "null";
   // "exact": the text is the exact value, not a decimal standing for it (an exact value with no
   // closed form prints as a ≈ decimal; in exact mode every approximate value is marked ≈)
   std::string text = format_value(value, text_style);
   bool exact = lang::is_exact(value) && text.find("≈") == std::string::npos;
   return std::string("{\"type\": \"") + json_type(lang::kind_of(lang::decay(value))) + "\", \"text\": " +
          json_string(text) + ", \"exact\": " + (exact ? "true" : "false") +
-         ", \"value\": " + numbers + "}";
+         (symbolic ? ", \"symbolic\": true" : "") + ", \"value\": " + numbers + "}";
 }
 
 std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,

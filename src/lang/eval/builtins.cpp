@@ -415,6 +415,7 @@ const BuiltinLibrary k_libraries[] = {
     {"Matrices", k_matrices},
     {"Exponential and interpolation", k_interpolation},
     {"Scalar functions", k_scalars},
+    {"Symbols", symbol_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {

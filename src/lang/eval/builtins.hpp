@@ -88,6 +88,8 @@ std::span<const std::string_view> euler_sequences();
 
 // Every library, in the order of :help functions, and every built-in in it, read at first use.
 std::span<const BuiltinLibrary> builtin_libraries();
+// The libraries written in files of their own (lang/eval/symbols.cpp).
+std::span<const BuiltinRow> symbol_builtins();
 std::span<const Builtin> builtins();
 std::span<const Constant> constants();
 const Builtin* find_builtin(std::string_view name);

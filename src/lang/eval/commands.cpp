@@ -8,6 +8,7 @@
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/session.hpp"
+#include "lang/eval/symbols.hpp"
 
 namespace qc::lang {
 
@@ -33,7 +34,14 @@ void cmd_quit(Session& s, const std::vector<std::string>& args, Output&) {
 void cmd_vars(Session& s, const std::vector<std::string>& args, Output& out) {
   expect_args(args, 0, 0, ":vars");
   if (s.variables.empty() && s.functions.empty()) out.text("no variables\n");
-  for (const auto& [name, value] : s.variables) out.named_value(name, value);
+  // the symbols apart, as they were declared, and the relations assumed about them
+  auto is_symbol = [&](const std::string& name) {
+    return std::any_of(s.symbols.begin(), s.symbols.end(), [&](const auto& sym) { return sym.first == name; });
+  };
+  for (const auto& [name, kind] : s.symbols) out.text("sym " + name + (kind.empty() ? "" : " : " + kind) + "\n");
+  for (const std::string& a : s.assumptions) out.text("assumed " + a + "\n");
+  for (const auto& [name, value] : s.variables)
+    if (!is_symbol(name)) out.named_value(name, value);
   for (const auto& [name, fn] : s.functions) {
     std::string params;
     for (std::size_t i = 0; i < fn.params.size(); ++i) params += (i ? ", " : "") + fn.params[i];
@@ -46,6 +54,21 @@ void cmd_clear(Session& s, const std::vector<std::string>& args, Output&) {
   s.variables.clear();
   s.functions.clear();
   s.ans.reset();
+  s.symbols.clear();
+  s.assumptions.clear();
+  number::clear_assumptions(s.context);
+}
+
+void cmd_assume(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 2, 2, ":assume unit NAME");
+  if (args[0] != "unit") throw CommandError("'" + args[0] + "' is not one of the choices: usage: :assume unit NAME", 0);
+  auto it = s.variables.find(args[1]);
+  if (it == s.variables.end()) throw CommandError("no variable '" + args[1] + "': declare it first (sym " + args[1] + " : quaternion)", 1);
+  try {
+    assume_unit(s, it->second);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(e.what(), 1);
+  }
 }
 
 template <typename T>
@@ -109,7 +132,9 @@ const CommandSpec k_commands[] = {
     {"help", ":help [TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, cmd_help},
     {"quit", ":quit", "leave quatcalc (Ctrl-D on an empty line does too)", {}, cmd_quit},
     {"vars", ":vars", "list the variables and user functions with their values", {}, cmd_vars},
-    {"clear", ":clear", "forget every variable, user function and ans", {}, cmd_clear},
+    {"clear", ":clear", "forget every variable, symbol, assumption, user function and ans", {}, cmd_clear},
+    {"assume", ":assume unit NAME", "NAME (a vector or quaternion of symbols) is a unit: ‖NAME‖² = 1 in what follows",
+     {}, cmd_assume},
     {"mode", ":mode exact|approx", "compute exactly where it is cheap (the default), or in balls throughout",
      k_mode_values, cmd_mode},
     {"exact", ":exact budget|strict", "keep exact work within the budget (the default), or exact however long it takes",
@@ -133,6 +158,7 @@ const char* k_overview =
     "  exact        exact numbers, the budget, balls and their digits\n"
     "  functions    the built-in functions (:help NAME explains one)\n"
     "  constants    pi, i, j, k, eps, deg\n"
+    "  symbols      sym a, sym q : quaternion; formulas in symbols\n"
     "  commands     the :commands\n";
 
 const char* k_syntax =
@@ -191,6 +217,27 @@ const char* k_exact =
     "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
     "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
 
+const char* k_symbols_help =
+    "Symbols: the lecture's formulas in letters.\n"
+    "  sym a b θ             scalar symbols\n"
+    "  sym v u : vector      v = (v₁, v₂, v₃), u = (u₁, u₂, u₃)\n"
+    "  sym q : quaternion    q = (q₀, (q₁, q₂, q₃))\n"
+    "  sym Q : dual          Q = (Q₀, (Q₁, Q₂, Q₃), Qε₀, (Qε₁, Qε₂, Qε₃))\n"
+    "A symbolic value is a polynomial in the symbols with exact coefficients (1/2, √2, π,\n"
+    "cos(π/8)), or a fraction of two where a formula divides (inv, unit, R, matrix). It prints\n"
+    "with like terms collected, terms in degree-lexicographic order of the declarations, a\n"
+    "common factor once in front (2(v₂u₃ - v₃u₂)): (a, v)*(b, u) gives the product formula,\n"
+    "(a, v)*(b, u) - (b, u)*(a, v) leaves 2 v × u, matrix(q) the rotation matrix in q₀…q₃.\n"
+    "cos(θ/2) and sin(θ/2) of a symbolic angle are atoms with cos² + sin² = 1, and √x of a\n"
+    "symbolic x an atom with (√x)² = x. :assume unit q (or assume(q)) adds ‖q‖² = 1:\n"
+    "matrix(q) then has 1 - 2(q₂² + q₃²) on its diagonal. Where a formula needs a sign or a\n"
+    "branch it is an error: \"euler needs numbers: q₀ is a symbol\". p == q is true when the two\n"
+    "are the same rational function (an identity).\n"
+    "subs(x, a, 1/2, v, [1, 0, 0]) puts values in and evaluates exactly; expand(x) multiplies\n"
+    "out; factor(x) factors over the rationals; coeff(x, a, n) is the coefficient of aⁿ.\n"
+    "Assigning a name (a = 2) ends its symbol; :vars lists symbols and assumptions apart;\n"
+    ":clear forgets them all.\n";
+
 }  // namespace
 
 std::span<const CommandSpec> commands() { return k_commands; }
@@ -202,7 +249,8 @@ const CommandSpec* find_command(std::string_view name) {
 }
 
 namespace {
-constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exact", "functions", "constants", "commands"};
+constexpr std::string_view k_topics[] = {"syntax",    "types",     "conventions", "exact",
+                                         "functions", "constants", "symbols",     "commands"};
 }  // namespace
 
 std::span<const std::string_view> help_topics() { return k_topics; }
@@ -215,6 +263,8 @@ std::string ascii_text(std::string_view text) {
       {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
       {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
       {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"},
+      {"₀", "0"},    {"₁", "1"},    {"₂", "2"},     {"₃", "3"},     {"ⁿ", "^n"},  {"ₖ", "k"},  {"ⱼ", "j"},
+      {"ᵢ", "i"},    {"ₙ", "n"},
   };
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
@@ -301,6 +351,7 @@ std::string help_text(std::string_view topic, bool ascii) {
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
   if (topic == "exact") return k_exact;
+  if (topic == "symbols") return k_symbols_help;
   if (topic == "functions") {
     // by topic, the columns aligned by what a terminal shows
     std::size_t column = 0;

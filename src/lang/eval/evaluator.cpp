@@ -241,6 +241,8 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
     return result;
+  } catch (const number::SymbolicError& e) {
+    fail(expr.span, std::string(name(binary.op)) + " " + e.detail());
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
@@ -319,7 +321,12 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
       fail(call.args[i]->span, b->name + ": " + p.name + " must be " + kinds_text(p.accepts) + ", got " +
                                    a_kind(args.back()));
   }
-  Value result = b->call(args, session_);
+  Value result;
+  try {
+    result = b->call(args, session_);
+  } catch (const number::SymbolicError& e) {
+    fail(expr.span, b->name + " " + e.detail());  // "euler needs numbers: q₀ is a symbol"
+  }
   for (const Value& a : args) carry_approximation(result, {&a});
   return result;
 }

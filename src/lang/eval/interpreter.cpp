@@ -8,6 +8,7 @@
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 #include "lang/eval/evaluator.hpp"
+#include "lang/eval/symbols.hpp"
 #include "lang/parser.hpp"
 
 namespace qc::lang {
@@ -88,6 +89,7 @@ class Runner {
     check_bindable(s.name, s.name_span, "a variable");
     Value v = Evaluator(session_, source_).evaluate(*s.value);
     session_.functions.erase(s.name);
+    forget_symbol(session_, s.name);
     session_.variables.insert_or_assign(s.name, std::move(v));
   }
 
@@ -100,6 +102,7 @@ class Runner {
           throw EvalError{source_, s.param_spans[i], "parameter '" + s.params[i] + "' appears twice"};
     }
     session_.variables.erase(s.name);
+    forget_symbol(session_, s.name);
     session_.functions.insert_or_assign(
         s.name, UserFunction{s.params, std::shared_ptr<const Expr>(std::move(s.body)), source_});
   }
@@ -117,6 +120,16 @@ class Runner {
       diag::Span span = e.arg >= 0 && static_cast<std::size_t>(e.arg) < s.arg_spans.size() ? s.arg_spans[e.arg]
                                                                                             : s.name_span;
       throw EvalError{source_, span, e.what()};
+    }
+  }
+
+  void run(Stmt&, SymDecl& s) {
+    if (s.names.empty()) throw EvalError{source_, s.kind_span, "sym needs a name: sym a, sym v : vector"};
+    for (std::size_t i = 0; i < s.names.size(); ++i) check_bindable(s.names[i], s.name_spans[i], "a symbol");
+    try {
+      for (const std::string& name : s.names) declare_symbol(session_, name, s.kind);
+    } catch (const TypeError& e) {
+      throw EvalError{source_, s.kind_span, e.what()};
     }
   }
 

@@ -53,6 +53,11 @@ class Session {
   EvalLimits limits;
   std::map<std::string, Value> variables;
   std::map<std::string, UserFunction> functions;
+  // The names `sym` declared, in order, with their kind ("" for a scalar, "vector", …); their
+  // values are in `variables`. Assigning to a name ends its symbol.
+  std::vector<std::pair<std::string, std::string>> symbols;
+  // The relations :assume added, as :vars lists them: "q₀² + q₁² + q₂² + q₃² = 1".
+  std::vector<std::string> assumptions;
   std::optional<Value> ans;
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;

@@ -381,7 +381,8 @@ Value cross_product(const Value& a, const Value& b) {
 
 namespace {
 
-bool numbers_equal(const Number& x, const Number& y) { return number::compare(x, y) == 0; }
+// (symbolic values: equal as rational functions; number::compare would want an order)
+bool numbers_equal(const Number& x, const Number& y) { return x == y; }
 
 bool vectors_equal(const Vector3& x, const Vector3& y) {
   return numbers_equal(x(0), y(0)) && numbers_equal(x(1), y(1)) && numbers_equal(x(2), y(2));
