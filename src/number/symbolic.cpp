@@ -745,13 +745,42 @@ class FormBuilder {
   // two or more terms written once before parentheses (1 − 2(q₂² + q₃²), 2(v₂u₃ − v₃u₂)); where
   // atoms (cos, sin, √) appear, the terms of one monomial in the declared symbols are gathered
   // with a coefficient in the atoms: (1 − 2sin(θ/2)²) x.
+  //
+  // Which symbols are gathered: the ones declared last that are of degree at most 1 in every
+  // term (x, y, z of R(q, [x, y, z]), with coefficients in q: (1 − 2(q₂² + q₃²)) x + …), taken
+  // while there are other symbols or atoms left for the coefficients.
   Form poly(const Poly& p, bool expanded) {
     if (p.is_zero()) return Form::integer("0");
     bool atoms = false;
+    std::vector<Var> declared;
     for (const Term& t : p.terms)
-      for (const auto& fv : t.m.factors) atoms = atoms || fv.first >= k_atom_base;
-    if (atoms) return gathered(p, expanded);
-    return sum(p, expanded);
+      for (const auto& fv : t.m.factors) {
+        if (fv.first >= k_atom_base) atoms = true;
+        else if (std::find(declared.begin(), declared.end(), fv.first) == declared.end()) declared.push_back(fv.first);
+      }
+    std::sort(declared.rbegin(), declared.rend());
+    // the longest run of the last-declared symbols, each of degree at most 1 in every term, in
+    // which every term has the same degree
+    std::vector<Var> linear, run;
+    for (Var v : declared) {
+      bool ok = std::all_of(p.terms.begin(), p.terms.end(), [&](const Term& t) { return t.m.exponent(v) <= 1; });
+      if (!ok) break;
+      run.push_back(v);
+      auto degree = [&](const Term& t) {
+        std::uint32_t d = 0;
+        for (Var w : run) d += t.m.exponent(w);
+        return d;
+      };
+      std::uint32_t d0 = degree(p.terms[0]);
+      if (d0 >= 1 && std::all_of(p.terms.begin(), p.terms.end(), [&](const Term& t) { return degree(t) == d0; }))
+        linear = run;
+    }
+    if (linear.size() == declared.size() && !atoms) return sum(p, expanded);  // nothing left to be a coefficient
+    if (linear.empty()) {
+      if (!atoms) return sum(p, expanded);
+      linear = declared;
+    }
+    return gathered(p, expanded, linear);
   }
 
  private:
@@ -769,12 +798,13 @@ class FormBuilder {
     return join(std::move(terms));
   }
 
-  // The terms in the declared symbols, each with a coefficient polynomial in the atoms.
-  Form gathered(const Poly& p, bool expanded) {
+  // The terms in the `outer` symbols, each with a coefficient polynomial in the others.
+  Form gathered(const Poly& p, bool expanded, const std::vector<Var>& outer) {
     std::map<Monomial, Accumulator, Before> groups;
     for (const Term& t : p.terms) {
       Monomial declared, atoms;
-      for (const auto& fv : t.m.factors) (fv.first >= k_atom_base ? atoms : declared).factors.push_back(fv);
+      for (const auto& fv : t.m.factors)
+        (std::find(outer.begin(), outer.end(), fv.first) != outer.end() ? declared : atoms).factors.push_back(fv);
       accumulate(groups[declared], atoms, t.c);
     }
     std::vector<Signed> terms;
@@ -782,7 +812,7 @@ class FormBuilder {
       Poly coefficient = from_accumulator(acc);
       if (coefficient.terms.size() == 1) {
         const Term& t = coefficient.terms[0];
-        terms.push_back(term(t.c, sym::times(declared, t.m)));
+        terms.push_back(term(t.c, t.m, &declared));  // the atoms first, as a coefficient: 2cos(θ/2) sin(θ/2) x
         continue;
       }
       Form c = sum(coefficient, expanded);
@@ -791,9 +821,15 @@ class FormBuilder {
         terms.push_back(Signed{negative, negative ? std::move(c.args[0]) : std::move(c)});
         continue;
       }
-      std::vector<Form> factors{std::move(c)};
+      bool negative = c.kind == Kind::neg;
+      if (negative) c = std::move(c.args[0]);
+      std::vector<Form> factors;
+      if (c.kind == Kind::mul)
+        factors = std::move(c.args);  // 2(q₁q₂ − q₀q₃) y, not (2(q₁q₂ − q₀q₃)) y
+      else
+        factors.push_back(std::move(c));
       monomial(declared, factors);
-      terms.push_back(Signed{false, Form::make(Kind::mul, std::move(factors))});
+      terms.push_back(Signed{negative, Form::make(Kind::mul, std::move(factors))});
     }
     return join(std::move(terms));
   }
@@ -861,9 +897,10 @@ class FormBuilder {
     }
   }
 
-  Signed term(const Number& c, const Monomial& m) {
+  Signed term(const Number& c, const Monomial& m, const Monomial* then = nullptr) {
     std::vector<Form> factors;
     monomial(m, factors);
+    if (then != nullptr) monomial(*then, factors);
     bool negative = c.sign() < 0;
     Number a = negative ? -c : c;
     if (factors.empty()) return Signed{negative, a.form(digits_, rationalize_)};

@@ -208,7 +208,7 @@ class Writer {
         if (ascii()) out += "*";
         else if (digit_next) out += latex() ? " \\cdot " : "·";
         else if (latex()) out += " ";
-        else if (left.kind != Kind::integer && !ends_in_script(out)) out += " ";
+        else if (left.kind != Kind::integer && !ends_in_script(out) && !(out.back() == ')' && s[0] == '(')) out += " ";
       }
       out += s;
     }

@@ -153,7 +153,9 @@ class ValueWriter {
     if (!wraps(line)) return line;
     return tall_triple(f, 0, 1);
   }
-  bool wraps(const std::string& line) const { return width(line) > k_wrap_width && style_.flavour != Flavour::latex; }
+  bool wraps(const std::string& line) const {
+    return style_.wrap && width(line) > k_wrap_width && style_.flavour != Flavour::latex;
+  }
   // (x,\n y,\n z) with the components under each other, `indent` columns in
   std::string tall_triple(const std::vector<number::Form>& f, std::size_t i, std::size_t indent) const {
     std::string pad = ",\n" + std::string(indent, ' ');
@@ -354,6 +356,7 @@ std::string json_string(std::string_view text) {
 std::string format_json(const lang::Value& value, const Style& style) {
   Style text_style = style;
   text_style.flavour = Flavour::unicode;
+  text_style.wrap = false;
   std::string numbers;
   const bool symbolic = has_symbol(value);
   if (!symbolic) std::visit(

@@ -21,6 +21,8 @@ struct Style {
   int digits = 15;
   bool rationalize = false;
   bool mark_approximate = true;
+  // A long tuple of symbolic components one component a line (not in JSON's one-line "text").
+  bool wrap = true;
 };
 
 // The printing style a session's settings ask for (json prints its "text" in unicode).
