@@ -43,7 +43,7 @@ TEST_CASE("completion: a built-in function gets '(' when it is the only match", 
   CHECK(c.matches == Names{"unit"});
   CHECK(c.append == '(');
   c = at_end(session, "co", 0);
-  CHECK(c.matches == Names{"conj", "cos"});
+  CHECK(c.matches == Names{"coeff", "conj", "cos"});
   CHECK(c.append == '\0');
   c = at_end(session, "norm", 0);  // norm and norm2: nothing is added yet
   CHECK(c.matches == Names{"norm", "norm2"});
@@ -67,7 +67,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
   c = at_end(session, "rot([0,0,1], p", 13);
   CHECK(c.matches == Names{"pi", "point", "pow"});
   c = at_end(session, "e", 0);
-  CHECK(c.matches == Names{"eps", "euler", "exp"});
+  CHECK(c.matches == Names{"eps", "euler", "exp", "expand"});
   CHECK(at_end(session, "ep", 0).matches == Names{"eps"});
   CHECK(at_end(session, "an", 0).matches == Names{"angle"});  // ans has no value yet
   run(session, "1 + 1\n");

@@ -123,7 +123,7 @@ TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
   CHECK(names(grammar().rules.at("syntax")) ==
         std::vector<std::string>{"assignment", "bracket", "call", "command", "comparison", "expression",
                                  "function_def", "group", "implicit_factor", "member", "postfix", "power", "prefix", "primary", "program", "separator",
-                                 "statement", "sum", "term", "unary"});
+                                 "statement", "sum", "sym_declaration", "term", "unary"});
   CHECK(names(grammar().rules.at("lexical")) ==
         std::vector<std::string>{"blank", "comment", "exponent", "identifier", "newline", "number", "operator", "string",
                                  "token"});
