@@ -915,7 +915,10 @@ class FormBuilder {
       Form t = top.size() == 1 ? std::move(top[0]) : Form::make(Kind::mul, std::move(top));
       return Signed{negative, Form::make(Kind::div, {std::move(t), cf.args[1]})};
     }
-    factors.insert(factors.begin(), std::move(cf));
+    if (cf.kind == Kind::mul)  // 2√2 a, not (2√2) a
+      factors.insert(factors.begin(), cf.args.begin(), cf.args.end());
+    else
+      factors.insert(factors.begin(), std::move(cf));
     return Signed{negative, Form::make(Kind::mul, std::move(factors))};
   }
 

@@ -126,8 +126,13 @@ Value subs_fn(std::span<const Value> args, Session& s) {
     std::vector<Number> values = kind_of(symbol) == Kind::dual_quaternion ? components(to_dual_quaternion(value))
                                  : kind_of(symbol) == Kind::quaternion    ? components(to_quaternion(value))
                                                                           : components(value);
+    bool any = false;
     for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k].is_symbolic()) bindings.emplace_back(names[k], values[k]);
+      if (names[k].is_symbolic()) {
+        bindings.emplace_back(names[k], values[k]);
+        any = true;
+      }
+    if (!any) throw NumberError("subs: a binding names a symbol, such as a in subs(e, a, 1/2)");
   }
   return map_numbers(args[0], [&](const Number& n) { return number::substitute(n, bindings); });
 }
