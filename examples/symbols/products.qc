@@ -17,6 +17,12 @@ sym v u : vector
 # i² = −1 and friends hold for the symbols' coefficients alike
 (0, v)*(0, v)                # expect: (-v₁² - v₂² - v₃², (0, 0, 0))
 
+# in sum notation, a + x i + y j + z k
+:notation sum
+(a, v)                       # expect: a + v₁ i + v₂ j + v₃ k
+(a, v)*(0, [0, 0, 1])        # expect: -v₃ + v₂ i - v₁ j + a k
+:notation pair
+
 # the same in the other formats
 :format ascii
 (a, v)*(b, u) - (b, u)*(a, v)   # expect: (0, (2*(v2*u3 - v3*u2), 2*(v3*u1 - v1*u3), 2*(v1*u2 - v2*u1)))

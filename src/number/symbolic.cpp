@@ -114,9 +114,17 @@ Poly scale(const Poly& a, const Number& s) {
   return out;
 }
 
+// The most products of terms one multiplication may form: (a + b + c + d)^30 is about 0.2 s of
+// them; past it the work would be seconds or more, so it is an error.
+constexpr double k_max_term_products = 1e6;
+
 Poly multiply(const Poly& a, const Poly& b) {
   if (a.is_constant() && !a.is_zero()) return scale(b, a.terms[0].c);
   if (b.is_constant() && !b.is_zero()) return scale(a, b.terms[0].c);
+  if (static_cast<double>(a.terms.size()) * static_cast<double>(b.terms.size()) > k_max_term_products)
+    throw NumberError("the symbolic result is too large to expand (a product of " + std::to_string(a.terms.size()) +
+                      " and " + std::to_string(b.terms.size()) + " terms; the limit is " +
+                      std::to_string(static_cast<long>(k_max_term_products)) + " products of terms)");
   Accumulator acc;
   for (const Term& s : a.terms)
     for (const Term& t : b.terms) accumulate(acc, sym::times(s.m, t.m), s.c * t.c);
@@ -133,36 +141,44 @@ bool same(const Poly& a, const Poly& b) {
 bool is_one(const Poly& p) { return p.is_constant() && !p.is_zero() && p.terms[0].c.is_one(); }
 
 // The relations: a square of a variable that has a rule is rewritten by it, until none is left.
+// One square of each term a round, like terms merged after each round, so that a high power
+// (q₀¹⁰⁰ made before :assume unit q) takes rounds in proportion to its degree, not to 2^degree.
 Poly reduce(const Poly& p, const Symbols& symbols) {
   if (!symbols.any_rule) return p;
-  bool reducible = false;
-  for (const Term& t : p.terms)
-    for (const auto& [v, e] : t.m.factors) reducible = reducible || (e >= 2 && symbols.info(v).rule);
-  if (!reducible) return p;
-  Accumulator acc;
-  std::vector<Term> work(p.terms.rbegin(), p.terms.rend());
-  while (!work.empty()) {
-    Term t = std::move(work.back());
-    work.pop_back();
-    const Poly* rule = nullptr;
-    Monomial rest;
-    for (std::size_t i = 0; i < t.m.factors.size() && rule == nullptr; ++i) {
-      const auto& [v, e] = t.m.factors[i];
-      if (e < 2 || !symbols.info(v).rule) continue;
-      rule = &*symbols.info(v).rule;
-      rest = t.m;
-      if (e == 2)
-        rest.factors.erase(rest.factors.begin() + static_cast<std::ptrdiff_t>(i));
-      else
-        rest.factors[i].second -= 2;
+  auto reducible = [&](const Term& t) -> const VarInfo* {
+    for (const auto& [v, e] : t.m.factors)
+      if (e >= 2 && symbols.info(v).rule) return &symbols.info(v);
+    return nullptr;
+  };
+  Poly current = p;
+  for (;;) {
+    bool any = std::any_of(current.terms.begin(), current.terms.end(), [&](const Term& t) { return reducible(t) != nullptr; });
+    if (!any) return current;
+    Accumulator acc;
+    for (const Term& t : current.terms) {
+      const Poly* rule = nullptr;
+      Monomial rest = t.m;
+      for (std::size_t i = 0; i < rest.factors.size(); ++i) {
+        const auto& [v, e] = rest.factors[i];
+        if (e < 2 || !symbols.info(v).rule) continue;
+        rule = &*symbols.info(v).rule;
+        if (e == 2)
+          rest.factors.erase(rest.factors.begin() + static_cast<std::ptrdiff_t>(i));
+        else
+          rest.factors[i].second -= 2;
+        break;
+      }
+      if (rule == nullptr) {
+        accumulate(acc, t.m, t.c);
+        continue;
+      }
+      for (const Term& r : rule->terms) accumulate(acc, sym::times(rest, r.m), t.c * r.c);
     }
-    if (rule == nullptr) {
-      accumulate(acc, t.m, t.c);
-      continue;
-    }
-    for (const Term& r : rule->terms) work.push_back(Term{sym::times(rest, r.m), t.c * r.c});
+    if (static_cast<double>(acc.size()) > k_max_term_products)
+      throw NumberError("the symbolic result is too large to reduce (over " +
+                        std::to_string(static_cast<long>(k_max_term_products)) + " terms)");
+    current = from_accumulator(acc);
   }
-  return from_accumulator(acc);
 }
 
 bool rational_coefficients(const Poly& p, ca_ctx_struct* ctx) {

@@ -253,13 +253,16 @@ class ValueWriter {
         term = units[n];
       } else {
         std::string coefficient = format_scalar(f, term_style);
-        // a coefficient that is itself a sum needs parentheses to stay one factor
-        if (f.kind == number::Form::Kind::add) coefficient = open() + coefficient + close();
+        // a coefficient that is itself a sum needs parentheses to stay one factor; so does a
+        // symbolic quotient ((v₁/2) i), and a symbolic coefficient is set apart by a space (2a i)
+        const bool symbolic = c[n].is_symbolic();
+        if (f.kind == number::Form::Kind::add || (symbolic && f.kind == number::Form::Kind::div))
+          coefficient = open() + coefficient + close();
         // "1/√2 i" reads back by implicit multiplication after a number; "π i" would not
         bool ends_in_digit = !coefficient.empty() && std::isdigit(static_cast<unsigned char>(coefficient.back()));
         const char* times = style_.flavour == Flavour::ascii   ? "*"
                             : style_.flavour == Flavour::latex ? " "
-                            : ends_in_digit                    ? " "
+                            : ends_in_digit || symbolic        ? " "
                                                                : "·";
         term = coefficient + times + units[n];
       }
