@@ -187,6 +187,15 @@ Value Evaluator::eval_name(const Expr& expr, const Name& name) {
 
 Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
   Value x = eval(*unary.operand);
+  try {
+    return apply_unary(expr, unary, x);
+  } catch (const number::SymbolicError& e) {
+    const char* glyph = unary.op == UnaryOp::cube_root ? "∛" : unary.op == UnaryOp::fourth_root ? "∜" : "√";
+    fail(expr.span, std::string(glyph) + " " + e.detail());  // "∛ needs numbers: a is a symbol"
+  }
+}
+
+Value Evaluator::apply_unary(const Expr& expr, const Unary& unary, const Value& x) {
   switch (unary.op) {
     case UnaryOp::neg: return negate(x);
     case UnaryOp::plus: return x;

@@ -45,6 +45,7 @@ class Evaluator {
   Value eval_marked(const Expr& expr);
   Value eval_name(const Expr& expr, const Name& name);
   Value eval_unary(const Expr& expr, const Unary& unary);
+  Value apply_unary(const Expr& expr, const Unary& unary, const Value& x);
   Value eval_binary(const Expr& expr, const Binary& binary);
   Value eval_call(const Expr& expr, const Call& call);
   Value eval_member(const Expr& expr, const Member& member);
