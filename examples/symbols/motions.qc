@@ -16,11 +16,14 @@ sym p pe q qe : quaternion
 # the document's conjugate of q̌ = (a, v, aε, vε)
 sym a ae
 sym v ve : vector
-conj((a, v, ae, ve))         # expect: (a, (-v₁, -v₂, -v₃), -ae, (ve₁, ve₂, ve₃))
+# a vector whose components are one expression in vector symbols prints by their names
+conj((a, v, ae, ve))         # expect: (a, -v, -ae, ve)
+expand(conj((a, v, ae, ve))) # expect: (a, (-v₁, -v₂, -v₃), -ae, (ve₁, ve₂, ve₃))
 sym Q : dual
 conj(Q)                      # expect: (Q₀, (-Q₁, -Q₂, -Q₃), -Qε₀, (Qε₁, Qε₂, Qε₃))
 
 # F(trans(T), point(x)) = (1, 0, 0, x + T): the translation moves the point by T
 sym x T : vector
-F(trans(T), point(x))        # expect: (1, 0, 0, (x₁ + T₁, x₂ + T₂, x₃ + T₃))
+F(trans(T), point(x))        # expect: (1, 0, 0, x + T)
+expand(F(trans(T), point(x)))   # expect: (1, 0, 0, (x₁ + T₁, x₂ + T₂, x₃ + T₃))
 F(trans(T), point(x)) == point(x + T)   # expect: true

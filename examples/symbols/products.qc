@@ -29,6 +29,7 @@ sym v u : vector
 a^2*b/3                         # expect: a^2*b/3
 :format latex
 a^2*b/3                         # expect: \frac{a^{2} b}{3}
-v                               # expect: \left(v_{1}, v_{2}, v_{3}\right)
+expand(v)                       # expect: \left(v_{1}, v_{2}, v_{3}\right)
+v                               # expect: v
 :format json
 a*b - dot(v, u)                 # expect: {"type": "scalar", "text": "a b - v₁u₁ - v₂u₂ - v₃u₃", "exact": true, "symbolic": true, "value": null}

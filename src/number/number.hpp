@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -252,6 +253,10 @@ Number expanded(const Number& x);
 // x printed as a product of irreducible factors over the rationals (where its coefficients are
 // rational), numerator and denominator apart.
 Number factored(const Number& x);
+// The form of the vector (x, y, z) in the names of vector symbols, when its components are one
+// expression linear in them, taken at the indices 1, 2, 3 (x₁ + T₁, x₂ + T₂, x₃ + T₃ is x + T,
+// (a v₁, a v₂, a v₃) is a v): the lecture writes (1, 0, 0, x + T). Not for expand(v).
+std::optional<Form> vector_form(const Number& x, const Number& y, const Number& z, int digits, bool rationalize);
 // The symbols and atoms in x, as written ("q₀", "cos(θ/2)"), in their order.
 std::vector<std::string> symbol_names(const Number& x);
 // Adds the relation x₁² + … + xₙ² = 1 (:assume unit q) to the reduction: the first of the

@@ -715,6 +715,8 @@ Form negate_form(Form f) {
 class FormBuilder {
  public:
   FormBuilder(Context& ctx, int digits, bool rationalize) : ctx_(ctx), s_(symbols_of(ctx)), digits_(digits), rationalize_(rationalize) {}
+  // vector symbols' components written by the vector's name: v₁ as v
+  bool vector_names = false;
 
   Form fraction(const Fraction& f, bool expanded) {
     Form num = poly(f.num, expanded);
@@ -943,7 +945,7 @@ class FormBuilder {
     switch (info.kind) {
       case VarKind::declared: {
         Form f{Kind::symbol, info.name, {}, false};
-        if (!info.subscript.empty()) f.args.push_back(Form::integer(info.subscript));
+        if (!info.subscript.empty() && !vector_names) f.args.push_back(Form::integer(info.subscript));
         return f;
       }
       case VarKind::sqrt: return Form::make(Kind::sqrt, {fraction(*info.arg, false)});
@@ -960,6 +962,69 @@ class FormBuilder {
 };
 
 }  // namespace
+
+namespace {
+
+// For the declared symbol v₁ of a vector v (v₂ and v₃ declared, and no v₀: not a quaternion's
+// vector part), v₂ or v₃; else nothing.
+std::optional<Var> component(const Symbols& s, Var v, int index) {
+  const VarInfo& info = s.info(v);
+  if (v >= k_atom_base || info.subscript != "1") return std::nullopt;
+  auto id = [&](const char* sub) -> std::optional<Var> {
+    auto it = s.by_name.find(info.name + '\x01' + sub);
+    if (it == s.by_name.end()) return std::nullopt;
+    return it->second;
+  };
+  if (id("0")) return std::nullopt;
+  return id(index == 2 ? "2" : "3");
+}
+
+// p with each vector component v₁ renamed to its v₂ or v₃; false when a symbol of p is neither
+// a scalar symbol nor a vector's first component, or a term is not of degree 1 in them.
+bool shifted(const Poly& p, const Symbols& s, int index, bool linear, Poly& out) {
+  Accumulator acc;
+  for (const Term& t : p.terms) {
+    Monomial m;
+    int degree = 0;
+    for (const auto& [v, e] : t.m.factors) {
+      if (v >= k_atom_base) return false;
+      const VarInfo& info = s.info(v);
+      if (info.subscript.empty()) {
+        m.factors.emplace_back(v, e);
+        continue;
+      }
+      auto w = component(s, v, index);
+      if (!w) return false;
+      degree += static_cast<int>(e);
+      m.factors.emplace_back(*w, e);
+    }
+    if (linear && degree != 1) return false;
+    if (!linear && degree != 0) return false;
+    std::sort(m.factors.begin(), m.factors.end());
+    accumulate(acc, m, t.c);
+  }
+  out = from_accumulator(acc);
+  return true;
+}
+
+}  // namespace
+
+std::optional<Form> vector_form(const Number& x, const Number& y, const Number& z, int digits, bool rationalize) {
+  if (!x.is_symbolic() || !y.is_symbolic() || !z.is_symbolic()) return std::nullopt;
+  const Symbolic &sx = SymbolicAccess::get(x), &sy = SymbolicAccess::get(y), &sz = SymbolicAccess::get(z);
+  if (sx.expanded || sy.expanded || sz.expanded || sx.factored || sy.factored || sz.factored) return std::nullopt;
+  const Symbols& s = symbols_of(x.context());
+  const Fraction& f = sx.value;
+  // the denominator, if any, is a scalar expression shared by all three
+  Poly n2, n3, d;
+  if (!shifted(f.num, s, 2, true, n2) || !shifted(f.num, s, 3, true, n3)) return std::nullopt;
+  if (!is_one(f.den) && !shifted(f.den, s, 2, false, d)) return std::nullopt;
+  if (!same(n2, sy.value.num) || !same(n3, sz.value.num) || !same(f.den, sy.value.den) || !same(f.den, sz.value.den))
+    return std::nullopt;
+  FormBuilder b(x.context(), digits, rationalize);
+  b.vector_names = true;
+  return b.fraction(f, false);
+}
 
 Form symbolic_form(const Number& x, int digits, bool rationalize) {
   const Symbolic& s = SymbolicAccess::get(x);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace qc::print {
 
@@ -147,7 +148,15 @@ class ValueWriter {
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
 
+  // The vector in the names of vector symbols, x + T for (x₁ + T₁, x₂ + T₂, x₃ + T₃), if it is one.
+  std::optional<std::string> named(const Vector3& x) const {
+    auto f = number::vector_form(x(0), x(1), x(2), style_.digits, style_.rationalize);
+    if (!f) return std::nullopt;
+    return text(*f);
+  }
+
   std::string vector(const Vector3& x) const {
+    if (auto n = named(x)) return *n;
     auto f = forms({&x(0), &x(1), &x(2)});
     std::string line = triple(f, 0);
     if (!wraps(line)) return line;
@@ -189,6 +198,7 @@ class ValueWriter {
   std::string quaternion(const Quaternion& q) {
     if (style_.notation == Notation::sum) return sum(q);
     auto f = forms(q);
+    if (auto n = named(q.vector())) return open() + text(f[0]) + ", " + *n + close();
     std::string line = open() + text(f[0]) + ", " + triple(f, 1) + close();
     if (!wraps(line)) return line;
     return open() + text(f[0]) + ",\n " + tall_triple(f, 1, 2) + close();
@@ -210,11 +220,13 @@ class ValueWriter {
     bool both_zero = vector_zero(v) && vector_zero(w);
     auto fr = forms(d.real()), fd = forms(d.dual());
     auto slot = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      if (auto n = named(x)) return *n;
       return vector_zero(x) && !(both_zero && first) ? std::string("0") : triple(f, 1);
     };
     std::string line = open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
     if (!wraps(line)) return line;
     auto tall = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      if (auto n = named(x)) return *n;
       return vector_zero(x) && !(both_zero && first) ? std::string("0") : tall_triple(f, 1, 2);
     };
     return open() + text(fr[0]) + ",\n " + tall(v, fr, true) + ",\n " + text(fd[0]) + ",\n " + tall(w, fd, false) +

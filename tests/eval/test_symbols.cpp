@@ -9,7 +9,10 @@ using qc::test::eval_in;
 
 TEST_CASE("symbols: sym declares scalars, vectors, quaternions and dual quaternions", "[eval][symbols]") {
   CHECK(eval1("sym a b; a*b + b*a") == "2a b");
-  CHECK(eval1("sym v : vector; v") == "(v₁, v₂, v₃)");
+  CHECK(eval1("sym v : vector; v") == "v");
+  CHECK(eval1("sym v : vector; expand(v)") == "(v₁, v₂, v₃)");
+  CHECK(eval1("sym a; sym v u : vector; (a, a*v - u/2)") == "(a, a v - u/2)");
+  CHECK(eval1("sym v u : vector; v × u") == "(v₂u₃ - v₃u₂, v₃u₁ - v₁u₃, v₁u₂ - v₂u₁)");
   CHECK(eval1("sym q : quaternion; q") == "(q₀, (q₁, q₂, q₃))");
   CHECK(eval1("sym Q : dual; Q") == "(Q₀, (Q₁, Q₂, Q₃), Qε₀, (Qε₁, Qε₂, Qε₃))");
   CHECK(eval1("sym a : scalar; a^3") == "a³");
