@@ -723,7 +723,10 @@ class FormBuilder {
     if (is_one(f.den)) return num;
     Form den = poly(f.den, expanded);
     bool negative = num.kind == Kind::neg;
-    if (negative) num = std::move(num.args[0]);
+    if (negative) {
+      Form inner = std::move(num.args[0]);  // not moved into its own parent directly
+      num = std::move(inner);
+    }
     Form q = Form::make(Kind::div, {std::move(num), std::move(den)});
     return negative ? negate_form(std::move(q)) : q;
   }
@@ -840,7 +843,10 @@ class FormBuilder {
         continue;
       }
       bool negative = c.kind == Kind::neg;
-      if (negative) c = std::move(c.args[0]);
+      if (negative) {
+        Form inner = std::move(c.args[0]);
+        c = std::move(inner);
+      }
       std::vector<Form> factors;
       if (c.kind == Kind::mul)
         factors = std::move(c.args);  // 2(q₁q₂ − q₀q₃) y, not (2(q₁q₂ − q₀q₃)) y

@@ -175,6 +175,7 @@ const char* k_syntax =
     "Statements end at ';' or a newline outside brackets; inside ( ) and [ ], and after an\n"
     "operator (1 + at a line's end), a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
+    "sym a b, sym v : vector declare symbols (:help symbols);\n"
     "# starts a comment; a line starting with ':' is a command.\n"
     "One statement may take 10000000 steps and nest 2000 levels deep, through user functions too.\n";
 
