@@ -360,9 +360,25 @@ Number from_fraction(Context& ctx, Fraction f) {
   return SymbolicAccess::make(ctx, out);
 }
 
-Number Number::symbol(Context& ctx, std::string_view name, std::string_view subscript) {
+Number Number::symbol(Context& ctx, std::string_view name_in, std::string_view subscript_in) {
   Symbols& s = symbols_of(ctx);
-  std::string key = std::string(name) + '\x01' + std::string(subscript);
+  // a name typed with subscripts, sym v₁, is the symbol v with the subscript 1: the component v₁
+  // of sym v : vector
+  std::string name(name_in), subscript;
+  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  for (bool found = true; found;) {
+    found = false;
+    for (int d = 0; d < 10 && !found; ++d) {
+      std::string_view g = digits[d];
+      if (name.size() > g.size() && std::string_view(name).ends_with(g)) {
+        name.erase(name.size() - g.size());
+        subscript.insert(subscript.begin(), static_cast<char>('0' + d));
+        found = true;
+      }
+    }
+  }
+  subscript += subscript_in;
+  std::string key = name + '\x01' + subscript;
   auto it = s.by_name.find(key);
   Var v;
   if (it != s.by_name.end()) {
@@ -370,8 +386,8 @@ Number Number::symbol(Context& ctx, std::string_view name, std::string_view subs
   } else {
     v = static_cast<Var>(s.declared.size());
     VarInfo info;
-    info.name = std::string(name);
-    info.subscript = std::string(subscript);
+    info.name = name;
+    info.subscript = subscript;
     s.declared.push_back(std::move(info));
     s.by_name.emplace(key, v);
   }

@@ -52,6 +52,10 @@ TEST_CASE_METHOD(Symbolic, "symbolic: like terms collect, and a value free of sy
   CHECK(text(a / n(2) + b / n(2)) == "(a + b)/2");
   CHECK(text(qc::number::expanded(n(2) * b - n(2) * a)) == "2b - 2a");
   CHECK(text(qc::number::expanded(n(2) * a + n(2) * b)) == "2a + 2b");
+  // v₁ typed with its subscript is the component v₁ of a vector v
+  CHECK(Number::symbol(ctx, "v₁") == v1);
+  CHECK(text(Number::symbol(ctx, "x₁₂")) == "x₁₂");
+  CHECK(text(Number::symbol(ctx, "x₁₂"), qc::print::Flavour::latex) == "x_{12}");
   CHECK(a != b);
   CHECK_FALSE(a == b);
 }
