@@ -15,3 +15,5 @@ target_link_libraries(bench_startup_floor PRIVATE -Wl,--no-as-needed ${CALCIUM_L
 add_executable(bench_startup_floor_core startup_floor.cpp)
 target_link_libraries(bench_startup_floor_core PRIVATE -Wl,--no-as-needed ${CALCIUM_LIBRARY} ${ANTIC_LIBRARY}
                       ${ARB_LIBRARY} ${FLINT_LIBRARY} ${GMP_LIBRARY})
+add_executable(bench_symbols bench_symbols.cpp)
+target_link_libraries(bench_symbols PRIVATE quatcalc_eval quatcalc_print)

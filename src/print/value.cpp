@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace qc::print {
 
@@ -16,6 +17,43 @@ using lang::Quaternion;
 using lang::Value;
 using lang::Vector3;
 using number::Number;
+
+// Whether any number of the value has a symbol in it.
+bool has_symbol(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> bool {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) return x.is_symbolic();
+        else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, lang::Matrix>) {
+          for (Eigen::Index i = 0; i < x.size(); ++i)
+            if (x(i).is_symbolic()) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, Quaternion> || std::is_same_v<T, DualQuaternion>) {
+          for (const Number& n : x.components())
+            if (n.is_symbolic()) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, lang::Record>) {
+          for (const lang::Field& f : x.fields)
+            if (has_symbol(f.value)) return true;
+          return false;
+        } else if constexpr (std::is_same_v<T, lang::Degrees>) {
+          return has_symbol(lang::decay(x));
+        } else {
+          return false;
+        }
+      },
+      v);
+}
+
+// Code points, the width a terminal gives the text (combining marks aside).
+std::size_t width(const std::string& s) {
+  std::size_t w = 0;
+  for (unsigned char c : s) w += (c & 0xC0) != 0x80 ? 1 : 0;
+  return w;
+}
+
+// A tuple of symbolic components longer than this is written one component a line.
+constexpr std::size_t k_wrap_width = 80;
 
 class ValueWriter {
  public:
@@ -111,7 +149,28 @@ class ValueWriter {
   std::string open() const { return style_.flavour == Flavour::latex ? "\\left(" : "("; }
   std::string close() const { return style_.flavour == Flavour::latex ? "\\right)" : ")"; }
 
-  std::string vector(const Vector3& x) const { return triple(forms({&x(0), &x(1), &x(2)}), 0); }
+  // The vector in the names of vector symbols, x + T for (x₁ + T₁, x₂ + T₂, x₃ + T₃), if it is one.
+  std::optional<std::string> named(const Vector3& x) const {
+    auto f = number::vector_form(x(0), x(1), x(2), style_.digits, style_.rationalize);
+    if (!f) return std::nullopt;
+    return text(*f);
+  }
+
+  std::string vector(const Vector3& x) const {
+    if (auto n = named(x)) return *n;
+    auto f = forms({&x(0), &x(1), &x(2)});
+    std::string line = triple(f, 0);
+    if (!wraps(line)) return line;
+    return tall_triple(f, 0, 1);
+  }
+  bool wraps(const std::string& line) const {
+    return style_.wrap && width(line) > k_wrap_width && style_.flavour != Flavour::latex;
+  }
+  // (x,\n y,\n z) with the components under each other, `indent` columns in
+  std::string tall_triple(const std::vector<number::Form>& f, std::size_t i, std::size_t indent) const {
+    std::string pad = ",\n" + std::string(indent, ' ');
+    return open() + text(f[i]) + pad + text(f[i + 1]) + pad + text(f[i + 2]) + close();
+  }
   // (f[i], f[i+1], f[i+2])
   std::string triple(const std::vector<number::Form>& f, std::size_t i) const {
     return open() + text(f[i]) + ", " + text(f[i + 1]) + ", " + text(f[i + 2]) + close();
@@ -140,7 +199,10 @@ class ValueWriter {
   std::string quaternion(const Quaternion& q) {
     if (style_.notation == Notation::sum) return sum(q);
     auto f = forms(q);
-    return open() + text(f[0]) + ", " + triple(f, 1) + close();
+    if (auto n = named(q.vector())) return open() + text(f[0]) + ", " + *n + close();
+    std::string line = open() + text(f[0]) + ", " + triple(f, 1) + close();
+    if (!wraps(line)) return line;
+    return open() + text(f[0]) + ",\n " + tall_triple(f, 1, 2) + close();
   }
 
   std::string dual_quaternion(const DualQuaternion& d) {
@@ -161,9 +223,18 @@ class ValueWriter {
     bool both_zero = vector_zero(v) && vector_zero(w);
     auto fr = forms(d.real()), fd = forms(d.dual());
     auto slot = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      if (auto n = named(x)) return *n;
       return vector_zero(x) && !(both_zero && first) ? std::string("0") : triple(f, 1);
     };
-    return open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
+    std::string line =
+        open() + text(fr[0]) + ", " + slot(v, fr, true) + ", " + text(fd[0]) + ", " + slot(w, fd, false) + close();
+    if (!wraps(line)) return line;
+    auto tall = [&](const Vector3& x, const std::vector<number::Form>& f, bool first) {
+      if (auto n = named(x)) return *n;
+      return vector_zero(x) && !(both_zero && first) ? std::string("0") : tall_triple(f, 1, 2);
+    };
+    return open() + text(fr[0]) + ",\n " + tall(v, fr, true) + ",\n " + text(fd[0]) + ",\n " + tall(w, fd, false) +
+           close();
   }
 
   bool vector_zero(const Vector3& x) const {
@@ -198,13 +269,16 @@ class ValueWriter {
         term = units[n];
       } else {
         std::string coefficient = format_scalar(f, term_style);
-        // a coefficient that is itself a sum needs parentheses to stay one factor
-        if (f.kind == number::Form::Kind::add) coefficient = open() + coefficient + close();
+        // a coefficient that is itself a sum needs parentheses to stay one factor; so does a
+        // symbolic quotient ((v₁/2) i), and a symbolic coefficient is set apart by a space (2a i)
+        const bool symbolic = c[n].is_symbolic();
+        if (f.kind == number::Form::Kind::add || (symbolic && f.kind == number::Form::Kind::div))
+          coefficient = open() + coefficient + close();
         // "1/√2 i" reads back by implicit multiplication after a number; "π i" would not
         bool ends_in_digit = !coefficient.empty() && std::isdigit(static_cast<unsigned char>(coefficient.back()));
         const char* times = style_.flavour == Flavour::ascii   ? "*"
                             : style_.flavour == Flavour::latex ? " "
-                            : ends_in_digit                    ? " "
+                            : ends_in_digit || symbolic        ? " "
                                                                : "·";
         term = coefficient + times + units[n];
       }
@@ -297,8 +371,10 @@ std::string json_string(std::string_view text) {
 std::string format_json(const lang::Value& value, const Style& style) {
   Style text_style = style;
   text_style.flavour = Flavour::unicode;
+  text_style.wrap = false;
   std::string numbers;
-  std::visit(
+  const bool symbolic = has_symbol(value);
+  if (!symbolic) std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, Number>) {
@@ -337,13 +413,14 @@ std::string format_json(const lang::Value& value, const Style& style) {
         }
       },
       value);
+  if (symbolic) numbers = "null";
   // "exact": the text is the exact value, not a decimal standing for it (an exact value with no
   // closed form prints as a ≈ decimal; in exact mode every approximate value is marked ≈)
   std::string text = format_value(value, text_style);
   bool exact = lang::is_exact(value) && text.find("≈") == std::string::npos;
   return std::string("{\"type\": \"") + json_type(lang::kind_of(lang::decay(value))) + "\", \"text\": " +
          json_string(text) + ", \"exact\": " + (exact ? "true" : "false") +
-         ", \"value\": " + numbers + "}";
+         (symbolic ? ", \"symbolic\": true" : "") + ", \"value\": " + numbers + "}";
 }
 
 std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,

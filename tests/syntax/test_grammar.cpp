@@ -127,7 +127,7 @@ TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
                                  "expression", "function_def", "group",     "implicit_factor", "inner",
                                  "member",     "norm",         "postfix",   "power",           "prefix",
                                  "primary",    "program",      "separator", "statement",       "sum",
-                                 "term",       "unary"});
+                                 "sym_declaration", "term",       "unary"});
   CHECK(names(grammar().rules.at("lexical")) == std::vector<std::string>{"blank", "comment", "exponent", "identifier",
                                                                          "newline", "number", "operator", "string",
                                                                          "superscript", "token"});

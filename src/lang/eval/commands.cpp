@@ -9,6 +9,7 @@
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/session.hpp"
+#include "lang/eval/symbols.hpp"
 
 namespace qc::lang {
 
@@ -27,7 +28,14 @@ void cmd_quit(Session& s, const std::vector<std::string>&, Output&) { s.quit_req
 
 void cmd_vars(Session& s, const std::vector<std::string>&, Output& out) {
   if (s.variables.empty() && s.functions.empty()) out.text("no variables\n");
-  for (const auto& [name, value] : s.variables) out.named_value(name, value);
+  // the symbols apart, as they were declared, and the relations assumed about them
+  auto is_symbol = [&](const std::string& name) {
+    return std::any_of(s.symbols.begin(), s.symbols.end(), [&](const auto& sym) { return sym.first == name; });
+  };
+  for (const auto& [name, kind] : s.symbols) out.text("sym " + name + (kind.empty() ? "" : " : " + kind) + "\n");
+  for (const std::string& a : s.assumptions) out.text("assumed " + a + "\n");
+  for (const auto& [name, value] : s.variables)
+    if (!is_symbol(name)) out.named_value(name, value);
   for (const auto& [name, fn] : s.functions) {
     std::string params;
     for (std::size_t i = 0; i < fn.params.size(); ++i) params += (i ? ", " : "") + fn.params[i];
@@ -41,6 +49,20 @@ void cmd_clear(Session& s, const std::vector<std::string>&, Output&) {
   s.variables.clear();
   s.functions.clear();
   s.ans.reset();
+  s.symbols.clear();
+  s.assumptions.clear();
+  number::clear_assumptions(s.context);
+}
+
+void cmd_assume(Session& s, const std::vector<std::string>& args, Output&) {
+  auto it = s.variables.find(args[1]);
+  if (it == s.variables.end())
+    throw CommandError("no variable '" + args[1] + "': declare it first (sym " + args[1] + " : quaternion)", 1);
+  try {
+    assume_unit(s, it->second);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(e.what(), 1);
+  }
 }
 
 // The meaning of a word the runner has checked is one of the choices.
@@ -89,12 +111,15 @@ constexpr auto k_notation_values = names_of(k_notations);
 constexpr auto k_format_values = names_of(k_formats);
 constexpr auto k_on_off = names_of(k_switch);
 constexpr auto k_angle_values = names_of(k_angle_units);
+constexpr std::string_view k_assume_values[] = {"unit"};
 
 const CommandSpec k_commands[] = {
     {"help", "[TOPIC]", "list the help topics, or explain a function, constant, command or topic", {}, 0, 1, cmd_help},
     {"quit", "", "leave quatcalc (Ctrl-D on an empty line does too)", {}, 0, 0, cmd_quit},
     {"vars", "", "list the variables and user functions with their values", {}, 0, 0, cmd_vars},
-    {"clear", "", "forget every variable, user function and ans", {}, 0, 0, cmd_clear},
+    {"clear", "", "forget every variable, symbol, assumption, user function and ans", {}, 0, 0, cmd_clear},
+    {"assume", "NAME", "NAME (a vector or quaternion of symbols) is a unit: ‖NAME‖² = 1 in what follows",
+     k_assume_values, 2, 2, cmd_assume},
     {"mode", "", "compute exactly where it is cheap (the default), or in balls throughout", k_mode_values, 1, 1,
      cmd_mode},
     {"exact", "", "keep exact work within the budget (the default), or exact however long it takes", k_exact_values,
@@ -124,6 +149,7 @@ const char* k_syntax =
     "Statements end at ';' or a newline outside brackets; inside ( ) and [ ], and after an\n"
     "operator (1 + at a line's end), a newline is a space.\n"
     "name = expr assigns (prints nothing); f(x) = expr defines a function; ans is the last value;\n"
+    "sym a b, sym v : vector declare symbols (:help symbols);\n"
     "# starts a comment; a line starting with ':' is a command.\n"
     "One statement may take 10000000 steps and nest 2000 levels deep, through user functions too.\n";
 
@@ -166,6 +192,29 @@ const char* k_exact =
     "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
     "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
 
+const char* k_symbols_help =
+    "Symbols: the lecture's formulas in letters.\n"
+    "  sym a b θ             scalar symbols\n"
+    "  sym v u : vector      v = (v₁, v₂, v₃), u = (u₁, u₂, u₃)\n"
+    "  sym q : quaternion    q = (q₀, (q₁, q₂, q₃))\n"
+    "  sym Q : dual          Q = (Q₀, (Q₁, Q₂, Q₃), Qε₀, (Qε₁, Qε₂, Qε₃))\n"
+    "A symbolic value is a polynomial in the symbols with exact coefficients (1/2, √2, π,\n"
+    "cos(π/8)), or a fraction of two where a formula divides (inv, unit, R, matrix). It prints\n"
+    "with like terms collected, terms in degree-lexicographic order of the declarations, a\n"
+    "common factor once in front (2(v₂u₃ - v₃u₂)): (a, v)*(b, u) gives the product formula,\n"
+    "(a, v)*(b, u) - (b, u)*(a, v) leaves 2 v × u, matrix(q) the rotation matrix in q₀…q₃.\n"
+    "cos(θ/2) and sin(θ/2) of a symbolic angle are atoms with cos² + sin² = 1, and √x of a\n"
+    "symbolic x an atom with (√x)² = x. :assume unit q (or assume(q)) adds ‖q‖² = 1:\n"
+    "matrix(q) then has 1 - 2(q₂² + q₃²) on its diagonal. Where a formula needs a sign or a\n"
+    "branch it is an error: \"euler needs numbers: q₀ is a symbol\". p == q is true when the two\n"
+    "are the same rational function (an identity). A vector whose components are one expression\n"
+    "in vector symbols prints by their names: F(trans(T), point(x)) is (1, 0, 0, x + T), and\n"
+    "conj((a, v, aε, vε)) is (a, -v, -aε, vε); expand(x) shows the components.\n"
+    "subs(x, a, 1/2, v, [1, 0, 0]) puts values in and evaluates exactly; expand(x) multiplies\n"
+    "out; factor(x) factors over the rationals; coeff(x, a, n) is the coefficient of aⁿ.\n"
+    "Assigning a name (a = 2) ends its symbol; :vars lists symbols and assumptions apart;\n"
+    ":clear forgets them all.\n";
+
 }  // namespace
 
 std::span<const CommandSpec> commands() { return k_commands; }
@@ -194,7 +243,9 @@ std::string ascii_text(std::string_view text) {
       {"¹", "1"},    {"×", "x"},    {"\u0302", "^"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
       {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
       {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
-      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"}, {"₁", "1"},
+      {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"},
+      {"₀", "0"},    {"₁", "1"},    {"₂", "2"},     {"₃", "3"},     {"ⁿ", "^n"},  {"ₖ", "k"},  {"ⱼ", "j"},
+      {"ᵢ", "i"},    {"ₙ", "n"},    {"ᵏ", "^k"},    {"Σ", "sum"},
   };
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
@@ -320,6 +371,7 @@ const HelpTopic k_help_topics[] = {
     {"types", "scalars, vectors, quaternions, dual quaternions and promotion", k_types, nullptr},
     {"conventions", "Hamilton product, active rotations, the three conjugates", k_conventions, nullptr},
     {"exact", "exact numbers, the budget, balls and their digits", k_exact, nullptr},
+    {"symbols", "sym a, sym q : quaternion; formulas in symbols", k_symbols_help, nullptr},
     {"functions", "the built-in functions (:help NAME explains one)", nullptr, functions_table},
     {"constants", "pi, i, j, k, eps, deg", nullptr, constants_table},
     {"commands", "the :commands", nullptr, commands_table},

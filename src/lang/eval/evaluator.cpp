@@ -188,6 +188,15 @@ Value Evaluator::eval_name(const Expr& expr, const Name& name) {
 
 Value Evaluator::eval_unary(const Expr& expr, const Unary& unary) {
   Value x = eval(*unary.operand);
+  try {
+    return apply_unary(expr, unary, x);
+  } catch (const number::SymbolicError& e) {
+    const char* glyph = unary.op == UnaryOp::cube_root ? "∛" : unary.op == UnaryOp::fourth_root ? "∜" : "√";
+    fail(expr.span, std::string(glyph) + " " + e.detail());  // "∛ needs numbers: a is a symbol"
+  }
+}
+
+Value Evaluator::apply_unary(const Expr& expr, const Unary& unary, const Value& x) {
   switch (unary.op) {
     case UnaryOp::neg: return negate(x);
     case UnaryOp::plus: return x;
@@ -243,6 +252,8 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
     return result;
+  } catch (const number::SymbolicError& e) {
+    fail(expr.span, std::string(name(binary.op)) + " " + e.detail());
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
@@ -322,7 +333,12 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
                                    a_kind(args.back()));
   }
   const diag::Events::Place place(session_.context.events, source_, expr.span);
-  Value result = b->call(args, session_);
+  Value result;
+  try {
+    result = b->call(args, session_);
+  } catch (const number::SymbolicError& e) {
+    fail(expr.span, b->name + " " + e.detail());  // "euler needs numbers: q₀ is a symbol"
+  }
   for (const Value& a : args) carry_approximation(result, {&a});
   return result;
 }
