@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include "algebra/op_counts.hpp"
+
 namespace qc::algebra {
 
 using number::NumberError;
@@ -19,9 +21,17 @@ Vector3 zero_vector(Context& ctx) {
   return make_vector(z, z, z);
 }
 
-Number dot(const Vector3& a, const Vector3& b) { return a(0) * b(0) + a(1) * b(1) + a(2) * b(2); }
+// ⟨v, u⟩: 3 mul + 2 add
+Number dot(const Vector3& a, const Vector3& b) {
+  count(3, 2);
+  return a(0) * b(0) + a(1) * b(1) + a(2) * b(2);
+}
 
-Vector3 cross(const Vector3& a, const Vector3& b) { return a.cross(b); }
+// v × u: 6 mul + 3 add
+Vector3 cross(const Vector3& a, const Vector3& b) {
+  count(6, 3);
+  return a.cross(b);
+}
 
 bool is_zero(const Vector3& v) { return v(0).is_zero() && v(1).is_zero() && v(2).is_zero(); }
 
@@ -47,29 +57,49 @@ Quaternion Quaternion::pure(Vector3 v) {
 
 Quaternion Quaternion::one(Context& ctx) { return real(Number::integer(ctx, 1)); }
 
-Quaternion operator+(const Quaternion& p, const Quaternion& q) { return Quaternion(p.a_ + q.a_, p.v_ + q.v_); }
+Quaternion operator+(const Quaternion& p, const Quaternion& q) {
+  count(0, 4);
+  return Quaternion(p.a_ + q.a_, p.v_ + q.v_);
+}
 
-Quaternion operator-(const Quaternion& p, const Quaternion& q) { return Quaternion(p.a_ - q.a_, p.v_ - q.v_); }
+Quaternion operator-(const Quaternion& p, const Quaternion& q) {
+  count(0, 4);
+  return Quaternion(p.a_ - q.a_, p.v_ - q.v_);
+}
 
 Quaternion Quaternion::operator-() const { return Quaternion(-a_, -v_); }
 
+// ab, a u, b v: 7 mul; ab − ⟨v, u⟩ and the two vector sums: 7 add; with ⟨v, u⟩ and v × u, 16 mul + 12 add
 Quaternion operator*(const Quaternion& p, const Quaternion& q) {
+  count(7, 7);
   Vector3 v = q.v_ * p.a_ + p.v_ * q.a_ + cross(p.v_, q.v_);
   return Quaternion(p.a_ * q.a_ - dot(p.v_, q.v_), std::move(v));
 }
 
-Quaternion operator*(const Number& s, const Quaternion& q) { return Quaternion(s * q.a_, q.v_ * s); }
+Quaternion operator*(const Number& s, const Quaternion& q) {
+  count(4, 0);
+  return Quaternion(s * q.a_, q.v_ * s);
+}
 
 Quaternion operator/(const Quaternion& q, const Number& s) {
   if (s.is_zero()) throw NumberError("division by zero");
+  count(0, 0, 4);
   return Quaternion(q.a_ / s, q.v_ / s);
 }
 
 Quaternion Quaternion::conj() const { return Quaternion(a_, -v_); }
 
-Number Quaternion::norm2() const { return a_ * a_ + dot(v_, v_); }
+// a² + ⟨v, v⟩: 4 mul + 3 add
+Number Quaternion::norm2() const {
+  count(1, 1);
+  return a_ * a_ + dot(v_, v_);
+}
 
-Number Quaternion::norm() const { return sqrt(norm2()); }
+Number Quaternion::norm() const {
+  Number n2 = norm2();
+  count(0, 0, 0, 1);
+  return sqrt(n2);
+}
 
 Quaternion Quaternion::inverse() const {
   Number n2 = norm2();
@@ -94,8 +124,12 @@ Quaternion rotate(const Quaternion& q, const Quaternion& x) { return q * x * q.i
 Vector3 rotate(const Quaternion& q, const Vector3& x) { return rotate(q, Quaternion::pure(x)).vector(); }
 
 Quaternion axis_angle(const Vector3& axis, const Number& theta) {
-  Number n = sqrt(dot(axis, axis));
+  Number n2 = dot(axis, axis);
+  count(0, 0, 0, 1);
+  Number n = sqrt(n2);
   if (n.is_zero()) throw NumberError("the rotation axis is the zero vector");
+  // θ/2, v / ‖v‖, cos and sin of θ/2, sin θ/2 v̂
+  count(3, 0, 4, 0, 2);
   Number half = theta / Number::integer(theta.context(), 2);
   Vector3 unit = axis / n;
   return Quaternion(cos(half), unit * sin(half));
@@ -112,6 +146,7 @@ DualQuaternion DualQuaternion::point(const Vector3& x) {
 }
 
 DualQuaternion DualQuaternion::translation(const Vector3& t) {
+  count(0, 0, 3);  // T/2
   return DualQuaternion(Quaternion::one(t(0).context()), Quaternion::pure(t / Number::integer(t(0).context(), 2)));
 }
 

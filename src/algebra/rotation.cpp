@@ -11,6 +11,8 @@
 #include <numbers>
 #include <string>
 
+#include "algebra/op_counts.hpp"
+
 namespace qc::algebra {
 
 using number::NumberError;
@@ -47,7 +49,9 @@ Number vector_norm(const Vector3& v) {
     }
   if (nonzero == 0) return v(0).zero();
   if (nonzero == 1) return abs(v(last));
-  return sqrt(dot(v, v));
+  Number n2 = dot(v, v);
+  count(0, 0, 0, 1);
+  return sqrt(n2);
 }
 
 // p/q with q ≤ 360 when x/π is that fraction to 1e-12: a candidate for an exact angle pπ/q.
@@ -107,6 +111,7 @@ Polar polar(const Quaternion& q) {
     Number phi = q.scalar().sign() > 0 ? q.scalar().zero() : Number::pi(q.context());
     return {n2, phi, unit_x(q.context())};
   }
+  count(0, 0, 3, 0, 1);  // atan2(‖v‖, a) and v / ‖v‖
   return {n2, atan2(vn, q.scalar()), q.vector() / vn};
 }
 
@@ -161,20 +166,26 @@ Vector3 basis(Context& ctx, int axis) {
 
 // ---- matrices ----
 
+// (A B)ᵢⱼ = Σₖ Aᵢₖ Bₖⱼ: 27 mul + 18 add
 Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
+  count(27, 18);
   Matrix3 out;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) out(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
   return out;
 }
 
+// (M x)ᵢ = Σⱼ Mᵢⱼ xⱼ: 9 mul + 6 add
 Vector3 multiply(const Matrix3& a, const Vector3& x) {
+  count(9, 6);
   Vector3 out;
   for (int i = 0; i < 3; ++i) out(i) = a(i, 0) * x(0) + a(i, 1) * x(1) + a(i, 2) * x(2);
   return out;
 }
 
+// 64 mul + 48 add
 Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
+  count(64, 48);
   Matrix4 out;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
@@ -182,7 +193,9 @@ Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
   return out;
 }
 
+// R x + t: 9 mul + 9 add
 Vector3 apply(const Matrix4& m, const Vector3& x) {
+  count(9, 9);
   Vector3 out;
   for (int i = 0; i < 3; ++i) out(i) = m(i, 0) * x(0) + m(i, 1) * x(1) + m(i, 2) * x(2) + m(i, 3);
   return out;
@@ -194,12 +207,17 @@ Matrix3 rotation_matrix(const Quaternion& q) {
   const auto [a, b, c, d] = q.components();
   Number aa = a * a, bb = b * b, cc = c * c, dd = d * d;
   Number ab = a * b, ac = a * c, ad = a * d, bc = b * c, bd = b * d, cd = c * d;
+  // the ten products, the three diagonal sums of four terms, the six 2(… ± …)
+  count(16, 15);
   Number t = two(q.context());
   Matrix3 m;
   m << aa + bb - cc - dd, t * (bc - ad), t * (bd + ac),  //
       t * (bc + ad), aa - bb + cc - dd, t * (cd - ab),   //
       t * (bd - ac), t * (cd + ab), aa - bb - cc + dd;
-  if (!n2.is_one()) m /= n2;
+  if (!n2.is_one()) {
+    count(0, 0, 9);
+    m /= n2;
+  }
   return m;
 }
 
@@ -208,7 +226,11 @@ Matrix4 homogeneous_matrix(const DualQuaternion& d) {
   if (n2.is_zero()) throw NumberError("a dual quaternion with zero real part is not a rigid motion");
   Matrix3 r = rotation_matrix(d.real());
   Vector3 t = (d.dual() * d.real().conj()).vector() * two(d.context());
-  if (!n2.is_one()) t /= n2;
+  count(3, 0);
+  if (!n2.is_one()) {
+    count(0, 0, 3);
+    t /= n2;
+  }
   Number zero = n2.zero(), one = n2.one();
   Matrix4 m;
   m << r(0, 0), r(0, 1), r(0, 2), t(0),  //
@@ -303,6 +325,7 @@ DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected) {
 
 Number angle(const Quaternion& q) {
   if (q.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  count(1, 0, 0, 0, 1);  // 2 atan2(‖v‖, |a|)
   return two(q.context()) * atan2(vector_norm(q.vector()), abs(q.scalar()));
 }
 
@@ -439,12 +462,15 @@ EulerAngles euler(const Quaternion& q, std::string_view sequence) {
 Quaternion exp(const Quaternion& q) {
   Number scale = number::exp(q.scalar());
   Number vn = vector_norm(q.vector());
+  count(0, 0, 0, 0, 1);  // eᵃ
   if (vn.is_zero()) return Quaternion::real(scale);
+  count(5, 0, 1, 0, 2);  // eᵃ cos ‖v‖, eᵃ sin ‖v‖ / ‖v‖ and its product with v
   return Quaternion(scale * cos(vn), q.vector() * (scale * sin(vn) / vn));
 }
 
 Quaternion log(const Quaternion& q) {
   Polar p = polar(q);
+  count(3, 0, 1, 0, 1);  // ln ‖q‖² / 2 and φ v̂
   Number ln = number::log(p.norm2) / two(q.context());
   return Quaternion(ln, p.axis * p.phi);
 }
@@ -461,6 +487,7 @@ Quaternion pow(const Quaternion& q, const Number& t) {
   Polar p = polar(q);
   Number scale = p.norm2.is_one() ? p.norm2 : pow(p.norm2, t / two(q.context()));
   Number tphi = t * p.phi;
+  count(6, 0, 1, 0, 3);  // ‖q‖ᵗ, t φ, cos and sin of it, and the four products
   return Quaternion(scale * cos(tphi), p.axis * (scale * sin(tphi)));
 }
 
@@ -585,6 +612,61 @@ DualQuaternion mdh(const Number& alpha, const Number& a, const Number& theta, co
          DualQuaternion::translation(make_vector(a, zero, zero)) *
          DualQuaternion::rotation(axis_angle(basis(ctx, 2), theta)) *
          DualQuaternion::translation(make_vector(zero, zero, d));
+}
+
+// ---- the formulas of the advantages slide, for compare() ----
+
+Vector3 rotate_unit(const Quaternion& q, const Vector3& x) {
+  // t = 2 (v × x); x' = x + a t + v × t: 18 mul + 12 add
+  const Vector3& v = q.vector();
+  Vector3 c = cross(v, x);
+  count(3, 0);
+  Vector3 t = c * two(q.context());
+  Vector3 w = cross(v, t);
+  count(3, 6);
+  return Vector3(x + t * q.scalar() + w);
+}
+
+Matrix3 inverse(const Matrix3& m) {
+  // the adjugate: nine 2×2 cofactors (2 mul + 1 add each), det M along the first row from three of
+  // them (3 mul + 2 add), and nine divisions
+  count(21, 11, 9);
+  Matrix3 c;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+      c(i, j) = m(r0, c0) * m(r1, c1) - m(r0, c1) * m(r1, c0);
+    }
+  Number det = m(0, 0) * c(0, 0) + m(0, 1) * c(0, 1) + m(0, 2) * c(0, 2);
+  if (det.is_zero()) throw NumberError("the matrix is singular: it has no inverse");
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = c(j, i) / det;
+  return out;
+}
+
+Matrix3 gram_schmidt(const Matrix3& m) {
+  // e₀ = c₀/‖c₀‖; e₁ = unit(c₁ − ⟨c₁, e₀⟩ e₀); e₂ = unit(c₂ − ⟨c₂, e₀⟩ e₀ − ⟨c₂, e₁⟩ e₁)
+  auto normalised = [](const Vector3& c) {
+    Number n2 = dot(c, c);
+    count(0, 0, 3, 1);
+    Number n = sqrt(n2);
+    if (n.is_zero()) throw NumberError("the columns are linearly dependent");
+    return Vector3(c / n);
+  };
+  auto minus_projection = [](const Vector3& c, const Vector3& e) {
+    Number p = dot(c, e);
+    count(3, 3);
+    return Vector3(c - e * p);
+  };
+  Vector3 e0 = normalised(m.col(0));
+  Vector3 e1 = normalised(minus_projection(m.col(1), e0));
+  Vector3 e2 = normalised(minus_projection(minus_projection(m.col(2), e0), e1));
+  Matrix3 out;
+  out.col(0) = e0;
+  out.col(1) = e1;
+  out.col(2) = e2;
+  return out;
 }
 
 }  // namespace qc::algebra

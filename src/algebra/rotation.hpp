@@ -165,4 +165,15 @@ DualQuaternion dh(const Number& theta, const Number& d, const Number& a, const N
 // mdh(0, 0, θ1, d1) mdh(α1, a1, θ2, d2) … mdh(αn−1, an−1, θn, dn) · Trans_x(an) Rot_x(αn).
 DualQuaternion mdh(const Number& alpha, const Number& a, const Number& theta, const Number& d);
 
+// ---- the formulas of the lecture's advantages slide (compare() measures them) ----
+
+// R_q(x) for a unit q expanded: t = 2 (v × x), x' = x + a t + v × t (18 mul + 12 add, against 32
+// mul + 24 add for the two products of q x q̄).
+Vector3 rotate_unit(const Quaternion& q, const Vector3& x);
+// The general inverse of a 3×3 matrix by its adjugate (a singular matrix is an error).
+Matrix3 inverse(const Matrix3& m);
+// Classical Gram–Schmidt on the columns: the orthonormal matrix a drifted rotation matrix is
+// renormalised to.
+Matrix3 gram_schmidt(const Matrix3& m);
+
 }  // namespace qc::algebra

@@ -17,6 +17,7 @@
 #include "print/stream_output.hpp"
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/lessons.hpp"
 #include "lang/parser.hpp"
 #include "repl/repl.hpp"
 
@@ -40,6 +41,9 @@ struct Options {
   bool no_history = false;
   bool dump_ast = false;
   bool interactive = false;
+  bool steps = false;
+  bool cost = false;
+  std::string lesson;
 };
 
 // Colour only on a terminal, and never when NO_COLOR is set to anything but the empty string
@@ -75,6 +79,28 @@ int written(int status) {
   if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0 && std::cout.good()) return status;
   std::fprintf(stderr, "quatcalc: cannot write to standard output: %s\n", std::strerror(errno));
   return k_exit_usage;
+}
+
+// Between the statements of a lesson on a terminal: a prompt, then a line from stdin (read byte by
+// byte, so that nothing typed ahead is taken from readline's buffer). "q" or the end of input
+// stops the lesson; so does Ctrl-C in the REPL (the session's interrupt flag).
+bool wait_for_enter(const lang::Session& session) {
+  std::FILE* terminal = isatty(STDOUT_FILENO) != 0 ? stdout : stderr;
+  std::fputs("-- Enter: next statement, q: stop --", terminal);
+  std::fflush(terminal);
+  std::string line;
+  for (;;) {
+    char c;
+    const ssize_t n = ::read(STDIN_FILENO, &c, 1);
+    if (n < 0 && errno == EINTR) {
+      if (session.interrupt != nullptr && session.interrupt->load()) return false;
+      continue;
+    }
+    if (n <= 0) return false;
+    if (c == '\n') break;
+    line += c;
+  }
+  return line.find('q') == std::string::npos;
 }
 
 // --dump-ast: the parse tree of every statement, one S-expression a line.
@@ -120,6 +146,10 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"rad", "deg"}))
       ->option_text("rad|deg");
   app.add_flag("--rationalize", opt.rationalize, "print √2/2 rather than the document's 1/√2");
+  app.add_flag("--steps", opt.steps, "show each statement's worked steps in the document's notation");
+  app.add_flag("--cost", opt.cost, "show after each value the real operations its formulas used");
+  app.add_option("--lesson", opt.lesson, "run a lesson, waiting for Enter between statements on a terminal")
+      ->option_text("NAME");
   app.add_flag("--no-history", opt.no_history, "do not read or write the REPL's history file");
   app.add_flag("--dump-ast", opt.dump_ast, "print parse trees as S-expressions instead of evaluating")->group("");
   app.add_flag("--interactive", opt.interactive, "run the REPL loop on standard input even if it is not a terminal")
@@ -151,6 +181,8 @@ int run(int argc, char** argv) {
   session.context.limits.strict = opt.exact == "strict";
   session.settings.rationalize = opt.rationalize;
   session.settings.degrees = opt.angles == "deg";
+  session.settings.steps = opt.steps;
+  session.settings.cost = opt.cost;
   session.settings.notation = opt.notation == "sum" ? lang::Notation::sum : lang::Notation::pair;
   session.settings.format = opt.format == "ascii"   ? lang::OutputFormat::ascii
                             : opt.format == "latex" ? lang::OutputFormat::latex
@@ -170,6 +202,20 @@ int run(int argc, char** argv) {
   };
 
   bool stdin_terminal = isatty(STDIN_FILENO) != 0;
+  // a lesson waits for Enter only where someone can press it
+  if (stdin_terminal && !opt.interactive) session.lesson_pause = [&session] { return wait_for_enter(session); };
+  if (!opt.lesson.empty()) {
+    const lang::Lesson* lesson = lang::find_lesson(opt.lesson);
+    if (lesson == nullptr) {
+      std::string names;
+      for (const lang::Lesson& l : lang::lessons()) names += (names.empty() ? "" : ", ") + std::string(l.name);
+      std::cerr << "quatcalc: no lesson '" << opt.lesson << "'; the lessons are " << names << "\n";
+      return k_exit_usage;
+    }
+    errors += lang::run_lesson(session, *lesson, out).errors;
+    if (out.failed()) return k_exit_usage;
+    return written(errors > 0 ? 1 : 0);
+  }
   if (opt.expressions.empty() && opt.files.empty()) {
     if (stdin_terminal || opt.interactive) {
       repl::Options ro;

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "print/steps.hpp"
 #include "print/value.hpp"
 
 namespace qc::print {
@@ -22,9 +23,52 @@ void StreamOutput::write(std::FILE* f, std::string_view s) {
   std::fflush(err_);
 }
 
+// The steps before the value and the count after it: in JSON inside the value's object
+// ({"steps": […], "type": …, "cost": {…}}), otherwise on lines of their own (LaTeX: the steps as
+// one aligned block).
 void StreamOutput::value(const lang::Value& v) {
   Style style = style_for(session_.settings);
-  write(out_, (json() ? format_json(v, style) : format_value(v, style)) + "\n");
+  const lang::StatementTrace& trace = session_.trace;
+  if (json()) {
+    std::string obj = format_json(v, style);
+    write(out_, with_trace(obj) + "\n");
+    return;
+  }
+  write_steps(style);
+  write(out_, format_value(v, style) + "\n");
+  if (trace.cost) write(out_, format_cost_text(*trace.cost, style.flavour) + "\n");
+}
+
+std::string StreamOutput::with_trace(std::string obj) const {
+  Style style = style_for(session_.settings);
+  const lang::StatementTrace& trace = session_.trace;
+  if (!trace.steps.empty()) obj = "{\"steps\": " + format_steps_json(trace.steps, style) + ", " + obj.substr(1);
+  if (trace.cost) {
+    obj.pop_back();
+    obj += ", \"cost\": " + format_cost_json(*trace.cost) + "}";
+  }
+  return obj;
+}
+
+void StreamOutput::write_steps(const Style& style) {
+  const lang::StatementTrace& trace = session_.trace;
+  if (trace.steps.empty()) return;
+  if (style.flavour == Flavour::latex) write(out_, format_steps_latex(trace.steps, style) + "\n");
+  else write(out_, format_steps_text(trace.steps, style));
+}
+
+void StreamOutput::assignment_trace(const std::string& name) {
+  Style style = style_for(session_.settings);
+  const lang::StatementTrace& trace = session_.trace;
+  if (json()) {
+    std::string obj = "{\"name\": " + json_string(name);
+    if (!trace.steps.empty()) obj += ", \"steps\": " + format_steps_json(trace.steps, style);
+    if (trace.cost) obj += ", \"cost\": " + format_cost_json(*trace.cost);
+    write(out_, obj + "}\n");
+    return;
+  }
+  write_steps(style);
+  if (trace.cost) write(out_, format_cost_text(*trace.cost, style.flavour) + "\n");
 }
 
 void StreamOutput::named_value(const std::string& name, const lang::Value& v) {

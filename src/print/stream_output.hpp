@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "lang/eval/interpreter.hpp"
+#include "print/value.hpp"
 
 namespace qc::print {
 
@@ -19,6 +20,7 @@ class StreamOutput : public lang::Output {
       : session_(session), out_(out), err_(err), color_(color) {}
 
   void value(const lang::Value& v) override;
+  void assignment_trace(const std::string& name) override;
   void named_value(const std::string& name, const lang::Value& v) override;
   void text(std::string_view text) override;
   void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override;
@@ -30,6 +32,9 @@ class StreamOutput : public lang::Output {
  private:
   bool json() const { return session_.settings.format == lang::OutputFormat::json; }
   void write(std::FILE* f, std::string_view s);
+  // a JSON object with the session's trace ("steps" first, "cost" last)
+  std::string with_trace(std::string obj) const;
+  void write_steps(const Style& style);
 
   lang::Session& session_;
   std::FILE* out_;

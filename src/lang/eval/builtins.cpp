@@ -415,6 +415,7 @@ const BuiltinLibrary k_libraries[] = {
     {"Matrices", k_matrices},
     {"Exponential and interpolation", k_interpolation},
     {"Scalar functions", k_scalars},
+    {"Teaching", teaching_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {
@@ -483,6 +484,7 @@ Builtin declare(const BuiltinRow& row, std::string_view library) {
   b.example = row.example;
   b.result = row.result;
   b.call = row.call;
+  b.form = row.form;
   std::string_view list = d.substr(open + 1, d.size() - open - 2);
   b.signature = b.name + "(";
   while (!trim(list).empty()) {

@@ -28,6 +28,11 @@ struct Parameter {
   bool variadic = false;  // p...: the last parameter, taken any number of times (none too)
 };
 
+// How the evaluator calls a built-in: with its arguments' values (every ordinary function), or as
+// a special form that evaluates its one argument itself — under step recording (steps(expr)) or
+// under a count scope of its own (cost(expr)).
+enum class SpecialForm { none, steps, cost };
+
 // What a library of built-ins writes, one row a function (as a Lua library writes its
 // luaL_Reg array). The declaration states the name and the parameters once, with the kinds each
 // accepts:
@@ -44,6 +49,7 @@ struct BuiltinRow {
   std::string_view example;     // an expression a test evaluates …
   std::string_view result;      // … and the text it must print (unicode, pair notation)
   Value (*call)(std::span<const Value> args, Session& session);
+  SpecialForm form = SpecialForm::none;
 };
 
 // A library: a topic of :help functions and its rows.
@@ -65,11 +71,15 @@ struct Builtin {
   std::string_view example;
   std::string_view result;
   Value (*call)(std::span<const Value> args, Session& session);
+  SpecialForm form = SpecialForm::none;
 
   static constexpr int k_unbounded = 1 << 20;
   // The parameter argument i is checked against (the variadic one for every i past it).
   const Parameter& parameter(std::size_t i) const { return params[std::min(i, params.size() - 1)]; }
 };
+
+// The libraries of their own files (a table each, as a Lua library is a luaL_Reg array).
+std::span<const BuiltinRow> teaching_builtins();  // teaching.cpp: steps, cost, compare
 
 // Reads a declaration: the name, its parameters and kinds. A malformed one throws
 // std::invalid_argument naming it (a test reads every row).

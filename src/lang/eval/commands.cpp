@@ -7,6 +7,7 @@
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/lessons.hpp"
 #include "lang/eval/session.hpp"
 
 namespace qc::lang {
@@ -98,6 +99,28 @@ void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) 
   s.settings.rationalize = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":rationalize on|off");
 }
 
+void cmd_steps(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 1, 1, ":steps on|off");
+  s.settings.steps = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":steps on|off");
+}
+
+void cmd_cost(Session& s, const std::vector<std::string>& args, Output&) {
+  expect_args(args, 1, 1, ":cost on|off");
+  s.settings.cost = pick<bool>(args[0], {{"on", true}, {"off", false}}, ":cost on|off");
+}
+
+void cmd_lesson(Session& s, const std::vector<std::string>& args, Output& out) {
+  expect_args(args, 1, 1, ":lesson NAME");
+  const Lesson* lesson = find_lesson(args[0]);
+  if (lesson == nullptr) {
+    std::string names;
+    for (const Lesson& l : lessons()) names += (names.empty() ? "" : ", ") + std::string(l.name);
+    throw CommandError("no lesson '" + args[0] + "'; the lessons are " + names, 0);
+  }
+  RunResult r = run_lesson(s, *lesson, out);
+  if (r.errors > 0) throw CommandError("the lesson '" + args[0] + "' had " + std::to_string(r.errors) + " error" + (r.errors == 1 ? "" : "s"), 0);
+}
+
 constexpr std::string_view k_mode_values[] = {"exact", "approx"};
 constexpr std::string_view k_exact_values[] = {"budget", "strict"};
 constexpr std::string_view k_notation_values[] = {"pair", "sum"};
@@ -121,6 +144,11 @@ const CommandSpec k_commands[] = {
     {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
     {"angles", ":angles rad|deg", "print the angles of euler, angle, rotvec and screw in radians or degrees",
      k_angle_values, cmd_angles},
+    {"steps", ":steps on|off", "show each statement's worked steps in the document's notation before its value",
+     k_on_off, cmd_steps},
+    {"cost", ":cost on|off", "show after each value the real operations its formulas used (mul, add, div, sqrt, trig)",
+     k_on_off, cmd_cost},
+    {"lesson", ":lesson NAME", "run a lesson statement by statement, Enter between them (:help lessons)", {}, cmd_lesson},
 };
 
 const char* k_overview =
@@ -133,7 +161,8 @@ const char* k_overview =
     "  exact        exact numbers, the budget, balls and their digits\n"
     "  functions    the built-in functions (:help NAME explains one)\n"
     "  constants    pi, i, j, k, eps, deg\n"
-    "  commands     the :commands\n";
+    "  commands     the :commands\n"
+    "  lessons      the lessons for a class, and worked steps and operation counts\n";
 
 const char* k_syntax =
     "Numbers are exact: 12, 3.25, .5, 1e-3 (= 1/1000). pi or π; √x or sqrt(x); 90deg or 90°.\n"
@@ -191,6 +220,22 @@ const char* k_exact =
     "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
     "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
 
+const char* k_teaching =
+    "\n"
+    "Worked steps: :steps on (--steps), or steps(expr) for one expression, shows before each value\n"
+    "its derivation in the document's notation, numbered; a user function's steps are indented under\n"
+    "its call. The operations with steps of their own: the product (a, v)(b, u) with ⟨v, u⟩ and v × u\n"
+    "on their own lines (i j by the multiplication table), sums, scalar multiples, conj, qconj,\n"
+    "dconj, norm, norm2, unit, inv, dot, cross, rot, R, F, trans, point, the dual-quaternion product,\n"
+    "matrix, slerp, dh, mdh, exp, log and euler; any other function shows its value.\n"
+    "Operation counts: :cost on (--cost) shows after each value the real operations its formulas\n"
+    "used (cost: 16 mul, 12 add); cost(expr) is the record (mul, add, div, sqrt, trig). They are\n"
+    "counted where the algebra applies its formulas, by the formula: (a, v)(b, u) is 16 mul + 12 add,\n"
+    "a 3×3 matrix product 27 mul + 18 add. Arithmetic of plain numbers (1/√2, θ/2, cos x), comparisons\n"
+    "and printing count nothing; trig also counts exp and ln.\n"
+    "compare(\"storage\"), compare(\"compose\"), \"rotate\", \"invert\", \"normalize\", \"chain\": the\n"
+    "lecture's advantages slide, quaternion against matrix, measured (the lesson advantages).\n";
+
 }  // namespace
 
 std::span<const CommandSpec> commands() { return k_commands; }
@@ -202,7 +247,8 @@ const CommandSpec* find_command(std::string_view name) {
 }
 
 namespace {
-constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exact", "functions", "constants", "commands"};
+constexpr std::string_view k_topics[] = {"syntax", "types", "conventions", "exact", "functions", "constants", "commands",
+                                         "lessons"};
 }  // namespace
 
 std::span<const std::string_view> help_topics() { return k_topics; }
@@ -301,6 +347,7 @@ std::string help_text(std::string_view topic, bool ascii) {
   if (topic == "types") return k_types;
   if (topic == "conventions") return k_conventions;
   if (topic == "exact") return k_exact;
+  if (topic == "lessons") return lessons_text() + k_teaching;
   if (topic == "functions") {
     // by topic, the columns aligned by what a terminal shows
     std::size_t column = 0;

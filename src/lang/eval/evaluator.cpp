@@ -7,7 +7,10 @@
 
 #include <algorithm>
 
+#include "algebra/op_counts.hpp"
 #include "lang/eval/builtins.hpp"
+#include "lang/eval/steps.hpp"
+#include "lang/eval/teaching.hpp"
 
 namespace qc::lang {
 
@@ -240,6 +243,7 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // one Value in this frame beside a and b: its depth is the depth of the expression
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
+    if (session_.recording_steps > 0) record_binary(session_, call_depth_, binary.op, a, b, result);
     return result;
   } catch (const number::NumberError& e) {
     // a failed division or inverse is the divisor's fault
@@ -275,8 +279,18 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     inner.params_ = &frame;
     inner.call_depth_ = call_depth_ + 1;
     inner.budget_ = budget_;
+    // the worked steps: the call as a heading, its body's steps indented under it, then its value
+    std::string heading;
+    if (session_.recording_steps > 0) {
+      heading = formula_name(call.callee) + "(";
+      for (std::size_t i = 0; i < keep.params.size(); ++i) heading += (i ? ", " : "") + formula_name(keep.params[i]);
+      heading += ")";
+      session_.trace.steps.push_back(Step{call_depth_, heading, std::nullopt});
+    }
     try {
-      return inner.eval(*keep.body);
+      Value result = inner.eval(*keep.body);
+      if (!heading.empty()) session_.trace.steps.push_back(Step{call_depth_, heading, result});
+      return result;
     } catch (EvalError& e) {
       // Ctrl-C and the statement's limits are reported where the user's call is, without the chain
       // of calls they stopped in.
@@ -309,6 +323,7 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
                                                           : std::to_string(b->min_args) + " to " + count(b->max_args);
     fail(expr.span, b->name + " takes " + takes + ": " + b->signature + "; got " + std::to_string(n));
   }
+  if (b->form != SpecialForm::none) return eval_special(call, *b);
   std::vector<Value> args;
   args.reserve(call.args.size());
   for (std::size_t i = 0; i < call.args.size(); ++i) {
@@ -321,7 +336,50 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   }
   Value result = b->call(args, session_);
   for (const Value& a : args) carry_approximation(result, {&a});
+  if (session_.recording_steps > 0) record_call(session_, call_depth_, *b, args, result);
   return result;
+}
+
+namespace {
+
+// Records steps for as long as it lives (steps(expr), :steps on).
+class Recording {
+ public:
+  explicit Recording(Session& session, bool on = true) : session_(session), on_(on) {
+    if (on_) ++session_.recording_steps;
+  }
+  ~Recording() {
+    if (on_) --session_.recording_steps;
+  }
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+
+ private:
+  Session& session_;
+  bool on_;
+};
+
+}  // namespace
+
+// steps(expr): the argument evaluated while steps are recorded; cost(expr): evaluated in a count
+// scope of its own (whose counts also go to the statement's), and the counts are the value.
+Value Evaluator::eval_special(const Call& call, const Builtin& b) {
+  if (b.form == SpecialForm::steps) {
+    const Recording recording(session_);
+    return eval_marked(*call.args[0]);
+  }
+  algebra::CountScope scope;
+  eval(*call.args[0]);
+  return counts_record(scope.counts(), session_.context);
+}
+
+Value Evaluator::evaluate_statement(const Expr& expr) {
+  session_.trace = StatementTrace{};
+  algebra::CountScope scope;
+  const Recording recording(session_, session_.settings.steps);
+  Value v = evaluate(expr);
+  if (session_.settings.cost) session_.trace.cost = scope.counts();
+  return v;
 }
 
 // Components by name: x, y, z of a vector; w (the scalar part), x, y, z of a quaternion, as in the

@@ -14,6 +14,8 @@
 
 namespace qc::lang {
 
+struct Builtin;
+
 // Where an error inside a user function's body was reached from: one call a level, innermost first.
 struct EvalNote {
   std::shared_ptr<const diag::Source> source;
@@ -38,6 +40,9 @@ class Evaluator {
   // The value of a statement's expression; under :angles deg an angle from euler, angle, rotvec or
   // screw keeps its mark, to print in degrees.
   Value evaluate(const Expr& expr);
+  // evaluate() for a statement: its trace on the Session starts afresh, and it records steps under
+  // :steps on and its operation counts under :cost on (trace.hpp).
+  Value evaluate_statement(const Expr& expr);
 
  private:
   // An operand's value: without Degrees marks, which only a statement's own value keeps.
@@ -47,6 +52,7 @@ class Evaluator {
   Value eval_unary(const Expr& expr, const Unary& unary);
   Value eval_binary(const Expr& expr, const Binary& binary);
   Value eval_call(const Expr& expr, const Call& call);
+  Value eval_special(const Call& call, const Builtin& b);
   Value eval_member(const Expr& expr, const Member& member);
   Value eval_member_of(Value object, const Member& member);
   std::string call_text(const Expr& expr, const Call& call) const;

@@ -22,6 +22,7 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
+    session_.trace = StatementTrace{};
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
@@ -70,7 +71,7 @@ class Runner {
   }
 
   void run(Stmt& stmt, ExprStmt& s) {
-    Value v = Evaluator(session_, source_).evaluate(*s.expr);
+    Value v = Evaluator(session_, source_).evaluate_statement(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
     out_.value(v);
@@ -86,9 +87,10 @@ class Runner {
 
   void run(Stmt&, Assign& s) {
     check_bindable(s.name, s.name_span, "a variable");
-    Value v = Evaluator(session_, source_).evaluate(*s.value);
+    Value v = Evaluator(session_, source_).evaluate_statement(*s.value);
     session_.functions.erase(s.name);
     session_.variables.insert_or_assign(s.name, std::move(v));
+    if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
 
   void run(Stmt&, FunctionDef& s) {

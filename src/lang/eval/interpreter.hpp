@@ -19,8 +19,12 @@ namespace qc::lang {
 class Output {
  public:
   virtual ~Output() = default;
-  // The value of an expression statement.
+  // The value of an expression statement; the worked steps and counts it has (Session::trace)
+  // are shown with it.
   virtual void value(const Value& v) = 0;
+  // The steps and counts of an assignment `name = …`, which shows no value (only called when
+  // Session::trace has some).
+  virtual void assignment_trace(const std::string& name) { (void)name; }
   // One line of :vars.
   virtual void named_value(const std::string& name, const Value& v) = 0;
   // Text a command prints (:help); ends with a newline.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "diag/source.hpp"
 #include "lang/ast.hpp"
+#include "lang/eval/trace.hpp"
 #include "lang/eval/value.hpp"
 
 namespace qc::lang {
@@ -25,6 +27,8 @@ struct Settings {
   OutputFormat format = OutputFormat::unicode;
   bool rationalize = false;  // √2/2 rather than the document's 1/√2
   bool degrees = false;      // :angles deg — euler, angle, rotvec, screw print their angles in degrees
+  bool steps = false;        // :steps on — each statement shows its worked steps
+  bool cost = false;         // :cost on — each value shows the operations its formulas used
 };
 
 // What one statement may spend, across the bodies of the user functions it calls: nodes nested
@@ -60,6 +64,13 @@ class Session {
   // Warnings a built-in raised during the current statement (euler at gimbal lock); the
   // interpreter reports them after it and clears them.
   std::vector<std::string> warnings;
+  // The worked steps and counts of the statement that ran last (trace.hpp); steps are recorded
+  // while recording_steps > 0 (:steps on, or inside steps(expr)).
+  StatementTrace trace;
+  int recording_steps = 0;
+  // Called between the statements of a lesson (:lesson, --lesson): waits for Enter on a terminal;
+  // false ends the lesson (end of input, Ctrl-C). Unset: a lesson runs straight through.
+  std::function<bool()> lesson_pause;
 };
 
 }  // namespace qc::lang

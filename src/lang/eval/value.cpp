@@ -2,6 +2,7 @@
 // promotion rules, then applies the algebra of that kind.
 #include "lang/eval/value.hpp"
 
+#include "algebra/op_counts.hpp"
 #include "algebra/rotation.hpp"
 
 #include <algorithm>
@@ -122,6 +123,7 @@ Matrix matrix_sum(const Matrix& a, const Matrix& b, const char* what) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
     throw TypeError(std::string("cannot ") + what + " a " + std::to_string(a.rows()) + "×" + std::to_string(a.cols()) +
                     " and a " + std::to_string(b.rows()) + "×" + std::to_string(b.cols()) + " matrix");
+  algebra::count(0, a.size());
   return a + b;
 }
 
@@ -202,7 +204,10 @@ bool equal(const Value& a, const Value& b) {
 Value add(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) + std::get<Number>(b);
-  if (ka == Kind::vector && kb == Kind::vector) return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  if (ka == Kind::vector && kb == Kind::vector) {
+    algebra::count(0, 3);
+    return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  }
   check_combinable(a, b, "add");
   if (ka == Kind::matrix && kb == Kind::matrix) return matrix_sum(std::get<Matrix>(a), std::get<Matrix>(b), "add");
   if (ka == Kind::matrix || kb == Kind::matrix) throw TypeError("cannot add " + a_kind(a) + " and " + a_kind(b));
@@ -234,7 +239,10 @@ Value scale(const Number& s, const Value& x) {
   return std::visit(
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
+        if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) {
+          algebra::count(v.size(), 0);  // operation counts: one product a component
+          return T(v * s);
+        }
         else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean> ||
                            std::is_same_v<T, Degrees>)
           throw TypeError("cannot multiply " + a_kind(Value(v)));
@@ -274,6 +282,7 @@ Value multiply(const Value& a, const Value& b) {
         throw TypeError("a matrix times a vector needs a 3×3 matrix, not " + std::to_string(m.rows()) + "×" +
                         std::to_string(m.cols()));
       const Vector3& x = std::get<Vector3>(b);
+      algebra::count(9, 6);
       return algebra::make_vector(m(0, 0) * x(0) + m(0, 1) * x(1) + m(0, 2) * x(2),
                                   m(1, 0) * x(0) + m(1, 1) * x(1) + m(1, 2) * x(2),
                                   m(2, 0) * x(0) + m(2, 1) * x(1) + m(2, 2) * x(2));
@@ -284,6 +293,7 @@ Value multiply(const Value& a, const Value& b) {
                       std::to_string(n.rows()) + "×" + std::to_string(n.cols()) + " matrix");
     // by hand: Eigen's dynamic-size product wants Scalar(0) and Scalar(1), which a Number is not
     Matrix out(m.rows(), n.cols());
+    algebra::count(m.rows() * n.cols() * m.cols(), m.rows() * n.cols() * (m.cols() - 1));  // 27 mul + 18 add for 3×3
     for (Eigen::Index r = 0; r < m.rows(); ++r)
       for (Eigen::Index c = 0; c < n.cols(); ++c) {
         Number sum = m(r, 0) * n(0, c);
@@ -302,6 +312,7 @@ Value divide(const Value& a, const Value& b) {
   if (kind_of(b) == Kind::scalar) {
     const Number& s = std::get<Number>(b);
     if (s.is_zero()) throw NumberError("division by zero");
+    if (kind_of(a) != Kind::scalar) algebra::count(0, 0, 1);  // 1/s, then a product a component
     return scale(s.one() / s, a);
   }
   return multiply(a, inverse(b));

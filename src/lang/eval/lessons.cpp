@@ -1,0 +1,91 @@
+// Lesson lookup and the lesson runner.
+#include "lang/eval/lessons.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "lang/parser.hpp"
+
+namespace qc::lang {
+
+// lesson_texts.cpp (generated)
+std::span<const Lesson> lesson_table();
+
+std::span<const Lesson> lessons() { return lesson_table(); }
+
+const Lesson* find_lesson(std::string_view name) {
+  for (const Lesson& l : lessons())
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+std::string lesson_title(const Lesson& lesson) {
+  std::string_view first = lesson.text.substr(0, lesson.text.find('\n'));
+  if (first.starts_with("# ")) first.remove_prefix(2);
+  return std::string(first);
+}
+
+std::string lessons_text() {
+  std::size_t column = 0;
+  for (const Lesson& l : lessons()) column = std::max(column, l.name.size() + 2);
+  std::string s = "Lessons (quatcalc --lesson NAME, or :lesson NAME here; Enter shows the next statement):\n";
+  for (const Lesson& l : lessons())
+    s += "  " + std::string(l.name) + std::string(column - l.name.size(), ' ') + lesson_title(l) + "\n";
+  return s;
+}
+
+namespace {
+
+// A line as the class sees it: a statement line gets "> ", its "# expect…" notes go; a comment
+// line stays; a "# step:" or "# expect" line alone, and a blank line, go.
+std::string shown(std::string_view line) {
+  std::size_t first = line.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  std::string_view body = line.substr(first);
+  if (body.starts_with("# expect") || body.starts_with("# step:")) return {};
+  if (body.starts_with("#")) return std::string(body) + "\n";
+  if (std::size_t note = line.find("# expect"); note != std::string_view::npos) line = line.substr(0, note);
+  if (std::size_t note = line.find("# step:"); note != std::string_view::npos) line = line.substr(0, note);
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
+  return "> " + std::string(line) + "\n";
+}
+
+std::string shown_lines(std::string_view text) {
+  std::string out;
+  while (!text.empty()) {
+    std::size_t end = text.find('\n');
+    out += shown(text.substr(0, end));
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
+RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
+  auto source = std::make_shared<const diag::Source>(std::string(lesson.name) + ".qc", std::string(lesson.text));
+  ParseResult parsed = parse(*source);
+  std::string_view text = source->text();
+  RunResult total;
+  std::size_t shown_to = 0;  // the text before it has been shown
+  for (std::size_t i = 0; i < parsed.statements.size(); ++i) {
+    Stmt& stmt = parsed.statements[i];
+    // from where the last statement's line ended to the end of this statement's line
+    std::size_t end = text.find('\n', stmt.span.end);
+    end = end == std::string_view::npos ? text.size() : end + 1;
+    if (end > shown_to) {
+      std::string lines = shown_lines(text.substr(shown_to, end - shown_to));
+      if (!lines.empty()) out.text(lines);
+      shown_to = end;
+    }
+    std::vector<Stmt> one;
+    one.push_back(std::move(stmt));
+    total.errors += run(session, source, one, out).errors;
+    if (session.quit_requested || out.failed()) break;
+    if (session.interrupt != nullptr && session.interrupt->load()) break;
+    if (i + 1 < parsed.statements.size() && session.lesson_pause && !session.lesson_pause()) break;
+  }
+  return total;
+}
+
+}  // namespace qc::lang

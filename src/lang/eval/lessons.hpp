@@ -1,0 +1,31 @@
+// Lessons: the runnable lessons of examples/lessons/, built into the binary (lesson_texts.cpp is
+// generated from those files by CMake), so that `quatcalc --lesson NAME` and `:lesson NAME` need no
+// files at run time and :help lessons lists exactly what the tests run.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "lang/eval/interpreter.hpp"
+
+namespace qc::lang {
+
+struct Lesson {
+  std::string_view name;  // the file's name without .qc: "multiplication-table"
+  std::string_view text;  // the file; its first line is "# TITLE"
+};
+
+std::span<const Lesson> lessons();  // by name
+const Lesson* find_lesson(std::string_view name);
+// The lesson's first line without its "# ".
+std::string lesson_title(const Lesson& lesson);
+// "  multiplication-table   The multiplication table of 1, i, j, k …\n" for each lesson.
+std::string lessons_text();
+
+// Runs a lesson statement by statement, as a class sees it: the comments and the statement
+// (prefixed "> ", without its # expect: notes), then what it prints; between statements it calls
+// Session::lesson_pause when that is set, and stops when that returns false.
+RunResult run_lesson(Session& session, const Lesson& lesson, Output& out);
+
+}  // namespace qc::lang

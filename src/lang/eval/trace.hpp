@@ -1,0 +1,37 @@
+// What a statement shows besides its value when teaching: its worked steps and its operation
+// counts. The evaluator records them on the Session (Session::trace) as the statement runs; the
+// printers read them from there, before (steps) and after (cost) the value, and so can any later
+// caller (an exported page, a kernel) until the next statement starts.
+//
+// A step's formula is text in the document's notation, in Unicode, with two kinds of marked
+// spans the printers treat apart: \x01name\x02 a user's name (a variable or function: upright,
+// escaped, in LaTeX) and \x03words\x04 plain words (\text{…} in LaTeX). Everything else is
+// formula: letters, ⟨ ⟩ ‖ √ ⁻¹ ² ̂ ̄ ̌ ε θ π and the like.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algebra/op_counts.hpp"
+#include "lang/eval/value.hpp"
+
+namespace qc::lang {
+
+struct Step {
+  int depth = 0;                // 0 for the statement, 1 inside a user function it calls, …
+  std::string formula;          // "(a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u)"
+  std::optional<Value> value;   // what it comes to; none for a heading (a user function's call)
+};
+
+// Marks a user's name, or plain words, inside a formula.
+inline std::string formula_name(const std::string& name) { return "\x01" + name + "\x02"; }
+inline std::string formula_words(const std::string& words) { return "\x03" + words + "\x04"; }
+
+struct StatementTrace {
+  std::vector<Step> steps;
+  std::optional<algebra::OpCounts> cost;  // set under :cost on
+  bool empty() const { return steps.empty() && !cost; }
+};
+
+}  // namespace qc::lang
