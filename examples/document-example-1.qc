@@ -6,19 +6,62 @@ v = [1/√2, 0, 1/√2]          # the axis; already a unit vector
 theta = π/2
 
 # q = (cos(π/4), sin(π/4) v) = (1/√2, (0.5, 0, 0.5))
+# step:   1. s = 1/√2
+# step:   2. s v = (s v₁, s v₂, s v₃) = (1/2, 0, 1/2)
 q = (cos(theta/2), sin(theta/2) * v)
 q                            # expect: (1/√2, (1/2, 0, 1/2))
+# step:   1. ‖v‖ = √⟨v, v⟩ = 1
+# step:   2. v̂ = v / ‖v‖ = (1/√2, 0, 1/√2)
+# step:   3. θ/2 = π/4
+# step:   4. cos θ/2 = 1/√2
+# step:   5. sin θ/2 = 1/√2
+# step:   6. q = (cos θ/2, sin θ/2 v̂) = (1/√2, (1/2, 0, 1/2))
 rot(v, theta)                # expect: (1/√2, (1/2, 0, 1/2))
 
 # q⁻¹ = q̄ / ‖q‖², and for a unit quaternion the conjugate itself
+# step:   1. ‖q‖² = a² + ⟨v, v⟩ = 1
+# step:   2. ‖q‖ = √(a² + ⟨v, v⟩) = 1
 norm(q)                      # expect: 1
+# step:   1. q̄ = (a, −v) = (1/√2, (-1/2, 0, -1/2))
+# step:   2. ‖q‖² = a² + ⟨v, v⟩ = 1
+# step:   3. q⁻¹ = q̄ / ‖q‖² = (1/√2, (-1/2, 0, -1/2))
 inv(q)                       # expect: (1/√2, (-1/2, 0, -1/2))
+# step:   1. q̄ = (a, −v) = (1/√2, (-1/2, 0, -1/2))
 conj(q)                      # expect: (1/√2, (-1/2, 0, -1/2))
 
 # the point as the quaternion (0, x)
 x = (0, [1, 0, 0])
+# step:   1. (a, v) = (1/√2, (1/2, 0, 1/2))
+# step:   2. (b, u) = (0, (1, 0, 0))
+# step:   3. ⟨v, u⟩ = 1/2
+# step:   4. v × u = (0, 1/2, 0)
+# step:   5. ab − ⟨v, u⟩ = -1/2
+# step:   6. a u + b v + v × u = (1/√2, 1/2, 0)
+# step:   7. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-1/2, (1/√2, 1/2, 0))
 q * x                        # expect: (-1/2, (1/√2, 1/2, 0))
+# step:   1. (a, v) = (1/√2, (1/2, 0, 1/2))
+# step:   2. (b, u) = (0, (1, 0, 0))
+# step:   3. ⟨v, u⟩ = 1/2
+# step:   4. v × u = (0, 1/2, 0)
+# step:   5. ab − ⟨v, u⟩ = -1/2
+# step:   6. a u + b v + v × u = (1/√2, 1/2, 0)
+# step:   7. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-1/2, (1/√2, 1/2, 0))
+# step:   8. q̄ = (a, −v) = (1/√2, (-1/2, 0, -1/2))
+# step:   9. ‖q‖² = a² + ⟨v, v⟩ = 1
+# step:   10. q⁻¹ = q̄ / ‖q‖² = (1/√2, (-1/2, 0, -1/2))
+# step:   11. (a, v) = (-1/2, (1/√2, 1/2, 0))
+# step:   12. (b, u) = (1/√2, (-1/2, 0, -1/2))
+# step:   13. ⟨v, u⟩ = -1/(2√2)
+# step:   14. v × u = (-1/4, 1/(2√2), 1/4)
+# step:   15. ab − ⟨v, u⟩ = 0
+# step:   16. a u + b v + v × u = (1/2, 1/√2, 1/2)
+# step:   17. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (0, (1/2, 1/√2, 1/2))
 q * x * inv(q)               # expect: (0, (1/2, 1/√2, 1/2))
 
 # the same as a function of the vector
+# step:   1. x̌ = (0, x) = (0, (1, 0, 0))
+# step:   2. q⁻¹ = q̄ / ‖q‖² = (1/√2, (-1/2, 0, -1/2))
+# step:   3. q x = (-1/2, (1/√2, 1/2, 0))
+# step:   4. q x q⁻¹ = (0, (1/2, 1/√2, 1/2))
+# step:   5. R_q(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)
 R(q, [1, 0, 0])              # expect: (1/2, 1/√2, 1/2)

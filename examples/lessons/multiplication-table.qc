@@ -1,5 +1,68 @@
 # The multiplication table of 1, i, j, k, and why the order of a product matters
-# Hamilton (1843): i² = j² = k² = ijk = −1. Each line is one entry of the table.
+# Hamilton (1843): i² = j² = k² = i j k = −1. Row times column, as on the lecture's slide 2.
+# step:   1. i i (multiplication table) = (-1, (0, 0, 0))
 i * i                        # expect: (-1, (0, 0, 0))
+# step:   1. j j (multiplication table) = (-1, (0, 0, 0))
+j * j                        # expect: (-1, (0, 0, 0))
+# step:   1. k k (multiplication table) = (-1, (0, 0, 0))
+k * k                        # expect: (-1, (0, 0, 0))
+# step:   1. i j (multiplication table) = (0, (0, 0, 1))
 i * j                        # expect: (0, (0, 0, 1))
+# step:   1. j k (multiplication table) = (0, (1, 0, 0))
+j * k                        # expect: (0, (1, 0, 0))
+# step:   1. k i (multiplication table) = (0, (0, 1, 0))
+k * i                        # expect: (0, (0, 1, 0))
+# the other order gives the opposite sign: quaternions do not commute
+# step:   1. j i (multiplication table) = (0, (0, 0, -1))
 j * i                        # expect: (0, (0, 0, -1))
+# step:   1. k j (multiplication table) = (0, (-1, 0, 0))
+k * j                        # expect: (0, (-1, 0, 0))
+# step:   1. i k (multiplication table) = (0, (0, -1, 0))
+i * k                        # expect: (0, (0, -1, 0))
+# step:   1. i j (multiplication table) = (0, (0, 0, 1))
+# step:   2. k k (multiplication table) = (-1, (0, 0, 0))
+i * j * k                    # expect: (-1, (0, 0, 0))
+# two general quaternions in pair form: (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u)
+p = (1, [2, 3, 4])
+q = (5, [6, 7, 8])
+# step:   1. (a, v) = (1, (2, 3, 4))
+# step:   2. (b, u) = (5, (6, 7, 8))
+# step:   3. ⟨v, u⟩ = 65
+# step:   4. v × u = (-4, 8, -4)
+# step:   5. ab − ⟨v, u⟩ = -60
+# step:   6. a u + b v + v × u = (12, 30, 24)
+# step:   7. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-60, (12, 30, 24))
+p * q                        # expect: (-60, (12, 30, 24))
+# step:   1. (a, v) = (5, (6, 7, 8))
+# step:   2. (b, u) = (1, (2, 3, 4))
+# step:   3. ⟨v, u⟩ = 65
+# step:   4. v × u = (4, -8, 4)
+# step:   5. ab − ⟨v, u⟩ = -60
+# step:   6. a u + b v + v × u = (20, 14, 32)
+# step:   7. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-60, (20, 14, 32))
+q * p                        # expect: (-60, (20, 14, 32))
+# the products differ by twice the cross product: pq − qp = (0, 2 v × u)
+# step:   1. (a, v) = (1, (2, 3, 4))
+# step:   2. (b, u) = (5, (6, 7, 8))
+# step:   3. ⟨v, u⟩ = 65
+# step:   4. v × u = (-4, 8, -4)
+# step:   5. ab − ⟨v, u⟩ = -60
+# step:   6. a u + b v + v × u = (12, 30, 24)
+# step:   7. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-60, (12, 30, 24))
+# step:   8. (a, v) = (5, (6, 7, 8))
+# step:   9. (b, u) = (1, (2, 3, 4))
+# step:   10. ⟨v, u⟩ = 65
+# step:   11. v × u = (4, -8, 4)
+# step:   12. ab − ⟨v, u⟩ = -60
+# step:   13. a u + b v + v × u = (20, 14, 32)
+# step:   14. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-60, (20, 14, 32))
+# step:   15. (a, v) = (-60, (12, 30, 24))
+# step:   16. (b, u) = (-60, (20, 14, 32))
+# step:   17. (a, v) − (b, u) = (a − b, v − u) = (0, (-8, 16, -8))
+p * q - q * p                # expect: (0, (-8, 16, -8))
+# step:   1. v = (2, 3, 4)
+# step:   2. u = (6, 7, 8)
+# step:   3. v × u = (v₂u₃ − v₃u₂, v₃u₁ − v₁u₃, v₁u₂ − v₂u₁) = (-4, 8, -4)
+# step:   4. s = 2
+# step:   5. s v = (s v₁, s v₂, s v₃) = (-8, 16, -8)
+2 * ([2, 3, 4] × [6, 7, 8])  # expect: (-8, 16, -8)

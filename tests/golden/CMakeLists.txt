@@ -10,3 +10,17 @@ foreach(example ${examples})
   add_test(NAME "golden: ${name}" COMMAND run_example ${example})
   set_tests_properties("golden: ${name}" PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The lessons, as they are and under --steps (their "# step:" lines), and the lecture's two
+# examples under --steps, which reproduce its slides step by step.
+file(GLOB lessons CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/lessons/*.qc)
+foreach(example ${lessons})
+  get_filename_component(name ${example} NAME_WE)
+  add_test(NAME "golden: lessons/${name}" COMMAND run_example ${example})
+  add_test(NAME "golden steps: lessons/${name}" COMMAND run_example ${example} --steps)
+  set_tests_properties("golden: lessons/${name}" "golden steps: lessons/${name}" PROPERTIES TIMEOUT 120)
+endforeach()
+foreach(name document-example-1 document-example-2)
+  add_test(NAME "golden steps: ${name}" COMMAND run_example ${PROJECT_SOURCE_DIR}/examples/${name}.qc --steps)
+  set_tests_properties("golden steps: ${name}" PROPERTIES TIMEOUT 120)
+endforeach()

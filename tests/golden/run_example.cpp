@@ -3,9 +3,13 @@
 //   STATEMENT   # expect: TEXT            the next line on stdout is TEXT
 //   STATEMENT   # expect error: MESSAGE   stderr reports `FILE:L:C: error: MESSAGE` on this line L
 //   STATEMENT   # expect warning: MESSAGE likewise for a warning
+//   # step: TEXT                          with --steps among the options: the next line is TEXT
+//                                         (the worked steps the next statement prints first;
+//                                         without --steps these lines are not expected)
 // (a value and a warning may both be expected on one line, the value first)
 // stdout must hold exactly the expected lines; the exit status must be 1 when an error is
 // expected and 0 otherwise. Extra options for quatcalc may follow the file name.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -20,13 +24,18 @@ struct Expected {
   std::vector<std::string> diagnostics;  // "L: error: MESSAGE"
 };
 
-Expected read_expectations(const std::string& path) {
+Expected read_expectations(const std::string& path, bool steps) {
   std::ifstream in(path);
   Expected e;
   std::string line;
   const std::string value_tag = "# expect: ", error_tag = "# expect error: ", warning_tag = "# expect warning: ";
+  const std::string step_tag = "# step: ";
   for (int n = 1; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind(step_tag, 0) == 0) {
+      if (steps) e.out.push_back(line.substr(step_tag.size()));
+      continue;
+    }
     if (auto p = line.find(value_tag); p != std::string::npos) {
       // a value and a diagnostic may be expected on one line: the value ends at the next "# expect"
       std::string value = line.substr(p + value_tag.size());
@@ -72,8 +81,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::string path = argv[1];
-  Expected expected = read_expectations(path);
   std::vector<std::string> args(argv + 2, argv + argc);
+  Expected expected = read_expectations(path, std::find(args.begin(), args.end(), "--steps") != args.end());
   args.push_back(path);
   qc::test::Completed run = qc::test::run_process(qc::test::quatcalc_path(), args, {}, {"NO_COLOR=1"});
 

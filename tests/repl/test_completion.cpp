@@ -43,7 +43,7 @@ TEST_CASE("completion: a built-in function gets '(' when it is the only match", 
   CHECK(c.matches == Names{"unit"});
   CHECK(c.append == '(');
   c = at_end(session, "co", 0);
-  CHECK(c.matches == Names{"conj", "cos"});
+  CHECK(c.matches == Names{"compare", "conj", "cos", "cost"});
   CHECK(c.append == '\0');
   c = at_end(session, "norm", 0);  // norm and norm2: nothing is added yet
   CHECK(c.matches == Names{"norm", "norm2"});
