@@ -315,6 +315,8 @@ Value divide(const Value& a, const Value& b) {
     if (kind_of(a) != Kind::scalar) algebra::count(0, 0, 1);  // 1/s, then a product a component
     return scale(s.one() / s, a);
   }
+  // 1 / q is q⁻¹ itself (inv(q)), not 1 · q⁻¹: the same value, and the operation counts of the formula
+  if (kind_of(a) == Kind::scalar && std::get<Number>(a).is_exact() && std::get<Number>(a).is_one()) return inverse(b);
   return multiply(a, inverse(b));
 }
 

@@ -1,0 +1,196 @@
+// Teaching: the worked steps the evaluator records on the Session, the operation counts of
+// cost(expr) and :cost on, compare(), the lessons, and the formula printers.
+#include <catch2/catch.hpp>
+
+#include "capture.hpp"
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
+#include "lang/eval/lessons.hpp"
+#include "print/steps.hpp"
+
+using qc::test::eval1;
+using qc::test::eval_in;
+
+namespace {
+
+// The steps of the last statement of `text`, as "formula = value" (unicode, pair notation), each
+// indented by two spaces a level.
+std::vector<std::string> steps_of(const std::string& text, bool steps_on = true) {
+  qc::lang::Session s;
+  s.settings.steps = steps_on;
+  std::vector<std::string> errors;
+  eval_in(s, text, &errors);
+  REQUIRE(errors.empty());
+  std::vector<std::string> out;
+  for (const qc::lang::Step& step : s.trace.steps) {
+    std::string line = std::string(2 * static_cast<std::size_t>(step.depth), ' ') +
+                       qc::print::format_formula(step.formula, qc::print::Flavour::unicode);
+    if (step.value) line += " = " + qc::print::format_value(*step.value, qc::print::style_for(s.settings));
+    out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("steps: the Hamilton product in pair form, each part on its own line", "[eval][steps]") {
+  // (1, (2, 3, 4))(5, (6, 7, 8)): ⟨v, u⟩ = 12 + 21 + 32 = 65, v × u = (−4, 8, −4),
+  // ab − ⟨v, u⟩ = 5 − 65 = −60, a u + b v + v × u = (6, 7, 8) + (10, 15, 20) + (−4, 8, −4) = (12, 30, 24)
+  CHECK(steps_of("(1, 2, 3, 4) * (5, 6, 7, 8)") ==
+        std::vector<std::string>{"(a, v) = (1, (2, 3, 4))", "(b, u) = (5, (6, 7, 8))", "⟨v, u⟩ = 65",
+                                 "v × u = (-4, 8, -4)", "ab − ⟨v, u⟩ = -60", "a u + b v + v × u = (12, 30, 24)",
+                                 "(a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (-60, (12, 30, 24))"});
+  // units by the table
+  CHECK(steps_of("i * j") == std::vector<std::string>{"i j (multiplication table) = (0, (0, 0, 1))"});
+  CHECK(steps_of("k * -j") == std::vector<std::string>{"k −j (multiplication table) = (0, (1, 0, 0))"});
+}
+
+TEST_CASE("steps: Example 1 reproduces the lecture's slides", "[eval][steps]") {
+  const std::string setup = "q = rot([1/√2, 0, 1/√2], π/2)\nx = (0, [1, 0, 0])\n";
+  CHECK(steps_of(setup + "inv(q)") == std::vector<std::string>{"q̄ = (a, −v) = (1/√2, (-1/2, 0, -1/2))",
+                                                                "‖q‖² = a² + ⟨v, v⟩ = 1",
+                                                                "q⁻¹ = q̄ / ‖q‖² = (1/√2, (-1/2, 0, -1/2))"});
+  CHECK(steps_of(setup + "R(q, [1, 0, 0])") ==
+        std::vector<std::string>{"x̌ = (0, x) = (0, (1, 0, 0))", "q⁻¹ = q̄ / ‖q‖² = (1/√2, (-1/2, 0, -1/2))",
+                                 "q x = (-1/2, (1/√2, 1/2, 0))", "q x q⁻¹ = (0, (1/2, 1/√2, 1/2))",
+                                 "R_q(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)"});
+  std::vector<std::string> rot = steps_of("rot([1/√2, 0, 1/√2], π/2)");
+  CHECK(rot == std::vector<std::string>{"‖v‖ = √⟨v, v⟩ = 1", "v̂ = v / ‖v‖ = (1/√2, 0, 1/√2)", "θ/2 = π/4",
+                                        "cos θ/2 = 1/√2", "sin θ/2 = 1/√2",
+                                        "q = (cos θ/2, sin θ/2 v̂) = (1/√2, (1/2, 0, 1/2))"});
+}
+
+TEST_CASE("steps: Example 2 with dual quaternions, and the conjugate F uses", "[eval][steps]") {
+  CHECK(steps_of("F(trans([0, 2, 4]), [3, 1, 0])") ==
+        std::vector<std::string>{
+            "q̌_T = (1, 0, 0, T/2) = (1, 0, 0, (0, 1, 2))", "x̌ = (1, 0, 0, x) = (1, 0, 0, (3, 1, 0))",
+            "q̌̄ = (a, −v, −aε, vε) (the document's conjugate: quaternion and dual together) = (1, 0, 0, (0, 1, 2))",
+            "q̌ x̌ = (1, 0, 0, (3, 2, 2))", "q̌ x̌ q̌̄ = (1, 0, 0, (3, 3, 4))", "F_q̌(x̌) = q̌ x̌ q̌̄ = (1, 0, 0, (3, 3, 4))"});
+  // (1, 0, 0, T/2)(1, 0, 0, x) = (1, 0, 0, x + T/2)
+  CHECK(steps_of("trans([0, 2, 4]) * point([3, 1, 0])").back() ==
+        "(p, pε)(q, qε) = (p q, p qε + pε q) = (1, 0, 0, (3, 2, 2))");
+  CHECK(steps_of("qconj((1, [2, 3, 4], 5, [6, 7, 8]))") ==
+        std::vector<std::string>{"(q̄, q̄ε) (the quaternion conjugate of both parts) = (1, (-2, -3, -4), 5, (-6, -7, -8))"});
+  CHECK(steps_of("dconj((1, [2, 3, 4], 5, [6, 7, 8]))") ==
+        std::vector<std::string>{"(q, −qε) (the dual conjugate) = (1, (2, 3, 4), -5, (-6, -7, -8))"});
+}
+
+TEST_CASE("steps: sums, scalar multiples, norm, unit; nested calls in order; user functions indented", "[eval][steps]") {
+  CHECK(steps_of("(1, 2, 3, 4) + (5, 6, 7, 8)").back() == "(a, v) + (b, u) = (a + b, v + u) = (6, (8, 10, 12))");
+  CHECK(steps_of("2 * (1, 2, 3, 4)") == std::vector<std::string>{"s = 2", "s (a, v) = (s a, s v) = (2, (4, 6, 8))"});
+  CHECK(steps_of("norm((1, 1, 1, 1))") ==
+        std::vector<std::string>{"‖q‖² = a² + ⟨v, v⟩ = 4", "‖q‖ = √(a² + ⟨v, v⟩) = 2"});
+  CHECK(steps_of("unit([3, 0, 4])") == std::vector<std::string>{"‖v‖ = √⟨v, v⟩ = 5", "v / ‖v‖ = (3/5, 0, 4/5)"});
+  // the inner call's steps come first, in evaluation order
+  std::vector<std::string> nested = steps_of("norm(i * j)");
+  REQUIRE(nested.size() == 3);
+  CHECK(nested[0] == "i j (multiplication table) = (0, (0, 0, 1))");
+  CHECK(nested[2] == "‖q‖ = √(a² + ⟨v, v⟩) = 1");
+  CHECK(steps_of("f(x) = x * j\nf(i)") ==
+        std::vector<std::string>{"f(x)", "  i j (multiplication table) = (0, (0, 0, 1))", "f(x) = (0, (0, 0, 1))"});
+  // arithmetic of numbers and comparisons show nothing
+  CHECK(steps_of("1/√2 + 3").empty());
+  CHECK(steps_of("i == j").empty());
+  // off, nothing is recorded; steps(expr) records its argument only
+  CHECK(steps_of("i * j", false).empty());
+  CHECK(steps_of("steps(i * j) * k", false) == std::vector<std::string>{"i j (multiplication table) = (0, (0, 0, 1))"});
+}
+
+TEST_CASE("steps: slerp, matrix and dh show their parts", "[eval][steps]") {
+  std::vector<std::string> s = steps_of("slerp(1, rot([0, 0, 1], π/2), 1/2)");
+  CHECK(std::find(s.begin(), s.end(), "Ω = π/4") != s.end());
+  CHECK(s.back() == "slerp = q₀ (q₀⁻¹ q₁)ᵗ = w₀ q₀ + w₁ q₁ = (√(2+√2)/2, (0, 0, √(2-√2)/2))");
+  std::vector<std::string> m = steps_of("matrix(k)");
+  REQUIRE(m.size() == 5);
+  CHECK(m[1] == "(a² + b² − c² − d², 2(bc − ad), 2(bd + ac)) / ‖q‖² = (-1, 0, 0)");
+  std::vector<std::string> d = steps_of("dh(π/2, 0, 1, 0)");
+  REQUIRE(d.size() == 5);
+  CHECK(d[2] == "Trans_x(a) = (1, 0, 0, (a/2, 0, 0)) = (1, 0, 0, (1/2, 0, 0))");
+}
+
+TEST_CASE("cost: counts of the algebra's formulas, by hand", "[eval][cost]") {
+  CHECK(eval1("cost((1, 2, 3, 4) * (5, 6, 7, 8))") == "(mul: 16, add: 12, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost([[1, 2, 3], [4, 5, 6], [7, 8, 9]] * [[1, 0, 0], [0, 1, 0], [0, 0, 1]])") ==
+        "(mul: 27, add: 18, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost([[1, 2, 3], [4, 5, 6], [7, 8, 9]] * [1, 2, 3])") == "(mul: 9, add: 6, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost((1, [2, 3, 4], 5, [6, 7, 8]) * (1, [2, 3, 4], 5, [6, 7, 8]))") ==
+        "(mul: 48, add: 40, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost(inv((1, 2, 3, 4)))") == "(mul: 4, add: 3, div: 4, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost([1, 2, 3] + [4, 5, 6])") == "(mul: 0, add: 3, div: 0, sqrt: 0, trig: 0)");
+  // numbers' own arithmetic, comparisons: nothing
+  CHECK(eval1("cost(1/√2 + cos(π/4))") == "(mul: 0, add: 0, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("cost(i == j)") == "(mul: 0, add: 0, div: 0, sqrt: 0, trig: 0)");
+  // steps cost nothing
+  CHECK(eval1("cost(steps(i * j))") == "(mul: 16, add: 12, div: 0, sqrt: 0, trig: 0)");
+}
+
+TEST_CASE("cost: :cost on puts the statement's counts on the trace; sessions do not share them", "[eval][cost]") {
+  qc::lang::Session a, b;
+  eval_in(a, ":cost on\ni * j");
+  REQUIRE(a.trace.cost);
+  CHECK(*a.trace.cost == qc::algebra::OpCounts{16, 12, 0, 0, 0});
+  eval_in(a, "[[1, 0], [0, 1]] * [[1, 0], [0, 1]]");  // 2×2: 8 mul, 4 add
+  CHECK(*a.trace.cost == qc::algebra::OpCounts{8, 4, 0, 0, 0});
+  eval_in(b, "i * j");
+  CHECK_FALSE(b.trace.cost);  // b never asked, and a's counts are not b's
+  eval_in(a, ":cost off\ni * j");
+  CHECK_FALSE(a.trace.cost);
+  // a counter left open by nobody
+  CHECK(qc::algebra::detail::active_counts() == nullptr);
+}
+
+TEST_CASE("compare: the advantages slide, measured", "[eval][cost]") {
+  CHECK(eval1("compare(\"storage\")") == "(quaternion: 4, matrix: 9, dual: 8, matrix3x4: 12, matrix4x4: 16)");
+  CHECK(eval1("compare(\"compose\")") == "(quaternion: (mul: 16, add: 12), matrix: (mul: 27, add: 18))");
+  CHECK(eval1("compare(\"rotate\")") ==
+        "(sandwich: (mul: 36, add: 27, div: 4), expanded: (mul: 18, add: 12), matrix: (mul: 9, add: 6), "
+        "tomatrix: (mul: 20, add: 18))");
+  CHECK(eval1("compare(\"invert\")") ==
+        "(conj: 0, transpose: 0, quaternion: (mul: 4, add: 3, div: 4), matrix: (mul: 21, add: 11, div: 9))");
+  CHECK(eval1("compare(\"normalize\")") ==
+        "(quaternion: (mul: 4, add: 3, div: 4, sqrt: 1), matrix: (mul: 27, add: 21, div: 9, sqrt: 3))");
+  // five products: 5 × (48 mul, 40 add) against 5 × (64 mul, 48 add)
+  CHECK(eval1("compare(\"chain\")") == "(dual: (mul: 240, add: 200), matrix: (mul: 320, add: 240))");
+  CHECK(eval1("cost(compare(\"chain\"))") == "(mul: 0, add: 0, div: 0, sqrt: 0, trig: 0)");
+  CHECK(eval1("compare(\"speed\")") ==
+        "error: compare: 'speed' is not a task; the tasks are storage, compose, rotate, invert, normalize, chain");
+}
+
+TEST_CASE("lessons: built in, listed by :help lessons, each starting with its title", "[eval][lessons]") {
+  auto all = qc::lang::lessons();
+  REQUIRE(all.size() >= 7);
+  std::string help = qc::lang::help_text("lessons");
+  for (const auto& l : all) {
+    INFO(l.name);
+    CHECK(l.text.starts_with("# "));
+    CHECK(help.find("  " + std::string(l.name) + " ") != std::string::npos);
+    CHECK(qc::lang::find_lesson(l.name) == &l);
+  }
+  CHECK(qc::lang::find_lesson("rotation") != nullptr);
+  CHECK(qc::lang::find_lesson("nonsense") == nullptr);
+  // a lesson runs against a session and shows its statements
+  qc::lang::Session s;
+  qc::test::Capture c(s);
+  int pauses = 0;
+  s.lesson_pause = [&] { return ++pauses < 2; };  // Enter once, then stop
+  qc::lang::RunResult r = qc::lang::run_lesson(s, *qc::lang::find_lesson("multiplication-table"), c);
+  CHECK(r.errors == 0);
+  CHECK(pauses == 2);
+  CHECK(c.values == std::vector<std::string>{"(-1, (0, 0, 0))", "(-1, (0, 0, 0))"});
+  CHECK(c.texts.find("> i * i\n") != std::string::npos);
+  CHECK(c.texts.find("# expect") == std::string::npos);
+}
+
+TEST_CASE("formulas: ASCII and LaTeX spellings", "[print][steps]") {
+  using qc::print::Flavour;
+  using qc::print::format_formula;
+  CHECK(format_formula("q⁻¹ = q̄ / ‖q‖²", Flavour::latex) == "q^{-1} = \\bar{q} / \\|q\\|^{2}");
+  CHECK(format_formula("‖q‖ = √(a² + ⟨v, v⟩)", Flavour::latex) == "\\|q\\| = \\sqrt{a^{2} + \\langle v, v\\rangle }");
+  CHECK(format_formula("F_q̌(x̌) = q̌ x̌ q̌̄", Flavour::latex) == "F_{\\check{q}}(\\check{x}) = \\check{q} \\check{x} \\bar{\\check{q}}");
+  CHECK(format_formula("(A B)ᵢⱼ = Σₖ Aᵢₖ Bₖⱼ", Flavour::latex) == "(A B)_{ij} = \\sum_{k} A_{ik} B_{kj}");
+  CHECK(format_formula("i j " + qc::lang::formula_words("(table)"), Flavour::latex) == "i j \\text{(table)}");
+  CHECK(format_formula(qc::lang::formula_name("my_f") + "(θ)", Flavour::latex) == "\\mathrm{my\\_f}(\\theta)");
+  CHECK(format_formula("q⁻¹ = q̄ / ‖q‖²", Flavour::ascii) == "q^-1 = q' / |q|^2");
+  CHECK(format_formula("‖v‖ = √⟨v, v⟩", Flavour::ascii) == "|v| = sqrt(<v, v>)");
+  CHECK(format_formula(qc::lang::formula_name("f") + "(x)", Flavour::unicode) == "f(x)");
+}
