@@ -72,7 +72,7 @@ std::vector<Atom> atoms(std::string_view f) {
       std::size_t end = f.find(c == 0x01 ? '\x02' : '\x04', i + 1);
       if (end == std::string_view::npos) end = f.size();
       std::string_view inner = f.substr(i + 1, end - i - 1);
-      out.push_back({Atom::Kind::plain, (c == 0x01 ? "\\mathrm{" : "\\text{") + latex_name(inner, c == 0x03) + "}"});
+      out.push_back({Atom::Kind::plain, (c == 0x01 ? "\\mathrm{" : "\\;\\text{") + latex_name(inner, c == 0x03) + "}"});
       i = end + 1;
       continue;
     }
@@ -82,7 +82,11 @@ std::vector<Atom> atoms(std::string_view f) {
       std::string_view word = f.substr(start, i - start);
       bool op = false;
       for (std::string_view o : k_operators) op = op || o == word;
-      if (op && word != "R") {
+      const bool standard = word == "cos" || word == "sin" || word == "tan" || word == "exp" || word == "log" ||
+                            word == "ln";
+      if (standard) {
+        out.push_back({Atom::Kind::plain, "\\" + std::string(word) + " "});
+      } else if (op && word != "R") {
         out.push_back({Atom::Kind::plain, "\\operatorname{" + std::string(word) + "}"});
       } else {
         // single letters (a product "ab" is two), each its own atom so that marks apply to one

@@ -188,7 +188,7 @@ TEST_CASE("formulas: ASCII and LaTeX spellings", "[print][steps]") {
   CHECK(format_formula("‖q‖ = √(a² + ⟨v, v⟩)", Flavour::latex) == "\\|q\\| = \\sqrt{a^{2} + \\langle v, v\\rangle }");
   CHECK(format_formula("F_q̌(x̌) = q̌ x̌ q̌̄", Flavour::latex) == "F_{\\check{q}}(\\check{x}) = \\check{q} \\check{x} \\bar{\\check{q}}");
   CHECK(format_formula("(A B)ᵢⱼ = Σₖ Aᵢₖ Bₖⱼ", Flavour::latex) == "(A B)_{ij} = \\sum_{k} A_{ik} B_{kj}");
-  CHECK(format_formula("i j " + qc::lang::formula_words("(table)"), Flavour::latex) == "i j \\text{(table)}");
+  CHECK(format_formula("i j " + qc::lang::formula_words("(table)"), Flavour::latex) == "i j \\;\\text{(table)}");
   CHECK(format_formula(qc::lang::formula_name("my_f") + "(θ)", Flavour::latex) == "\\mathrm{my\\_f}(\\theta)");
   CHECK(format_formula("q⁻¹ = q̄ / ‖q‖²", Flavour::ascii) == "q^-1 = q' / |q|^2");
   CHECK(format_formula("‖v‖ = √⟨v, v⟩", Flavour::ascii) == "|v| = sqrt(<v, v>)");
