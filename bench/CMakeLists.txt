@@ -6,3 +6,6 @@ add_executable(bench_measure measure.cpp)
 
 add_executable(bench_budget bench_budget.cpp)
 target_link_libraries(bench_budget PRIVATE quatcalc_algebra quatcalc_print)
+
+add_executable(bench_teaching bench_teaching.cpp)
+target_link_libraries(bench_teaching PRIVATE quatcalc_eval)

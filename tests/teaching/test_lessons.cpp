@@ -3,6 +3,9 @@
 // REPL; and the --steps, --cost and JSON output of the real binary.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "subprocess.hpp"
 #include "terminal.hpp"
 
@@ -104,4 +107,21 @@ TEST_CASE("output: --steps and --cost in JSON: a steps array first, a cost objec
   auto t = run_process(qc::test::quatcalc_path(), {"--steps", "--cost", "-e", "cross([1, 0, 0], [0, 1, 0])"}, "",
                        {"NO_COLOR=1"});
   CHECK(t.out == "  1. v × u = (v₂u₃ − v₃u₂, v₃u₁ − v₁u₃, v₁u₂ − v₂u₁) = (0, 0, 1)\n(0, 0, 1)\ncost: 6 mul, 3 add\n");
+}
+
+TEST_CASE("output: --format ascii spells every step of every lesson in ASCII", "[teaching]") {
+  std::size_t lessons = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(qc::test::source_dir() + "/examples/lessons")) {
+    if (entry.path().extension() != ".qc") continue;
+    ++lessons;
+    INFO(entry.path().string());
+    auto r = run_process(qc::test::quatcalc_path(), {"--format", "ascii", "--steps", "--cost", entry.path().string()}, "",
+                         {"NO_COLOR=1"});
+    CHECK(r.status == 0);
+    CHECK(r.out.find("  1. ") != std::string::npos);
+    bool ascii = std::all_of(r.out.begin(), r.out.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+    CHECK(ascii);
+    CHECK(r.out.find('?') == std::string::npos);  // no glyph without a spelling
+  }
+  CHECK(lessons >= 7);
 }
