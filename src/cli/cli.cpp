@@ -3,6 +3,7 @@
 #include "cli/cli.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -83,19 +84,22 @@ int written(int status) {
 
 // Between the statements of a lesson on a terminal: a prompt, then a line from stdin (read byte by
 // byte, so that nothing typed ahead is taken from readline's buffer). "q" or the end of input
-// stops the lesson; so does Ctrl-C in the REPL (the session's interrupt flag).
+// stops the lesson; so does Ctrl-C in the REPL (the session's interrupt flag, looked at every 0.1 s).
 bool wait_for_enter(const lang::Session& session) {
   std::FILE* terminal = isatty(STDOUT_FILENO) != 0 ? stdout : stderr;
   std::fputs("-- Enter: next statement, q: stop --", terminal);
   std::fflush(terminal);
   std::string line;
   for (;;) {
+    // the REPL's SIGINT handler restarts reads, so Ctrl-C is seen through the flag it sets
+    if (session.interrupt != nullptr && session.interrupt->load()) return false;
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    const int ready = ::poll(&input, 1, 100);
+    if (ready < 0 && errno != EINTR) return false;
+    if (ready <= 0) continue;
     char c;
     const ssize_t n = ::read(STDIN_FILENO, &c, 1);
-    if (n < 0 && errno == EINTR) {
-      if (session.interrupt != nullptr && session.interrupt->load()) return false;
-      continue;
-    }
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     if (c == '\n') break;
     line += c;

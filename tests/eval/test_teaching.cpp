@@ -96,6 +96,22 @@ TEST_CASE("steps: sums, scalar multiples, norm, unit; nested calls in order; use
   CHECK(steps_of("steps(i * j) * k", false) == std::vector<std::string>{"i j (multiplication table) = (0, (0, 0, 1))"});
 }
 
+TEST_CASE("steps: values print in the session's notation and format", "[eval][steps]") {
+  CHECK(steps_of(":notation sum\nj * k") == std::vector<std::string>{"j k (multiplication table) = i"});
+  CHECK(steps_of(":notation sum\n(1, 2, 3, 4) * (5, 6, 7, 8)").back() ==
+        "(a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = -60 + 12 i + 30 j + 24 k");
+  qc::lang::Session s;
+  s.settings.steps = true;
+  s.settings.format = qc::lang::OutputFormat::latex;
+  eval_in(s, "inv((1, 1, 0, 0))");
+  std::string block = qc::print::format_steps_latex(s.trace.steps, qc::print::style_for(s.settings));
+  CHECK(block ==
+        "\\begin{aligned}&\\text{1.}\\quad \\bar{q} = (a, -v) = \\left(1, \\left(-1, 0, 0\\right)\\right) \\\\ "
+        "&\\text{2.}\\quad \\|q\\|^{2} = a^{2} + \\langle v, v\\rangle  = 2 \\\\ "
+        "&\\text{3.}\\quad q^{-1} = \\bar{q} / \\|q\\|^{2} = \\left(\\frac{1}{2}, \\left(-\\frac{1}{2}, 0, 0\\right)\\right)"
+        "\\end{aligned}");
+}
+
 TEST_CASE("steps: slerp, matrix and dh show their parts", "[eval][steps]") {
   std::vector<std::string> s = steps_of("slerp(1, rot([0, 0, 1], π/2), 1/2)");
   CHECK(std::find(s.begin(), s.end(), "Ω = π/4") != s.end());
