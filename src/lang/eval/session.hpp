@@ -61,9 +61,7 @@ class Session {
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
-  // Warnings a built-in raised during the current statement (euler at gimbal lock); the
-  // interpreter reports them after it and clears them.
-  std::vector<std::string> warnings;
+  // Warnings and notes raised while a statement runs are on context.events (diag/events.hpp).
   // The worked steps and counts of the statement that ran last (trace.hpp); steps are recorded
   // while recording_steps > 0 (:steps on, or inside steps(expr)).
   StatementTrace trace;
