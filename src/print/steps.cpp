@@ -234,6 +234,12 @@ std::size_t width(std::string_view s) {
 
 std::string value_text(const lang::Value& v, const Style& style) { return format_value(v, style); }
 
+// "12 more steps not shown", for a statement past StatementTrace::k_max_steps.
+std::string omitted_text(std::size_t omitted) {
+  std::string text = std::to_string(omitted);
+  return text.append(omitted == 1 ? " more step not shown" : " more steps not shown");
+}
+
 }  // namespace
 
 std::string format_formula(std::string_view formula, Flavour flavour) {
@@ -244,7 +250,8 @@ std::string format_formula(std::string_view formula, Flavour flavour) {
   }
 }
 
-std::string format_steps_text(const std::vector<lang::Step>& steps, const Style& style) {
+std::string format_steps_text(const lang::StatementTrace& trace, const Style& style) {
+  const std::vector<lang::Step>& steps = trace.steps;
   std::string out;
   int n = 0;
   for (const lang::Step& s : steps) {
@@ -260,10 +267,14 @@ std::string format_steps_text(const std::vector<lang::Step>& steps, const Style&
     }
     out += line + "\n";
   }
+  if (trace.omitted > 0) out += "  " + std::string(style.flavour == Flavour::ascii ? "... " : "… ") + omitted_text(trace.omitted) + "\n";
   return out;
 }
 
-std::string format_steps_latex(const std::vector<lang::Step>& steps, const Style& style) {
+
+
+std::string format_steps_latex(const lang::StatementTrace& trace, const Style& style) {
+  const std::vector<lang::Step>& steps = trace.steps;
   std::string out = "\\begin{aligned}";
   int n = 0;
   for (const lang::Step& s : steps) {
@@ -273,10 +284,12 @@ std::string format_steps_latex(const std::vector<lang::Step>& steps, const Style
     out += format_formula(s.formula, Flavour::latex);
     if (s.value) out += " = " + value_text(*s.value, style);
   }
+  if (trace.omitted > 0) out += " \\\\ &\\ldots\\ \\text{" + omitted_text(trace.omitted) + "}";
   return out + "\\end{aligned}";
 }
 
-std::string format_steps_json(const std::vector<lang::Step>& steps, const Style& style) {
+std::string format_steps_json(const lang::StatementTrace& trace, const Style& style) {
+  const std::vector<lang::Step>& steps = trace.steps;
   std::string out = "[";
   for (const lang::Step& s : steps) {
     if (out.size() > 1) out += ", ";
@@ -285,7 +298,9 @@ std::string format_steps_json(const std::vector<lang::Step>& steps, const Style&
     if (s.depth > 0) out += ", \"depth\": " + std::to_string(s.depth);
     out += "}";
   }
-  return out + "]";
+  out += "]";
+  if (trace.omitted > 0) out += ", \"steps_omitted\": " + std::to_string(trace.omitted);
+  return out;
 }
 
 std::string format_cost_text(const algebra::OpCounts& counts, Flavour flavour) {

@@ -18,12 +18,13 @@ namespace qc::print {
 // A formula in a flavour: its marks (trace.hpp) removed, spelt in ASCII, or typeset as LaTeX.
 std::string format_formula(std::string_view formula, Flavour flavour);
 
-// The steps as text lines (unicode or ascii; a value of several lines keeps its rows aligned).
-std::string format_steps_text(const std::vector<lang::Step>& steps, const Style& style);
+// The steps as text lines (unicode or ascii; a value of several lines keeps its rows aligned),
+// and a last line "… N more steps not shown" past StatementTrace::k_max_steps.
+std::string format_steps_text(const lang::StatementTrace& trace, const Style& style);
 // \begin{aligned} … \end{aligned}, no newline.
-std::string format_steps_latex(const std::vector<lang::Step>& steps, const Style& style);
-// [{"formula": …, "value": {…}}, …]
-std::string format_steps_json(const std::vector<lang::Step>& steps, const Style& style);
+std::string format_steps_latex(const lang::StatementTrace& trace, const Style& style);
+// [{"formula": …, "value": {…}}, …], followed by , "steps_omitted": N when steps were left out.
+std::string format_steps_json(const lang::StatementTrace& trace, const Style& style);
 
 // "cost: 16 mul, 12 add" (\text{…} in LaTeX), no newline.
 std::string format_cost_text(const algebra::OpCounts& counts, Flavour flavour);

@@ -42,7 +42,7 @@ void StreamOutput::value(const lang::Value& v) {
 std::string StreamOutput::with_trace(std::string obj) const {
   Style style = style_for(session_.settings);
   const lang::StatementTrace& trace = session_.trace;
-  if (!trace.steps.empty()) obj = "{\"steps\": " + format_steps_json(trace.steps, style) + ", " + obj.substr(1);
+  if (!trace.steps.empty()) obj = "{\"steps\": " + format_steps_json(trace, style) + ", " + obj.substr(1);
   if (trace.cost) {
     obj.pop_back();
     obj += ", \"cost\": " + format_cost_json(*trace.cost) + "}";
@@ -53,8 +53,8 @@ std::string StreamOutput::with_trace(std::string obj) const {
 void StreamOutput::write_steps(const Style& style) {
   const lang::StatementTrace& trace = session_.trace;
   if (trace.steps.empty()) return;
-  if (style.flavour == Flavour::latex) write(out_, format_steps_latex(trace.steps, style) + "\n");
-  else write(out_, format_steps_text(trace.steps, style));
+  if (style.flavour == Flavour::latex) write(out_, format_steps_latex(trace, style) + "\n");
+  else write(out_, format_steps_text(trace, style));
 }
 
 void StreamOutput::assignment_trace(const std::string& name) {
@@ -62,7 +62,7 @@ void StreamOutput::assignment_trace(const std::string& name) {
   const lang::StatementTrace& trace = session_.trace;
   if (json()) {
     std::string obj = "{\"name\": " + json_string(name);
-    if (!trace.steps.empty()) obj += ", \"steps\": " + format_steps_json(trace.steps, style);
+    if (!trace.steps.empty()) obj += ", \"steps\": " + format_steps_json(trace, style);
     if (trace.cost) obj += ", \"cost\": " + format_cost_json(*trace.cost);
     write(out_, obj + "}\n");
     return;

@@ -88,6 +88,11 @@ TEST_CASE("steps: sums, scalar multiples, norm, unit; nested calls in order; use
   CHECK(nested[2] == "‖q‖ = √(a² + ⟨v, v⟩) = 1");
   CHECK(steps_of("f(x) = x * j\nf(i)") ==
         std::vector<std::string>{"f(x)", "  i j (multiplication table) = (0, (0, 0, 1))", "f(x) = (0, (0, 0, 1))"});
+  // q⁻¹ in the lecture's notation is the inverse
+  CHECK(steps_of("q = (1, 1, 0, 0)\nq⁻¹") ==
+        std::vector<std::string>{"q̄ = (a, −v) = (1, (-1, 0, 0))", "‖q‖² = a² + ⟨v, v⟩ = 2",
+                                 "q⁻¹ = q̄ / ‖q‖² = (1/2, (-1/2, 0, 0))"});
+  CHECK(steps_of("k^3") == std::vector<std::string>{"n = 3", "xⁿ = (0, (0, 0, -1))"});
   // arithmetic of numbers and comparisons show nothing
   CHECK(steps_of("1/√2 + 3").empty());
   CHECK(steps_of("i == j").empty());
@@ -104,12 +109,26 @@ TEST_CASE("steps: values print in the session's notation and format", "[eval][st
   s.settings.steps = true;
   s.settings.format = qc::lang::OutputFormat::latex;
   eval_in(s, "inv((1, 1, 0, 0))");
-  std::string block = qc::print::format_steps_latex(s.trace.steps, qc::print::style_for(s.settings));
+  std::string block = qc::print::format_steps_latex(s.trace, qc::print::style_for(s.settings));
   CHECK(block ==
         "\\begin{aligned}&\\text{1.}\\quad \\bar{q} = (a, -v) = \\left(1, \\left(-1, 0, 0\\right)\\right) \\\\ "
         "&\\text{2.}\\quad \\|q\\|^{2} = a^{2} + \\langle v, v\\rangle  = 2 \\\\ "
         "&\\text{3.}\\quad q^{-1} = \\bar{q} / \\|q\\|^{2} = \\left(\\frac{1}{2}, \\left(-\\frac{1}{2}, 0, 0\\right)\\right)"
         "\\end{aligned}");
+}
+
+TEST_CASE("steps: a statement keeps at most k_max_steps of them and says how many it left out", "[eval][steps]") {
+  qc::lang::Session s;
+  s.settings.steps = true;
+  // f3 makes 2³ = 8 calls of f0, each a product (one step) inside a call (two steps)
+  eval_in(s, "f0(x) = x * j\nf1(x) = f0(x) + f0(x)\nf2(x) = f1(x) + f1(x)\nf3(x) = f2(x) + f2(x)\n"
+             "f4(x) = f3(x) + f3(x)\nf5(x) = f4(x) + f4(x)\nf6(x) = f5(x) + f5(x)\nf7(x) = f6(x) + f6(x)\n"
+             "f8(x) = f7(x) + f7(x)\nf8(i)");
+  CHECK(s.trace.steps.size() == qc::lang::StatementTrace::k_max_steps);
+  CHECK(s.trace.omitted > 0);
+  std::string text = qc::print::format_steps_text(s.trace, qc::print::style_for(s.settings));
+  CHECK(text.substr(text.size() - 40).find(std::to_string(s.trace.omitted) + " more steps not shown\n") !=
+        std::string::npos);
 }
 
 TEST_CASE("steps: slerp, matrix and dh show their parts", "[eval][steps]") {

@@ -105,3 +105,17 @@ angle(p)
 q * p
 R(q, x)
 :mode exact
+# more steps than a statement keeps: the last row says how many were left out
+f0(x) = x * j
+f1(x) = f0(x) + f0(x)
+f2(x) = f1(x) + f1(x)
+f3(x) = f2(x) + f2(x)
+f4(x) = f3(x) + f3(x)
+f5(x) = f4(x) + f4(x)
+f6(x) = f5(x) + f5(x)
+f7(x) = f6(x) + f6(x)
+f8(x) = f7(x) + f7(x)
+f8(i)
+q⁻¹
+‖q‖
+⟨x, x⟩

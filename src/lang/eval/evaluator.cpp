@@ -286,11 +286,11 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
       heading = formula_name(call.callee) + "(";
       for (std::size_t i = 0; i < keep.params.size(); ++i) heading += (i ? ", " : "") + formula_name(keep.params[i]);
       heading += ")";
-      session_.trace.steps.push_back(Step{call_depth_, heading, std::nullopt});
+      session_.trace.add(Step{call_depth_, heading, std::nullopt});
     }
     try {
       Value result = inner.eval(*keep.body);
-      if (!heading.empty()) session_.trace.steps.push_back(Step{call_depth_, heading, result});
+      if (!heading.empty()) session_.trace.add(Step{call_depth_, heading, result});
       return result;
     } catch (EvalError& e) {
       // Ctrl-C and the statement's limits are reported where the user's call is, without the chain

@@ -21,7 +21,7 @@ class Recorder {
  public:
   Recorder(Session& session, int depth) : session_(session), depth_(depth) {}
   void add(std::string formula, Value value) {
-    session_.trace.steps.push_back(Step{depth_, std::move(formula), std::move(value)});
+    session_.trace.add(Step{depth_, std::move(formula), std::move(value)});
   }
   Session& session() { return session_; }
 
@@ -164,7 +164,20 @@ void record_binary(Session& session, int depth, BinaryOp op, const Value& a, con
         r.add("p / q = p q⁻¹", result);
         return;
       }
-      case BinaryOp::pow: r.add("xⁿ", result); return;
+      case BinaryOp::pow: {
+        // q⁻¹ written as a power is the inverse, with its steps
+        const bool minus_one = kb == Kind::scalar && std::get<Number>(b).is_exact() && (-std::get<Number>(b)).is_one();
+        if (minus_one && is_quaternion_like(a) && kind_of(result) == Kind::quaternion)
+          return inverse_steps(r, to_quaternion(a), std::get<Quaternion>(result));
+        if (minus_one && ka == Kind::dual_quaternion) {
+          const DualQuaternion& d = std::get<DualQuaternion>(a);
+          inverse_steps(r, d.real(), d.real().inverse());
+          return r.add("(q, qε)⁻¹ = (q⁻¹, −q⁻¹ qε q⁻¹)", result);
+        }
+        r.add("n", b);
+        r.add("xⁿ", result);
+        return;
+      }
       case BinaryOp::cross:
         r.add("v", a);
         r.add("u", b);

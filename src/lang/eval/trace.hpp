@@ -29,8 +29,18 @@ inline std::string formula_name(const std::string& name) { return "\x01" + name 
 inline std::string formula_words(const std::string& words) { return "\x03" + words + "\x04"; }
 
 struct StatementTrace {
+  // A statement keeps at most this many steps (a recursion of user functions could make millions);
+  // the rest are counted in `omitted` and said in one line.
+  static constexpr std::size_t k_max_steps = 2000;
+
   std::vector<Step> steps;
+  std::size_t omitted = 0;
   std::optional<algebra::OpCounts> cost;  // set under :cost on
+
+  void add(Step step) {
+    if (steps.size() < k_max_steps) steps.push_back(std::move(step));
+    else ++omitted;
+  }
   bool empty() const { return steps.empty() && !cost; }
 };
 
