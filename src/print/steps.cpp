@@ -72,7 +72,7 @@ std::vector<Atom> atoms(std::string_view f) {
       std::size_t end = f.find(c == 0x01 ? '\x02' : '\x04', i + 1);
       if (end == std::string_view::npos) end = f.size();
       std::string_view inner = f.substr(i + 1, end - i - 1);
-      out.push_back({Atom::Kind::plain, (c == 0x01 ? "\\mathrm{" : "\\;\\text{") + latex_name(inner, c == 0x03) + "}"});
+      out.push_back({Atom::Kind::plain, (c == 0x01 ? "\\mathrm{" : "\\ \\text{") + latex_name(inner, c == 0x03) + "}"});
       i = end + 1;
       continue;
     }
@@ -87,7 +87,7 @@ std::vector<Atom> atoms(std::string_view f) {
       if (standard) {
         out.push_back({Atom::Kind::plain, "\\" + std::string(word) + " "});
       } else if (op && word != "R") {
-        out.push_back({Atom::Kind::plain, "\\operatorname{" + std::string(word) + "}"});
+        out.push_back({Atom::Kind::plain, "\\mathop{\\mathrm{" + std::string(word) + "}}"});
       } else {
         // single letters (a product "ab" is two), each its own atom so that marks apply to one
         for (char l : word) out.push_back({Atom::Kind::plain, std::string(1, l)});
@@ -279,8 +279,10 @@ std::string format_steps_latex(const lang::StatementTrace& trace, const Style& s
   int n = 0;
   for (const lang::Step& s : steps) {
     if (n > 0) out += " \\\\ ";
-    out += "&\\text{" + std::to_string(++n) + ".}\\quad ";
-    for (int d = 0; d < s.depth; ++d) out += "\\quad ";
+    // \kern, not \quad: \quad is a macro, and a long derivation would pass KaTeX's limit of
+    // 1000 macro expansions
+    out += "&\\text{" + std::to_string(++n) + ".}\\kern1em ";
+    if (s.depth > 0) out += "\\kern" + std::to_string(s.depth) + "em ";
     out += format_formula(s.formula, Flavour::latex);
     if (s.value) out += " = " + value_text(*s.value, style);
   }

@@ -111,9 +111,9 @@ TEST_CASE("steps: values print in the session's notation and format", "[eval][st
   eval_in(s, "inv((1, 1, 0, 0))");
   std::string block = qc::print::format_steps_latex(s.trace, qc::print::style_for(s.settings));
   CHECK(block ==
-        "\\begin{aligned}&\\text{1.}\\quad \\bar{q} = (a, -v) = \\left(1, \\left(-1, 0, 0\\right)\\right) \\\\ "
-        "&\\text{2.}\\quad \\|q\\|^{2} = a^{2} + \\langle v, v\\rangle  = 2 \\\\ "
-        "&\\text{3.}\\quad q^{-1} = \\bar{q} / \\|q\\|^{2} = \\left(\\frac{1}{2}, \\left(-\\frac{1}{2}, 0, 0\\right)\\right)"
+        "\\begin{aligned}&\\text{1.}\\kern1em \\bar{q} = (a, -v) = \\left(1, \\left(-1, 0, 0\\right)\\right) \\\\ "
+        "&\\text{2.}\\kern1em \\|q\\|^{2} = a^{2} + \\langle v, v\\rangle  = 2 \\\\ "
+        "&\\text{3.}\\kern1em q^{-1} = \\bar{q} / \\|q\\|^{2} = \\left(\\frac{1}{2}, \\left(-\\frac{1}{2}, 0, 0\\right)\\right)"
         "\\end{aligned}");
 }
 
@@ -220,10 +220,11 @@ TEST_CASE("formulas: ASCII and LaTeX spellings", "[print][steps]") {
   using qc::print::Flavour;
   using qc::print::format_formula;
   CHECK(format_formula("q⁻¹ = q̄ / ‖q‖²", Flavour::latex) == "q^{-1} = \\bar{q} / \\|q\\|^{2}");
+  CHECK(format_formula("(a, b, c) = atan2", Flavour::latex) == "(a, b, c) = \\mathop{\\mathrm{atan2}}");
   CHECK(format_formula("‖q‖ = √(a² + ⟨v, v⟩)", Flavour::latex) == "\\|q\\| = \\sqrt{a^{2} + \\langle v, v\\rangle }");
   CHECK(format_formula("F_q̌(x̌) = q̌ x̌ q̌̄", Flavour::latex) == "F_{\\check{q}}(\\check{x}) = \\check{q} \\check{x} \\bar{\\check{q}}");
   CHECK(format_formula("(A B)ᵢⱼ = Σₖ Aᵢₖ Bₖⱼ", Flavour::latex) == "(A B)_{ij} = \\sum_{k} A_{ik} B_{kj}");
-  CHECK(format_formula("i j " + qc::lang::formula_words("(table)"), Flavour::latex) == "i j \\;\\text{(table)}");
+  CHECK(format_formula("i j " + qc::lang::formula_words("(table)"), Flavour::latex) == "i j \\ \\text{(table)}");
   CHECK(format_formula(qc::lang::formula_name("my_f") + "(θ)", Flavour::latex) == "\\mathrm{my\\_f}(\\theta)");
   CHECK(format_formula("q⁻¹ = q̄ / ‖q‖²", Flavour::ascii) == "q^-1 = q' / |q|^2");
   CHECK(format_formula("‖v‖ = √⟨v, v⟩", Flavour::ascii) == "|v| = sqrt(<v, v>)");

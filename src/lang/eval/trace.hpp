@@ -31,7 +31,7 @@ inline std::string formula_words(const std::string& words) { return "\x03" + wor
 struct StatementTrace {
   // A statement keeps at most this many steps (a recursion of user functions could make millions);
   // the rest are counted in `omitted` and said in one line.
-  static constexpr std::size_t k_max_steps = 2000;
+  static constexpr std::size_t k_max_steps = 500;
 
   std::vector<Step> steps;
   std::size_t omitted = 0;
