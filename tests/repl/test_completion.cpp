@@ -20,7 +20,9 @@ class Discard : public qc::lang::Output {
   void value(const qc::lang::Value&) override {}
   void named_value(const std::string&, const qc::lang::Value&) override {}
   void text(std::string_view) override {}
-  void diagnostic(const qc::diag::Source&, const qc::diag::Diagnostic&) override { ++errors; }
+  void diagnostic(const qc::diag::Source&, const qc::diag::Diagnostic& d) override {
+    if (d.severity == qc::diag::Severity::error) ++errors;  // a lesson may warn (gimbal lock)
+  }
   int errors = 0;
 };
 
@@ -129,6 +131,8 @@ TEST_CASE("completion: the values of :mode, :format, :notation and :rationalize"
   CHECK(at_end(session, ":notation s", 10).matches == Names{"sum"});
   CHECK(at_end(session, ":rationalize o", 13).matches == Names{"off", "on"});
   CHECK(at_end(session, ":angles d", 8).matches == Names{"deg"});
+  CHECK(at_end(session, ":steps o", 7).matches == Names{"off", "on"});
+  CHECK(at_end(session, ":lesson d", 8).matches == Names{"double-cover", "dual-quaternions"});
   CHECK(at_end(session, ":mode exact ", 12).matches.empty());  // one argument only
   CHECK(at_end(session, ":digits 1", 8).matches.empty());
   // every value offered is one the command accepts

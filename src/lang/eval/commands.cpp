@@ -148,7 +148,8 @@ const CommandSpec k_commands[] = {
      k_on_off, cmd_steps},
     {"cost", ":cost on|off", "show after each value the real operations its formulas used (mul, add, div, sqrt, trig)",
      k_on_off, cmd_cost},
-    {"lesson", ":lesson NAME", "run a lesson statement by statement, Enter between them (:help lessons)", {}, cmd_lesson},
+    {"lesson", ":lesson NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(),
+     cmd_lesson},
 };
 
 const char* k_overview =

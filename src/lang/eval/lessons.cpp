@@ -8,7 +8,8 @@
 
 namespace qc::lang {
 
-// lesson_texts.cpp (generated)
+// lesson_texts.cpp (generated); lesson_names() is defined there too, as a constant array, so that
+// the table of commands may take its span during static initialisation.
 std::span<const Lesson> lesson_table();
 
 std::span<const Lesson> lessons() { return lesson_table(); }
@@ -50,6 +51,27 @@ std::string shown(std::string_view line) {
   return "> " + std::string(line) + "\n";
 }
 
+// The lesson as it runs: its "# step:" lines blank and its "# expect…" notes cut, line numbers
+// kept, so that a diagnostic's excerpt shows the statement as the class sees it.
+std::string without_notes(std::string_view text) {
+  std::string out;
+  while (!text.empty()) {
+    std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    std::size_t first = line.find_first_not_of(" \t");
+    if (first != std::string_view::npos && line.substr(first).starts_with("# step:")) line = {};
+    if (std::size_t note = line.find("# expect"); note != std::string_view::npos) {
+      line = line.substr(0, note);
+      while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    }
+    out.append(line);
+    if (end == std::string_view::npos) break;
+    out += '\n';
+    text.remove_prefix(end + 1);
+  }
+  return out;
+}
+
 std::string shown_lines(std::string_view text) {
   std::string out;
   while (!text.empty()) {
@@ -63,7 +85,7 @@ std::string shown_lines(std::string_view text) {
 }  // namespace
 
 RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
-  auto source = std::make_shared<const diag::Source>(std::string(lesson.name) + ".qc", std::string(lesson.text));
+  auto source = std::make_shared<const diag::Source>(std::string(lesson.name) + ".qc", without_notes(lesson.text));
   ParseResult parsed = parse(*source);
   std::string_view text = source->text();
   RunResult total;
