@@ -211,9 +211,7 @@ int run(int argc, char** argv) {
   if (!opt.lesson.empty()) {
     const lang::Lesson* lesson = lang::find_lesson(opt.lesson);
     if (lesson == nullptr) {
-      std::string names;
-      for (const lang::Lesson& l : lang::lessons()) names += (names.empty() ? "" : ", ") + std::string(l.name);
-      std::cerr << "quatcalc: no lesson '" << opt.lesson << "'; the lessons are " << names << "\n";
+      std::cerr << "quatcalc: " << lang::unknown_lesson(opt.lesson) << "\n";
       return k_exit_usage;
     }
     errors += lang::run_lesson(session, *lesson, out).errors;

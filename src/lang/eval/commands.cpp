@@ -112,11 +112,7 @@ void cmd_cost(Session& s, const std::vector<std::string>& args, Output&) {
 void cmd_lesson(Session& s, const std::vector<std::string>& args, Output& out) {
   expect_args(args, 1, 1, ":lesson NAME");
   const Lesson* lesson = find_lesson(args[0]);
-  if (lesson == nullptr) {
-    std::string names;
-    for (const Lesson& l : lessons()) names += (names.empty() ? "" : ", ") + std::string(l.name);
-    throw CommandError("no lesson '" + args[0] + "'; the lessons are " + names, 0);
-  }
+  if (lesson == nullptr) throw CommandError(unknown_lesson(args[0]), 0);
   RunResult r = run_lesson(s, *lesson, out);
   if (r.errors > 0) throw CommandError("the lesson '" + args[0] + "' had " + std::to_string(r.errors) + " error" + (r.errors == 1 ? "" : "s"), 0);
 }

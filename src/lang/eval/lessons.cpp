@@ -20,6 +20,12 @@ const Lesson* find_lesson(std::string_view name) {
   return nullptr;
 }
 
+std::string unknown_lesson(std::string_view name) {
+  std::string names;
+  for (std::string_view l : lesson_names()) names.append(names.empty() ? "" : ", ").append(l);
+  return "no lesson '" + std::string(name) + "'; the lessons are " + names;
+}
+
 std::string lesson_title(const Lesson& lesson) {
   std::string_view first = lesson.text.substr(0, lesson.text.find('\n'));
   if (first.starts_with("# ")) first.remove_prefix(2);

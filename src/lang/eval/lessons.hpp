@@ -20,6 +20,8 @@ std::span<const Lesson> lessons();  // by name
 const Lesson* find_lesson(std::string_view name);
 // Their names, for Tab completion of :lesson.
 std::span<const std::string_view> lesson_names();
+// "no lesson 'NAME'; the lessons are advantages, double-cover, …", for an unknown NAME.
+std::string unknown_lesson(std::string_view name);
 // The lesson's first line without its "# ".
 std::string lesson_title(const Lesson& lesson);
 // "  multiplication-table   The multiplication table of 1, i, j, k …\n" for each lesson.
