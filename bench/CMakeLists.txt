@@ -17,3 +17,5 @@ target_link_libraries(bench_startup_floor_core PRIVATE -Wl,--no-as-needed ${CALC
                       ${ARB_LIBRARY} ${FLINT_LIBRARY} ${GMP_LIBRARY})
 add_executable(bench_symbols bench_symbols.cpp)
 target_link_libraries(bench_symbols PRIVATE quatcalc_eval quatcalc_print)
+add_executable(bench_teaching bench_teaching.cpp)
+target_link_libraries(bench_teaching PRIVATE quatcalc_eval)

@@ -40,8 +40,10 @@ std::string short_decimal(double x);
 
 // ---- matrices ----
 
-// Products written out: Eigen's operator* on matrices sums through Scalar(0), which Number (having
-// no constructor from int) cannot provide. transpose(), block() and determinant() of Eigen work.
+// The matrix products of the formulas, counted (op_counts.hpp) and computed by Eigen's products.
+Matrix3 multiply(const Matrix3& a, const Matrix3& b);
+Vector3 multiply(const Matrix3& a, const Vector3& x);
+Matrix4 multiply(const Matrix4& a, const Matrix4& b);
 // The point x moved by the homogeneous matrix m: the first three entries of m [x; 1].
 Vector3 apply(const Matrix4& m, const Vector3& x);
 
@@ -162,5 +164,16 @@ DualQuaternion dh(const Number& theta, const Number& d, const Number& a, const N
 // standard chain dh(θ1, d1, a1, α1) … dh(θn, dn, an, αn) equals
 // mdh(0, 0, θ1, d1) mdh(α1, a1, θ2, d2) … mdh(αn−1, an−1, θn, dn) · Trans_x(an) Rot_x(αn).
 DualQuaternion mdh(const Number& alpha, const Number& a, const Number& theta, const Number& d);
+
+// ---- the formulas of the lecture's advantages slide (compare() measures them) ----
+
+// R_q(x) for a unit q expanded: t = 2 (v × x), x' = x + a t + v × t (18 mul + 12 add, against 32
+// mul + 24 add for the two products of q x q̄).
+Vector3 rotate_unit(const Quaternion& q, const Vector3& x);
+// The general inverse of a 3×3 matrix by its adjugate (a singular matrix is an error).
+Matrix3 inverse(const Matrix3& m);
+// Classical Gram–Schmidt on the columns: the orthonormal matrix a drifted rotation matrix is
+// renormalised to.
+Matrix3 gram_schmidt(const Matrix3& m);
 
 }  // namespace qc::algebra

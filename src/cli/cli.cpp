@@ -4,6 +4,7 @@
 #include "cli/cli.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,7 @@
 #include "cli/serve.hpp"
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/lessons.hpp"
 #include "lang/parser.hpp"
 #include "repl/repl.hpp"
 #include "print/stream_output.hpp"
@@ -69,6 +71,31 @@ int written(int status) {
 template <typename T, std::size_t N>
 T chosen(const lang::Choice<T> (&choices)[N], const std::string& name) {
   return *lang::find_choice(std::span<const lang::Choice<T>>(choices), name);
+}
+
+// Between the statements of a lesson on a terminal: a prompt, then a line from stdin (read byte by
+// byte, so that nothing typed ahead is taken from readline's buffer). "q" or the end of input
+// stops the lesson; so does Ctrl-C in the REPL (the session's interrupt flag, looked at every 0.1 s).
+bool wait_for_enter(const lang::Session& session) {
+  std::FILE* terminal = isatty(STDOUT_FILENO) != 0 ? stdout : stderr;
+  std::fputs("-- Enter: next statement, q: stop --", terminal);
+  std::fflush(terminal);
+  std::string line;
+  for (;;) {
+    // the REPL's SIGINT handler restarts reads, so Ctrl-C is seen through the flag it sets
+    if (session.interrupt != nullptr && session.interrupt->load()) return false;
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    const int ready = ::poll(&input, 1, 100);
+    if (ready < 0 && errno != EINTR) return false;
+    if (ready <= 0) continue;
+    char c;
+    const ssize_t n = ::read(STDIN_FILENO, &c, 1);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    if (c == '\n') break;
+    line += c;
+  }
+  return line.find('q') == std::string::npos;
 }
 
 // --dump-ast: the parse tree of every statement, one S-expression a line.
@@ -159,6 +186,8 @@ int run(int argc, char** argv) {
   session.context.limits.strict = chosen(lang::k_exactness, opt.exact);
   session.settings.rationalize = opt.rationalize;
   session.settings.degrees = chosen(lang::k_angle_units, opt.angles);
+  session.settings.steps = opt.steps;
+  session.settings.cost = opt.cost;
   session.settings.notation = chosen(lang::k_notations, opt.notation);
   session.settings.format = chosen(lang::k_formats, opt.format);
   if (opt.serve) {
@@ -183,6 +212,18 @@ int run(int argc, char** argv) {
   };
 
   bool stdin_terminal = isatty(STDIN_FILENO) != 0;
+  // a lesson waits for Enter only where someone can press it
+  if (stdin_terminal && !opt.interactive) session.lesson_pause = [&session] { return wait_for_enter(session); };
+  if (!opt.lesson.empty()) {
+    const lang::Lesson* lesson = lang::find_lesson(opt.lesson);
+    if (lesson == nullptr) {
+      std::cerr << "quatcalc: " << lang::unknown_lesson(opt.lesson) << "\n";
+      return k_exit_usage;
+    }
+    errors += lang::run_lesson(session, *lesson, out).errors;
+    if (out.failed()) return k_exit_usage;
+    return written(errors > 0 ? 1 : 0);
+  }
   if (opt.expressions.empty() && opt.files.empty()) {
     if (stdin_terminal || opt.interactive) {
       repl::Options ro;

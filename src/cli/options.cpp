@@ -3,6 +3,7 @@
 #include "cli/options.hpp"
 
 #include "lang/eval/choices.hpp"
+#include "lang/eval/lessons.hpp"
 
 namespace qc::cli {
 
@@ -78,6 +79,13 @@ const std::vector<OptionSpec>& option_table() {
     row("--angles", &Options::angles, "print the angles of euler, angle, rotvec and screw in radians or degrees")
         .choices = words(lang::k_angle_units);
     row("--rationalize", &Options::rationalize, "print √2/2 rather than the document's 1/√2");
+    row("--steps", &Options::steps, "show each statement's worked steps in the document's notation");
+    row("--cost", &Options::cost, "show after each value the real operations its formulas used");
+    {
+      OptionSpec& r =
+          row("--lesson", &Options::lesson, "run a lesson, waiting for Enter between statements on a terminal");
+      for (std::string_view name : lang::lesson_names()) r.choices.emplace_back(name);
+    }
     row("--no-history", &Options::no_history, "do not read or write the REPL's history file");
     row("--serve", &Options::serve,
         "answer JSON requests on stdin, one a line (the Jupyter kernel's protocol; see quatcalc(1))");

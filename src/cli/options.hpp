@@ -26,6 +26,9 @@ struct Options {
   std::string completion;  // the shell whose script to print, if any
   bool dump_ast = false;
   bool interactive = false;
+  bool steps = false;
+  bool cost = false;
+  std::string lesson;
 };
 
 // What CLI11 itself does with a row instead of setting a field: print the help or the version.

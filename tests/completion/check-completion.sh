@@ -61,7 +61,8 @@ bash)
   expect "quatcalc --angles " "deg rad"
   expect "quatcalc --completion " "bash fish zsh"
   expect "quatcalc --no" "--no-history --notation"
-  expect "quatcalc --s" "--serve"
+  expect "quatcalc --s" "--serve --steps"
+  expect "quatcalc --lesson g" "gimbal-lock"
   expect "quatcalc -e " ""
   expect "quatcalc --digits " ""
   # directories (bash shows them with a slash: _filedir sets -o filenames), *.qc files, not notes.txt
@@ -74,7 +75,7 @@ bash)
   want=$(printf '%s\n' $options | sort | tr '\n' ' ' | sed 's/ $//')
   expect "quatcalc -" "$want"
   for o in --help --version --expression --format --approx --exact --digits --notation --angles --rationalize \
-           --no-history --serve --completion; do
+           --no-history --serve --completion --steps --cost --lesson; do
     case " $want " in *" $o "*) ;; *) fail "option $o is not offered" ;; esac
   done
   ;;

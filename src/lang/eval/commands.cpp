@@ -8,6 +8,7 @@
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/lessons.hpp"
 #include "lang/eval/session.hpp"
 #include "lang/eval/symbols.hpp"
 
@@ -105,6 +106,24 @@ void cmd_rationalize(Session& s, const std::vector<std::string>& args, Output&) 
   s.settings.rationalize = chosen(k_switch, args[0]);
 }
 
+void cmd_steps(Session& s, const std::vector<std::string>& args, Output&) {
+  s.settings.steps = chosen(k_switch, args[0]);
+}
+
+void cmd_cost(Session& s, const std::vector<std::string>& args, Output&) {
+  s.settings.cost = chosen(k_switch, args[0]);
+}
+
+void cmd_lesson(Session& s, const std::vector<std::string>& args, Output& out) {
+  const Lesson* lesson = find_lesson(args[0]);
+  if (lesson == nullptr) throw CommandError(unknown_lesson(args[0]), 0);
+  RunResult r = run_lesson(s, *lesson, out);
+  if (r.errors > 0)
+    throw CommandError("the lesson '" + args[0] + "' had " + std::to_string(r.errors) + " error" +
+                           (r.errors == 1 ? "" : "s"),
+                       0);
+}
+
 constexpr auto k_mode_values = names_of(k_modes);
 constexpr auto k_exact_values = names_of(k_exactness);
 constexpr auto k_notation_values = names_of(k_notations);
@@ -131,6 +150,12 @@ const CommandSpec k_commands[] = {
     {"rationalize", "", "print √2/2 rather than the document's 1/√2", k_on_off, 1, 1, cmd_rationalize},
     {"angles", "", "print the angles of euler, angle, rotvec and screw in radians or degrees", k_angle_values, 1, 1,
      cmd_angles},
+    {"steps", "", "show each statement's worked steps in the document's notation before its value", k_on_off, 1, 1,
+     cmd_steps},
+    {"cost", "", "show after each value the real operations its formulas used (mul, add, div, sqrt, trig)", k_on_off,
+     1, 1, cmd_cost},
+    {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
+     cmd_lesson},
 };
 
 const char* k_syntax =
@@ -214,6 +239,21 @@ const char* k_symbols_help =
     "out; factor(x) factors over the rationals; coeff(x, a, n) is the coefficient of aⁿ.\n"
     "Assigning a name (a = 2) ends its symbol; :vars lists symbols and assumptions apart;\n"
     ":clear forgets them all.\n";
+const char* k_teaching =
+    "\n"
+    "Worked steps: :steps on (--steps), or steps(expr) for one expression, shows before each value\n"
+    "its derivation in the document's notation, numbered; a user function's steps are indented under\n"
+    "its call. The operations with steps of their own: the product (a, v)(b, u) with ⟨v, u⟩ and v × u\n"
+    "on their own lines (i j by the multiplication table), sums, scalar multiples, conj, qconj,\n"
+    "dconj, norm, norm2, unit, inv, dot, cross, rot, R, F, trans, point, the dual-quaternion product,\n"
+    "matrix, slerp, dh, mdh, exp, log and euler; any other function shows its value.\n"
+    "Operation counts: :cost on (--cost) shows after each value the real operations its formulas\n"
+    "used (cost: 16 mul, 12 add); cost(expr) is the record (mul, add, div, sqrt, trig). They are\n"
+    "counted where the algebra applies its formulas, by the formula: (a, v)(b, u) is 16 mul + 12 add,\n"
+    "a 3×3 matrix product 27 mul + 18 add. Arithmetic of plain numbers (1/√2, θ/2, cos x), comparisons\n"
+    "and printing count nothing; trig also counts exp and ln.\n"
+    "compare(\"storage\"), compare(\"compose\"), \"rotate\", \"invert\", \"normalize\", \"chain\": the\n"
+    "lecture's advantages slide, quaternion against matrix, measured (the lesson advantages).\n";
 
 }  // namespace
 
@@ -223,7 +263,8 @@ std::string CommandSpec::usage() const {
   // appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string
   std::string out(":");
   out.append(name);
-  for (std::size_t i = 0; i < values.size(); ++i) out.append(i == 0 ? " " : "|").append(values[i]);
+  if (!values_named())
+    for (std::size_t i = 0; i < values.size(); ++i) out.append(i == 0 ? " " : "|").append(values[i]);
   if (!argument.empty()) out.append(" ").append(argument);
   return out;
 }
@@ -357,6 +398,8 @@ std::string commands_table(bool ascii) {
   return s;
 }
 
+std::string lessons_help(bool ascii) { return spelt(lessons_text() + k_teaching, ascii); }
+
 // The topics of :help, in the overview's order: a fixed text, or a table made from a registry
 // (spelt in ASCII by the table itself, so its columns stay aligned).
 struct HelpTopic {
@@ -372,6 +415,7 @@ const HelpTopic k_help_topics[] = {
     {"conventions", "Hamilton product, active rotations, the three conjugates", k_conventions, nullptr},
     {"exact", "exact numbers, the budget, balls and their digits", k_exact, nullptr},
     {"symbols", "sym a, sym q : quaternion; formulas in symbols", k_symbols_help, nullptr},
+    {"lessons", "the lessons for a class, and worked steps and operation counts", nullptr, lessons_help},
     {"functions", "the built-in functions (:help NAME explains one)", nullptr, functions_table},
     {"constants", "pi, i, j, k, eps, deg", nullptr, constants_table},
     {"commands", "the :commands", nullptr, commands_table},

@@ -32,8 +32,11 @@ struct CommandSpec {
   int max_args;
   void (*run)(Session& session, const std::vector<std::string>& args, Output& out);
 
-  // ":digits N", ":format unicode|ascii|latex|json", ":quit"
+  // ":digits N", ":format unicode|ascii|latex|json", ":assume unit NAME", ":lesson NAME", ":quit"
   std::string usage() const;
+  // A command of one argument with a name and values (:lesson NAME): the usage line names it, and
+  // the values (too many to list there) are for Tab completion and the message of a wrong one.
+  bool values_named() const { return !argument.empty() && max_args == 1 && !values.empty(); }
 };
 
 std::span<const CommandSpec> commands();

@@ -24,6 +24,7 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
+    session_.trace = StatementTrace{};
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
@@ -76,7 +77,7 @@ class Runner {
   }
 
   void run(Stmt& stmt, ExprStmt& s) {
-    Value v = Evaluator(session_, source_).evaluate(*s.expr);
+    Value v = Evaluator(session_, source_).evaluate_statement(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
     out_.value(v);
@@ -92,10 +93,11 @@ class Runner {
 
   void run(Stmt&, Assign& s) {
     check_bindable(s.name, s.name_span, "a variable");
-    Value v = Evaluator(session_, source_).evaluate(*s.value);
+    Value v = Evaluator(session_, source_).evaluate_statement(*s.value);
     session_.functions.erase(s.name);
     forget_symbol(session_, s.name);
     session_.variables.insert_or_assign(s.name, std::move(v));
+    if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
 
   void run(Stmt&, FunctionDef& s) {
@@ -127,7 +129,14 @@ class Runner {
     }
     if (!c->values.empty() && n > 0 &&
         std::find(c->values.begin(), c->values.end(), s.args[0]) == c->values.end())
-      throw EvalError{source_, s.arg_spans[0], "'" + s.args[0] + "' is not one of the choices: usage: " + c->usage()};
+    {
+      std::string choices;
+      if (c->values_named())
+        for (std::string_view v : c->values) choices.append(choices.empty() ? " (" : ", ").append(v);
+      if (!choices.empty()) choices += ")";
+      throw EvalError{source_, s.arg_spans[0],
+                      "'" + s.args[0] + "' is not one of the choices" + choices + ": usage: " + c->usage()};
+    }
     try {
       c->run(session_, s.args, out_);
     } catch (const CommandError& e) {

@@ -2,6 +2,7 @@
 // promotion rules, then applies the algebra of that kind.
 #include "lang/eval/value.hpp"
 
+#include "algebra/op_counts.hpp"
 #include "algebra/rotation.hpp"
 
 #include <algorithm>
@@ -124,6 +125,7 @@ Matrix matrix_sum(const Matrix& a, const Matrix& b, const char* what) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
     throw TypeError(std::string("cannot ") + what + " a " + std::to_string(a.rows()) + "×" + std::to_string(a.cols()) +
                     " and a " + std::to_string(b.rows()) + "×" + std::to_string(b.cols()) + " matrix");
+  algebra::count(0, a.size());
   return a + b;
 }
 
@@ -204,7 +206,10 @@ bool equal(const Value& a, const Value& b) {
 Value add(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar && kb == Kind::scalar) return std::get<Number>(a) + std::get<Number>(b);
-  if (ka == Kind::vector && kb == Kind::vector) return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  if (ka == Kind::vector && kb == Kind::vector) {
+    algebra::count(0, 3);
+    return Vector3(std::get<Vector3>(a) + std::get<Vector3>(b));
+  }
   check_combinable(a, b, "add");
   if (ka == Kind::matrix && kb == Kind::matrix) return matrix_sum(std::get<Matrix>(a), std::get<Matrix>(b), "add");
   if (ka == Kind::matrix || kb == Kind::matrix) throw TypeError("cannot add " + a_kind(a) + " and " + a_kind(b));
@@ -236,7 +241,10 @@ Value scale(const Number& s, const Value& x) {
   return std::visit(
       [&](const auto& v) -> Value {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) return T(v * s);
+        if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, Matrix>) {
+          algebra::count(v.size(), 0);  // operation counts: one product a component
+          return T(v * s);
+        }
         else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, Record> || std::is_same_v<T, Boolean> ||
                            std::is_same_v<T, Degrees>)
           throw TypeError("cannot multiply " + a_kind(Value(v)));
@@ -275,13 +283,15 @@ Value multiply(const Value& a, const Value& b) {
       if (m.rows() != 3 || m.cols() != 3)
         throw TypeError("a matrix times a vector needs a 3×3 matrix, not " + std::to_string(m.rows()) + "×" +
                         std::to_string(m.cols()));
+      algebra::count(9, 6);
       return Vector3(m.lazyProduct(std::get<Vector3>(b)));
     }
     const Matrix& n = std::get<Matrix>(b);
     if (m.cols() != n.rows())
       throw TypeError("cannot multiply a " + std::to_string(m.rows()) + "×" + std::to_string(m.cols()) + " and a " +
                       std::to_string(n.rows()) + "×" + std::to_string(n.cols()) + " matrix");
-    // coefficient by coefficient (no blocked product for at most 4×4)
+    // coefficient by coefficient (no blocked product for at most 4×4): 27 mul + 18 add for 3×3
+    algebra::count(m.rows() * n.cols() * m.cols(), m.rows() * n.cols() * (m.cols() - 1));
     return Matrix(m.lazyProduct(n));
   }
   check_combinable(a, b, "multiply");
@@ -294,8 +304,11 @@ Value divide(const Value& a, const Value& b) {
   if (kind_of(b) == Kind::scalar) {
     const Number& s = std::get<Number>(b);
     if (s.is_zero()) throw NumberError("division by zero");
+    if (kind_of(a) != Kind::scalar) algebra::count(0, 0, 1);  // 1/s, then a product a component
     return scale(s.one() / s, a);
   }
+  // 1 / q is q⁻¹ itself (inv(q)), not 1 · q⁻¹: the same value, and the operation counts of the formula
+  if (kind_of(a) == Kind::scalar && std::get<Number>(a).is_exact() && std::get<Number>(a).is_one()) return inverse(b);
   return multiply(a, inverse(b));
 }
 
