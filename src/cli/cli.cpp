@@ -14,6 +14,7 @@
 #include <iostream>
 #include <optional>
 
+#include "print/picture.hpp"
 #include "print/stream_output.hpp"
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
@@ -145,6 +146,7 @@ int run(int argc, char** argv) {
   }
 
   lang::Session session;
+  session.painter = &print::painter();
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
   session.context.set_digits(opt.digits);

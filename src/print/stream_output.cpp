@@ -24,7 +24,18 @@ void StreamOutput::write(std::FILE* f, std::string_view s) {
 
 void StreamOutput::value(const lang::Value& v) {
   Style style = style_for(session_.settings);
-  write(out_, (json() ? format_json(v, style) : format_value(v, style)) + "\n");
+  if (!json()) {
+    write(out_, format_value(v, style) + "\n");
+    return;
+  }
+  // a statement that drew: its object carries the (last) picture's file and SVG text
+  std::string obj = format_json(v, style);
+  if (!session_.pictures.empty()) {
+    const lang::Picture& p = session_.pictures.back();
+    obj.pop_back();
+    obj += ", \"path\": " + json_string(p.path) + ", \"svg\": " + json_string(p.svg) + "}";
+  }
+  write(out_, obj + "\n");
 }
 
 void StreamOutput::named_value(const std::string& name, const lang::Value& v) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lang/eval/interpreter.hpp"
+#include "print/picture.hpp"
 #include "print/value.hpp"
 
 namespace qc::test {
@@ -38,9 +39,11 @@ inline std::vector<std::string> eval_in(lang::Session& session, const std::strin
   return c.values;
 }
 
-// One expression in a fresh session: its printed value, or "error: MESSAGE".
+// One expression in a fresh session: its printed value, or "error: MESSAGE". The session draws
+// (draw's example writes its file into the working directory).
 inline std::string eval1(const std::string& text) {
   lang::Session s;
+  s.painter = &print::painter();
   std::vector<std::string> errors;
   auto values = eval_in(s, text, &errors);
   if (!errors.empty()) return errors[0].substr(errors[0].find("error: "));

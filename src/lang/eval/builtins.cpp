@@ -415,6 +415,7 @@ const BuiltinLibrary k_libraries[] = {
     {"Matrices", k_matrices},
     {"Exponential and interpolation", k_interpolation},
     {"Scalar functions", k_scalars},
+    {"Pictures", picture_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {

@@ -86,6 +86,9 @@ struct Constant {
 // accepted).
 std::span<const std::string_view> euler_sequences();
 
+// The libraries of their own files (pictures.cpp), which k_libraries lists.
+std::span<const BuiltinRow> picture_builtins();
+
 // Every library, in the order of :help functions, and every built-in in it, read at first use.
 std::span<const BuiltinLibrary> builtin_libraries();
 std::span<const Builtin> builtins();

@@ -7,6 +7,7 @@
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/picture.hpp"
 #include "lang/eval/session.hpp"
 
 namespace qc::lang {
@@ -121,6 +122,10 @@ const CommandSpec k_commands[] = {
     {"rationalize", ":rationalize on|off", "print √2/2 rather than the document's 1/√2", k_on_off, cmd_rationalize},
     {"angles", ":angles rad|deg", "print the angles of euler, angle, rotvec and screw in radians or degrees",
      k_angle_values, cmd_angles},
+    {"draw", ":draw FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {},
+     draw_command},
+    {"export", ":export FILE.html", "write the session so far (inputs, results, pictures) as one HTML page", {},
+     export_command},
 };
 
 const char* k_overview =

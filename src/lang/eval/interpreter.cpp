@@ -22,6 +22,8 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
+    session_.pictures.clear();
+    record_input(stmt);
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
@@ -46,6 +48,17 @@ class Runner {
     session_.warnings.clear();
   }
 
+  // The statement's entry in the transcript (for :export), unless the transcript is full.
+  void record_input(const Stmt& stmt) {
+    recording_ = session_.transcript.size() < max_transcript_entries;
+    if (!recording_) return;
+    std::string text = source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin);
+    session_.transcript.push_back(TranscriptEntry{std::move(text), {}});
+  }
+  void record(TranscriptItem item) {
+    if (recording_ && !session_.transcript.empty()) session_.transcript.back().items.push_back(std::move(item));
+  }
+
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
     show(source, diag::Diagnostic{severity, span, std::move(message)});
   }
@@ -53,6 +66,11 @@ class Runner {
   // Shows a diagnostic unless its line has had max_errors_per_line errors already.
   void show(const diag::Source& source, const diag::Diagnostic& d) {
     if (d.severity == diag::Severity::error) ++errors;
+    if (d.severity == diag::Severity::error) {
+      diag::Location at = source.locate(d.span.begin);
+      record(TranscriptItem{TranscriptItem::Kind::error, std::nullopt,
+                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {}});
+    }
     const int line = source.locate(d.span.begin).line;
     if (&source != line_source_ || line != line_) {
       line_source_ = &source;
@@ -73,6 +91,7 @@ class Runner {
     Value v = Evaluator(session_, source_).evaluate(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
+    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}});
     out_.value(v);
   }
 
@@ -129,6 +148,7 @@ class Runner {
   const diag::Source* line_source_ = nullptr;
   int line_ = 0;
   int line_errors_ = 0;
+  bool recording_ = false;  // the current statement has its transcript entry
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "diag/source.hpp"
 #include "lang/ast.hpp"
+#include "lang/eval/picture.hpp"
 #include "lang/eval/value.hpp"
 
 namespace qc::lang {
@@ -60,6 +61,12 @@ class Session {
   // Warnings a built-in raised during the current statement (euler at gimbal lock); the
   // interpreter reports them after it and clears them.
   std::vector<std::string> warnings;
+  // What makes pictures and the :export page (set by the CLI; without one, draw is an error).
+  const Painter* painter = nullptr;
+  // The pictures drawn in the current statement (cleared at its start), for --format json.
+  std::vector<Picture> pictures;
+  // The session so far, a statement an entry, for :export.
+  std::vector<TranscriptEntry> transcript;
 };
 
 }  // namespace qc::lang

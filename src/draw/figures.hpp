@@ -1,0 +1,82 @@
+// The pictures quatcalc draws, built from doubles and label texts (the printers format the labels
+// in the document's notation, src/print/picture.cpp), each written as one standalone SVG.
+//
+// Conventions: x red, y green, z blue (the world frame in pale tints, thin; a moved frame in full
+// colour, thick, with arrow heads); the rotation axis black; the point x orange, R(x) purple.
+//
+// Where things land, so that a test can compute it without this code (geometry.hpp has the
+// view's formula):
+// - rotation_svg: 480×480, the origin at (240, 240), 160/max(1, ‖x‖) pixels a unit; the frames
+//   have unit axes, the rotated frame's axis i ends at R(e_i).
+// - frames_svg: 480×480. The key points are the origin and every frame's origin (and the chain's
+//   points); their bounding box's centre c goes to (240, 240); with ρ the largest distance of a key
+//   point from c, the scale is 160/ρ pixels a unit and each frame's axes are 0.3ρ long (ρ = 0: 160
+//   pixels a unit, axes 0.8 long).
+// - strip_svg: panels of 150×200 side by side, frame k's origin at (75 + 150k, 95), 55 pixels a
+//   unit, unit axes; its label centred under it at y = 185.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "draw/geometry.hpp"
+
+namespace qc::draw {
+
+inline constexpr std::array<const char*, 3> k_axis_colours = {"#d00000", "#00a000", "#0000d0"};
+inline constexpr std::array<const char*, 3> k_world_colours = {"#f0a0a0", "#a0d8a0", "#a0a0f0"};
+inline constexpr const char* k_rotation_axis_colour = "#000000";
+inline constexpr const char* k_point_colour = "#e07000";
+inline constexpr const char* k_image_colour = "#8000c0";
+inline constexpr const char* k_link_colour = "#606060";
+
+// A frame: its origin and the rotation that turns the world's axes into its own.
+struct Frame {
+  P3 origin;
+  Q4 rotation;
+};
+
+struct RotationFigure {
+  View view;
+  std::string title, desc;
+  Q4 q;              // of norm 1
+  P3 axis{1, 0, 0};  // unit
+  double angle = 0;  // θ, radians
+  std::string axis_label, angle_label;
+  bool has_point = false;
+  P3 point, image;  // x and R(x)
+  std::string point_label, image_label;
+};
+std::string rotation_svg(const RotationFigure& f);
+
+struct FramesFigure {
+  View view;
+  std::string title, desc;
+  std::vector<Frame> frames;  // drawn thick; labelled at their origins
+  std::vector<std::string> frame_labels;
+  std::vector<P3> chain;  // a polyline: the arm's links, or the path of the origin
+  bool has_translation = false;
+  P3 translation;  // an arrow from the origin to it
+  std::string translation_label;
+  bool has_screw = false;
+  P3 screw_point, screw_direction;  // the screw axis: a dashed line, the direction a unit vector
+  std::string screw_label;
+  // With animate, frames are the key frames of one moving frame (frame_labels unused): SMIL
+  // animates it through them in `seconds`, for ever.
+  bool animate = false;
+  double seconds = 4;
+};
+std::string frames_svg(const FramesFigure& f);
+// The projection frames_svg uses (for its tests), and the length of the frames' axes.
+Projection frames_projection(const FramesFigure& f, double* axis_length = nullptr);
+
+struct StripFigure {
+  View view;
+  std::string title, desc;
+  std::vector<Q4> frames;
+  std::vector<std::string> labels;  // under each frame ("t = 1/4")
+};
+std::string strip_svg(const StripFigure& f);
+
+}  // namespace qc::draw

@@ -1,0 +1,82 @@
+// Pictures and the session's transcript, as the language sees them. A drawing is asked for by
+// draw(…), drawpath(…) and :draw as a Figure — what to draw, from which values — and
+// made into SVG by a Painter. The painter lives above lang (src/print/picture.cpp: its labels are
+// the printers' text), so the CLI hands one to the Session; lang never names the printers.
+//
+// The transcript keeps what a session did, statement by statement (its input, its values, its
+// pictures, its errors), for :export. An item is one kind of thing shown; a later kind (worked
+// steps, say) is one more enumerator and the page writer's case for it.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lang/eval/value.hpp"
+
+namespace qc::lang {
+
+class Session;
+
+struct Figure {
+  enum class Kind {
+    rotation,   // values: q, or q and the point x
+    pose,       // values: one dual quaternion
+    chain,      // values: the links, base first
+    path,       // values: q0, q1; frames at t = 0, 1/steps, …, 1 (slerp, or sclerp for duals)
+    animation,  // the same, as one frame moving through `steps` + 1 key frames
+  };
+  Kind kind = Kind::rotation;
+  std::vector<Value> values;
+  int steps = 4;
+  double azimuth = 30, elevation = 20;  // degrees
+  std::string path = "quatcalc.svg";
+};
+
+// A picture drawn in the current statement: the file it went to and its SVG.
+struct Picture {
+  std::string path;
+  std::string svg;
+};
+
+struct TranscriptItem {
+  enum class Kind { value, picture, error };
+  Kind kind = Kind::value;
+  std::optional<Value> value;  // a value
+  std::string text;            // a picture's SVG, an error's "L:C: error: message"
+  std::string path;            // a picture's file
+};
+
+struct TranscriptEntry {
+  std::string input;  // the statement as typed
+  std::vector<TranscriptItem> items;
+};
+
+// At most this many statements are kept; later ones are not recorded (the page says so).
+inline constexpr std::size_t max_transcript_entries = 10000;
+
+class Painter {
+ public:
+  virtual ~Painter() = default;
+  // The SVG of a figure, its labels in the session's notation. Throws number::NumberError for a
+  // value that cannot be drawn (the zero quaternion).
+  virtual std::string svg(const Figure& figure, const Session& session) const = 0;
+  // The :export page of the session's transcript: one HTML document.
+  virtual std::string page(const Session& session) const = 0;
+};
+
+// The figure draw(args…) asks for: strings are the file (ending in .svg) or options
+// (azimuth=N, elevation=N in degrees); the rest decides the kind (draw's :help). A bad argument
+// throws number::NumberError.
+Figure figure_of(std::span<const Value> args);
+class Output;
+// :draw FILE.svg EXPRESSION and :export FILE.html (the rows are in commands.cpp's table).
+void draw_command(Session& session, const std::vector<std::string>& args, Output& out);
+void export_command(Session& session, const std::vector<std::string>& args, Output& out);
+
+// Draws the figure with the session's painter, writes it to its file, records it (for the JSON
+// "svg" field and the transcript) and returns the path as a string value.
+Value paint(Session& session, const Figure& figure);
+
+}  // namespace qc::lang

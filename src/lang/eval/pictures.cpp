@@ -1,0 +1,190 @@
+// The Pictures library (draw, drawpath) and the :draw and :export commands, with what
+// they share (figure_of, paint). The drawing itself is the session's Painter's (picture.hpp).
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+
+#include "lang/eval/builtins.hpp"
+#include "lang/eval/commands.hpp"
+#include "lang/eval/evaluator.hpp"
+#include "lang/eval/interpreter.hpp"
+#include "lang/eval/picture.hpp"
+#include "lang/eval/session.hpp"
+#include "lang/parser.hpp"
+
+namespace qc::lang {
+
+namespace {
+
+using number::NumberError;
+
+bool is_transform(const Value& v) {
+  Kind k = kind_of(v);
+  return k == Kind::scalar || k == Kind::quaternion || k == Kind::dual_quaternion;
+}
+
+// "azimuth=30", "elevation=-15.5°", "elevation=20deg": the angle in degrees.
+bool option(std::string_view text, std::string_view name, double& out) {
+  if (!text.starts_with(name) || text.size() <= name.size() || text[name.size()] != '=') return false;
+  std::string_view number = text.substr(name.size() + 1);
+  if (number.ends_with("°")) number.remove_suffix(std::string_view("°").size());
+  else if (number.ends_with("deg")) number.remove_suffix(3);
+  double x = 0;
+  auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), x);
+  if (ec != std::errc() || end != number.data() + number.size() || !(x >= -360 && x <= 360))
+    throw NumberError(std::string("draw: ") + std::string(name) + " takes an angle in degrees from -360 to 360, as in " +
+                      std::string(name) + "=30");
+  out = x;
+  return true;
+}
+
+// Reads the strings of a drawing's arguments into the figure; returns the other values.
+std::vector<Value> read_strings(std::span<const Value> args, Figure& f) {
+  std::vector<Value> rest;
+  for (const Value& v : args) {
+    if (kind_of(v) != Kind::text) {
+      rest.push_back(v);
+      continue;
+    }
+    const std::string& s = std::get<Text>(v).text;
+    if (s.size() > 4 && (s.ends_with(".svg") || s.ends_with(".SVG"))) {
+      f.path = s;
+    } else if (!option(s, "azimuth", f.azimuth) && !option(s, "elevation", f.elevation)) {
+      throw NumberError("draw: \"" + s +
+                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20)");
+    }
+  }
+  return rest;
+}
+
+// drawpath: q0, q1, then the number of steps (a whole number from 1 to 64), the file, the view and
+// "animate".
+Figure path_figure(std::span<const Value> args) {
+  Figure f;
+  f.kind = Figure::Kind::path;
+  std::vector<Value> rest;
+  for (const Value& v : args.subspan(2))
+    if (kind_of(v) == Kind::text && std::get<Text>(v).text == "animate") f.kind = Figure::Kind::animation;
+    else rest.push_back(v);
+  f.steps = f.kind == Figure::Kind::animation ? 32 : 4;
+  rest = read_strings(rest, f);
+  for (const Value& v : rest) {
+    long n = 0;
+    if (kind_of(v) != Kind::scalar || !std::get<Number>(v).to_long(n) || n < 1 || n > 64)
+      throw NumberError("drawpath: the number of steps must be a whole number from 1 to 64");
+    f.steps = static_cast<int>(n);
+  }
+  f.values = {args[0], args[1]};
+  return f;
+}
+
+Value draw_fn(std::span<const Value> args, Session& s) { return paint(s, figure_of(args)); }
+Value drawpath_fn(std::span<const Value> args, Session& s) { return paint(s, path_figure(args)); }
+
+const BuiltinRow k_pictures[] = {
+    {"draw(x: any, more...: any)",
+     "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
+     "draw(q), draw(q, x), draw(q̌), draw(link1, link2, …); a string ending in .svg is the file "
+     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view",
+     "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
+    {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
+     "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
+     "frames at t = k/n, k = 0 … n (n = 4 if not given); \"animate\": one frame moving through n + 1 key "
+     "frames (n = 32 if not given) in 4 s, repeated; the file and the view as for draw",
+     "drawpath(1, rot([0, 0, 1], π/2), 2, \"slerp.svg\")", "\"slerp.svg\"", drawpath_fn},
+};
+
+}  // namespace
+
+std::span<const BuiltinRow> picture_builtins() { return k_pictures; }
+
+Figure figure_of(std::span<const Value> args) {
+  Figure f;
+  std::vector<Value> values = read_strings(args, f);
+  auto kind_error = [] {
+    return NumberError(
+        "draw takes a quaternion (and a point, a vector), a dual quaternion, or several links (quaternions or dual "
+        "quaternions)");
+  };
+  if (values.empty()) throw kind_error();
+  Kind first = kind_of(values[0]);
+  if (values.size() == 2 && kind_of(values[1]) == Kind::vector &&
+      (first == Kind::quaternion || first == Kind::scalar)) {
+    f.kind = Figure::Kind::rotation;
+  } else if (values.size() == 1 && (first == Kind::quaternion || first == Kind::scalar)) {
+    f.kind = Figure::Kind::rotation;
+  } else if (values.size() == 1 && first == Kind::dual_quaternion) {
+    f.kind = Figure::Kind::pose;
+  } else if (values.size() >= 2 && std::all_of(values.begin(), values.end(), is_transform)) {
+    if (values.size() > 64) throw NumberError("draw: a chain has at most 64 links");
+    f.kind = Figure::Kind::chain;
+  } else {
+    throw kind_error();
+  }
+  f.values = std::move(values);
+  return f;
+}
+
+Value paint(Session& session, const Figure& figure) {
+  if (session.painter == nullptr) throw NumberError("pictures cannot be drawn here");
+  std::string svg = session.painter->svg(figure, session);
+  std::ofstream file(figure.path, std::ios::binary | std::ios::trunc);
+  if (file) file.write(svg.data(), static_cast<std::streamsize>(svg.size()));
+  if (file) file.close();
+  if (!file) {
+    const int error = errno;
+    throw NumberError("cannot write '" + figure.path + "': " + (error != 0 ? std::strerror(error) : "write error"));
+  }
+  if (!session.transcript.empty())
+    session.transcript.back().items.push_back(
+        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path});
+  session.pictures.push_back(Picture{figure.path, std::move(svg)});
+  return Text{figure.path};
+}
+
+void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
+  if (args.size() < 2) throw CommandError("usage: :draw FILE.svg EXPRESSION", -1);
+  // the expression is the rest of the line, its words joined again
+  std::string text;
+  for (std::size_t i = 1; i < args.size(); ++i) text += (i > 1 ? " " : "") + args[i];
+  auto source = std::make_shared<const diag::Source>(":draw", text);
+  ParseResult parsed = parse(*source);
+  if (parsed.statements.size() != 1 || !std::holds_alternative<ExprStmt>(parsed.statements[0].node)) {
+    std::string why = "an expression to draw";
+    if (parsed.statements.size() == 1)
+      if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
+    throw CommandError(":draw wants one expression after the file: " + why, 1);
+  }
+  try {
+    Value v = Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr);
+    Value figure_args[] = {std::move(v), Text{args[0]}};
+    out.value(paint(session, figure_of(figure_args)));
+  } catch (const EvalError& e) {
+    throw CommandError(e.message, 1);
+  } catch (const number::NumberError& e) {
+    throw CommandError(e.what(), 1);
+  }
+}
+
+void export_command(Session& session, const std::vector<std::string>& args, Output& out) {
+  if (args.size() != 1) throw CommandError("usage: :export FILE.html", args.empty() ? -1 : 1);
+  const std::string& path = args[0];
+  if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
+    throw CommandError("the page's file name must end in .html", 0);
+  if (session.painter == nullptr) throw CommandError("pages cannot be written here", -1);
+  // the :export statement itself is no part of the page
+  if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export"))
+    session.transcript.pop_back();
+  std::string page = session.painter->page(session);
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (file) file.write(page.data(), static_cast<std::streamsize>(page.size()));
+  if (file) file.close();
+  if (!file) {
+    const int error = errno;
+    throw CommandError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"), 0);
+  }
+  out.text("wrote " + path + " (" + std::to_string(session.transcript.size()) + " statements)\n");
+}
+
+}  // namespace qc::lang

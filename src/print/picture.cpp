@@ -1,0 +1,284 @@
+// From values to pictures: the exact values are the labels and the description, their nearest
+// doubles the geometry (a picture needs no more than a pixel's accuracy).
+#include "print/picture.hpp"
+
+#include <cmath>
+
+#include "algebra/rotation.hpp"
+#include "draw/figures.hpp"
+#include "draw/svg.hpp"
+#include "lang/eval/session.hpp"
+#include "print/mathml.hpp"
+#include "print/value.hpp"
+
+namespace qc::print {
+
+namespace {
+
+using lang::DualQuaternion;
+using lang::Figure;
+using lang::Quaternion;
+using lang::Value;
+using lang::Vector3;
+using number::Number;
+using number::NumberError;
+
+double finite(const Number& x) {
+  double d = x.to_double();
+  if (!std::isfinite(d)) throw NumberError("draw: a value is too large to draw");
+  return d;
+}
+draw::P3 p3(const Vector3& v) { return {finite(v(0)), finite(v(1)), finite(v(2))}; }
+draw::Q4 q4(const Quaternion& q) {
+  auto c = q.components();
+  draw::Q4 r{finite(c[0]), finite(c[1]), finite(c[2]), finite(c[3])};
+  double n = std::sqrt(r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z);
+  if (!(n > 0)) throw NumberError("draw: the zero quaternion is no rotation");
+  return {r.w / n, r.x / n, r.y / n, r.z / n};
+}
+
+// The translation of a pose: the last column of its homogeneous matrix (of q̌ / ‖q̌‖).
+Vector3 translation(const DualQuaternion& d) {
+  algebra::Matrix4 m = algebra::homogeneous_matrix(d);
+  return Vector3(m(0, 3), m(1, 3), m(2, 3));
+}
+
+class Labels {
+ public:
+  explicit Labels(const lang::Session& s) : session_(s), style_(style_for(s.settings)) {
+    style_.flavour = Flavour::unicode;  // pictures are unicode, whatever --format says
+  }
+  std::string operator()(const Value& v) const { return format_value(v, style_); }
+  std::string angle(const Number& x) const { return (*this)(lang::angle_value(x, session_.settings.degrees)); }
+
+ private:
+  const lang::Session& session_;
+  Style style_;
+};
+
+const char* const k_colours = "x red, y green, z blue";
+
+void check_nonzero(const Quaternion& q) {
+  if (q.norm2().is_zero()) throw NumberError("draw: the zero quaternion is no rotation");
+}
+
+std::string rotation(const Figure& f, const Labels& label) {
+  Quaternion q = lang::to_quaternion(f.values[0]);
+  check_nonzero(q);
+  Number theta = algebra::angle(q);
+  Vector3 axis = algebra::axis(q);
+  draw::RotationFigure r;
+  r.view = {f.azimuth, f.elevation};
+  r.q = q4(q);
+  r.axis = p3(axis);
+  r.angle = finite(theta);
+  r.axis_label = "v̂ = " + label(axis);
+  r.angle_label = "θ = " + label.angle(theta);
+  r.title = "The rotation q = " + label(q);
+  Number one = Number::integer(lang::context_of(f.values[0]), 1), zero = Number::integer(lang::context_of(f.values[0]), 0);
+  std::string images;
+  const char* names[] = {"eₓ", "e_y", "e_z"};
+  for (int i = 0; i < 3; ++i) {
+    Vector3 e(zero, zero, zero);
+    e(i) = one;
+    images += std::string(i ? ", " : "") + "R(" + names[i] + ") = " + label(algebra::rotate(q, e));
+  }
+  r.desc = "The rotation q = " + label(q) + " turns by θ = " + label.angle(theta) + " about the axis v̂ = " +
+           label(axis) + " (black arrow, right-hand rule), on the unit sphere. The world frame is thin, the rotated " +
+           "frame thick (" + k_colours + "): " + images + ".";
+  if (f.values.size() == 2) {
+    const Vector3& x = std::get<Vector3>(f.values[1]);
+    Vector3 rx = algebra::rotate(q, x);
+    r.has_point = true;
+    r.point = p3(x);
+    r.image = p3(rx);
+    r.point_label = "x = " + label(x);
+    r.image_label = "R(x) = " + label(rx);
+    r.desc += " The point x = " + label(x) + " (orange) goes to R(x) = q x q⁻¹ = " + label(rx) +
+              " (purple) along the dashed arc.";
+  }
+  return draw::rotation_svg(r);
+}
+
+draw::Frame frame_of(const DualQuaternion& d) {
+  if (d.real().norm2().is_zero()) throw NumberError("draw: a dual quaternion with zero real part is no pose");
+  return {p3(translation(d)), q4(d.real())};
+}
+
+std::string pose(const Figure& f, const Labels& label) {
+  DualQuaternion d = lang::to_dual_quaternion(f.values[0]);
+  draw::Frame moved = frame_of(d);
+  Vector3 t = translation(d);
+  algebra::Screw s = algebra::screw(d);
+  draw::FramesFigure g;
+  g.view = {f.azimuth, f.elevation};
+  g.frames = {moved};
+  g.frame_labels = {"q̌"};
+  g.title = "The pose q̌ = " + label(d);
+  g.desc = "The pose q̌ = " + label(d) + " moves the world frame (thin) to the frame drawn thick (" +
+           std::string(k_colours) + "), whose origin is t = " + label(t) + " (grey arrow)";
+  g.has_translation = !t(0).is_zero() || !t(1).is_zero() || !t(2).is_zero();
+  g.translation = p3(t);
+  g.translation_label = "t = " + label(t);
+  if (!s.angle.is_zero() || !s.displacement.is_zero()) {
+    Vector3 point = algebra::cross(s.axis, s.moment);  // l̂ × m = p − ⟨p, l̂⟩ l̂, the foot of the axis
+    g.has_screw = true;
+    g.screw_direction = p3(s.axis);
+    g.screw_point = p3(point);
+    g.screw_label = "screw: θ = " + label.angle(s.angle) + ", d = " + label(s.displacement);
+    g.desc += ". Its screw (dashed): the axis l̂ = " + label(s.axis) + " through " + label(point) + ", the angle θ = " +
+              label.angle(s.angle) + " about it and the displacement d = " + label(s.displacement) + " along it";
+  }
+  g.desc += ".";
+  return draw::frames_svg(g);
+}
+
+std::string chain(const Figure& f, const Labels& label) {
+  draw::FramesFigure g;
+  g.view = {f.azimuth, f.elevation};
+  g.chain.push_back({0, 0, 0});
+  std::string links;
+  DualQuaternion product = lang::to_dual_quaternion(f.values[0]);
+  for (std::size_t k = 0; k < f.values.size(); ++k) {
+    DualQuaternion link = lang::to_dual_quaternion(f.values[k]);
+    if (k > 0) product = product * link;
+    draw::Frame fr = frame_of(product);
+    g.frames.push_back(fr);
+    g.frame_labels.push_back(std::to_string(k + 1));
+    g.chain.push_back(fr.origin);
+    links += (k ? "; " : "") + std::string("link ") + std::to_string(k + 1) + " = " + label(f.values[k]);
+  }
+  Vector3 end = translation(product);
+  g.title = "A chain of " + std::to_string(f.values.size()) + " links, its end at " + label(end);
+  g.desc = "A chain of links, base first: " + links + ". The frame after each link is drawn at its origin (" +
+           std::string(k_colours) + "), numbered, joined to the last by a grey segment; the product of the links is " +
+           label(product) + ", its origin " + label(end) + ".";
+  return draw::frames_svg(g);
+}
+
+// path and animation: the frames of slerp (quaternions) or sclerp (else) at t = k / steps
+std::string path(const Figure& f, const Labels& label) {
+  bool duals = lang::kind_of(f.values[0]) == lang::Kind::dual_quaternion ||
+               lang::kind_of(f.values[1]) == lang::Kind::dual_quaternion;
+  // the geometry needs doubles only: interpolating balls is quick and as good
+  Value a = lang::to_approximate(f.values[0]), b = lang::to_approximate(f.values[1]);
+  number::Context& ctx = lang::context_of(a);
+  const char* how = duals ? "sclerp" : "slerp";
+  std::string what = std::string(how) + "(q0, q1, t) from q0 = " + label(f.values[0]) + " to q1 = " + label(f.values[1]);
+  auto at = [&](int k, int n) {
+    Number t = Number::rational(ctx, k, n);
+    if (duals) return frame_of(algebra::sclerp(lang::to_dual_quaternion(a), lang::to_dual_quaternion(b), t));
+    Quaternion q0 = lang::to_quaternion(a), q1 = lang::to_quaternion(b);
+    check_nonzero(q0);
+    check_nonzero(q1);
+    return draw::Frame{{}, q4(algebra::slerp(q0, q1, t))};
+  };
+  std::vector<std::string> ts;
+  for (int k = 0; k <= f.steps; ++k)
+    ts.push_back("t = " + label(Number::rational(lang::context_of(f.values[0]), k, f.steps)));
+  std::string times;
+  for (std::size_t k = 0; k < ts.size(); ++k) times += (k ? ", " : "") + ts[k].substr(4);
+
+  if (f.kind == Figure::Kind::path && !duals) {
+    draw::StripFigure s;
+    s.view = {f.azimuth, f.elevation};
+    for (int k = 0; k <= f.steps; ++k) s.frames.push_back(at(k, f.steps).rotation);
+    s.labels = ts;
+    s.title = "The frames of " + what;
+    s.desc = "The frames of " + what + " at t = " + times + ", left to right: the world frame thin, the turned frame " +
+             "thick (" + k_colours + ").";
+    return draw::strip_svg(s);
+  }
+  draw::FramesFigure g;
+  g.view = {f.azimuth, f.elevation};
+  for (int k = 0; k <= f.steps; ++k) g.frames.push_back(at(k, f.steps));
+  if (duals)
+    for (int k = 0; k <= 32; ++k) g.chain.push_back(at(k, 32).origin);
+  if (f.kind == Figure::Kind::animation) {
+    g.animate = true;
+    g.title = "An animation of " + what;
+    g.desc = "One frame (" + std::string(k_colours) + ") moving by " + what + " through t = " + times +
+             " in 4 seconds, repeated" + (duals ? "; its origin's path is dashed." : ".");
+  } else {
+    g.frame_labels = ts;
+    g.title = "The frames of " + what;
+    g.desc = "The frames of " + what + " at t = " + times + " (" + k_colours + "); their origins' path in grey.";
+  }
+  return draw::frames_svg(g);
+}
+
+// ---- the :export page ----
+
+std::string escaped(std::string_view text) { return draw::Svg::escape(text); }
+
+std::string page_of(const lang::Session& session) {
+  Style style = style_for(session.settings);
+  style.flavour = Flavour::unicode;
+  std::string body;
+  for (const lang::TranscriptEntry& e : session.transcript) {
+    body += "<section class=\"entry\">\n<pre class=\"input\">" + escaped(e.input) + "</pre>\n";
+    for (const lang::TranscriptItem& item : e.items) {
+      switch (item.kind) {
+        case lang::TranscriptItem::Kind::value: {
+          std::string math = format_mathml(*item.value, style);
+          // the unicode text as the formula's alternative text, for a reader that has no MathML
+          math.insert(math.find('>'), " alttext=\"" + escaped(format_value(*item.value, style)) + "\"");
+          body += "<div class=\"result\">" + math + "</div>\n";
+          break;
+        }
+        case lang::TranscriptItem::Kind::picture: {
+          std::string svg = item.text;
+          if (svg.starts_with("<?xml")) svg.erase(0, svg.find('\n') + 1);  // inline: no XML declaration
+          body += "<figure>\n" + svg + "<figcaption>" + escaped(item.path) + "</figcaption>\n</figure>\n";
+          break;
+        }
+        case lang::TranscriptItem::Kind::error:
+          body += "<pre class=\"error\">" + escaped(item.text) + "</pre>\n";
+          break;
+      }
+    }
+    body += "</section>\n";
+  }
+  if (session.transcript.size() >= lang::max_transcript_entries)
+    body += "<p>(The session went on; only its first " + std::to_string(lang::max_transcript_entries) +
+            " statements are kept.)</p>\n";
+  return "<!DOCTYPE html>\n"
+         "<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n"
+         "<head>\n<meta charset=\"utf-8\"/>\n<title>quatcalc session</title>\n"
+         "<style>\n"
+         "body { font-family: serif; max-width: 50em; margin: 2em auto; color: #000000; background: #ffffff; }\n"
+         "pre.input { font-family: monospace; font-size: 1.05em; margin: 1.2em 0 0.3em 0; }\n"
+         "pre.input::before { content: \"> \"; color: #808080; }\n"
+         "pre.error { font-family: monospace; color: #b00000; }\n"
+         "div.result { font-size: 1.3em; }\n"
+         "div.result math { text-align: left; margin: 0.2em 0 0.2em 1.5em; }\n"
+         "figure { margin: 0.5em 0 0.5em 1.5em; }\n"
+         "figcaption { font-family: monospace; color: #606060; }\n"
+         "</style>\n</head>\n<body>\n<h1>quatcalc session</h1>\n" +
+         body + "</body>\n</html>\n";
+}
+
+class PrintPainter : public lang::Painter {
+ public:
+  std::string svg(const Figure& f, const lang::Session& session) const override {
+    Labels label(session);
+    switch (f.kind) {
+      case Figure::Kind::rotation: return rotation(f, label);
+      case Figure::Kind::pose: return pose(f, label);
+      case Figure::Kind::chain: return chain(f, label);
+      case Figure::Kind::path:
+      case Figure::Kind::animation: return path(f, label);
+    }
+    return {};
+  }
+  std::string page(const lang::Session& session) const override { return page_of(session); }
+};
+
+}  // namespace
+
+const lang::Painter& painter() {
+  static const PrintPainter the_painter;
+  return the_painter;
+}
+
+}  // namespace qc::print
