@@ -212,14 +212,14 @@ std::string path(const Figure& f, const Labels& label) {
 std::string escaped(std::string_view text) { return draw::Svg::escape(text); }
 
 std::string page_of(const lang::Session& session) {
-  Style style = style_for(session.settings);
-  style.flavour = Flavour::unicode;
   std::string body;
   for (const lang::TranscriptEntry& e : session.transcript) {
     body += "<section class=\"entry\">\n<pre class=\"input\">" + escaped(e.input) + "</pre>\n";
     for (const lang::TranscriptItem& item : e.items) {
       switch (item.kind) {
         case lang::TranscriptItem::Kind::value: {
+          Style style = style_for(item.settings);
+          style.flavour = Flavour::unicode;
           std::string math = format_mathml(*item.value, style);
           // the unicode text as the formula's alternative text, for a reader that has no MathML
           math.insert(math.find('>'), " alttext=\"" + escaped(format_value(*item.value, style)) + "\"");

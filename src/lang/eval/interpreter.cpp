@@ -69,7 +69,8 @@ class Runner {
     if (d.severity == diag::Severity::error) {
       diag::Location at = source.locate(d.span.begin);
       record(TranscriptItem{TranscriptItem::Kind::error, std::nullopt,
-                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {}});
+                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {},
+                            session_.settings});
     }
     const int line = source.locate(d.span.begin).line;
     if (&source != line_source_ || line != line_) {
@@ -91,7 +92,7 @@ class Runner {
     Value v = Evaluator(session_, source_).evaluate(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
-    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}});
+    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings});
     out_.value(v);
   }
 

@@ -3,9 +3,7 @@
 // made into SVG by a Painter. The painter lives above lang (src/print/picture.cpp: its labels are
 // the printers' text), so the CLI hands one to the Session; lang never names the printers.
 //
-// The transcript keeps what a session did, statement by statement (its input, its values, its
-// pictures, its errors), for :export. An item is one kind of thing shown; a later kind (worked
-// steps, say) is one more enumerator and the page writer's case for it.
+// The session's transcript (session.hpp) keeps what the session did, for :export.
 #pragma once
 
 #include <optional>
@@ -39,22 +37,6 @@ struct Picture {
   std::string path;
   std::string svg;
 };
-
-struct TranscriptItem {
-  enum class Kind { value, picture, error };
-  Kind kind = Kind::value;
-  std::optional<Value> value;  // a value
-  std::string text;            // a picture's SVG, an error's "L:C: error: message"
-  std::string path;            // a picture's file
-};
-
-struct TranscriptEntry {
-  std::string input;  // the statement as typed
-  std::vector<TranscriptItem> items;
-};
-
-// At most this many statements are kept; later ones are not recorded (the page says so).
-inline constexpr std::size_t max_transcript_entries = 10000;
 
 class Painter {
  public:

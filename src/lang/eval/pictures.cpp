@@ -138,7 +138,7 @@ Value paint(Session& session, const Figure& figure) {
   }
   if (!session.transcript.empty())
     session.transcript.back().items.push_back(
-        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path});
+        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
   session.pictures.push_back(Picture{figure.path, std::move(svg)});
   return Text{figure.path};
 }

@@ -28,6 +28,26 @@ struct Settings {
   bool degrees = false;      // :angles deg — euler, angle, rotvec, screw print their angles in degrees
 };
 
+// The transcript keeps what a session did, statement by statement (its input, its values, its
+// pictures, its errors), for :export. An item is one kind of thing shown; a later kind (worked
+// steps, say) is one more enumerator and the page writer's case for it.
+struct TranscriptItem {
+  enum class Kind { value, picture, error };
+  Kind kind = Kind::value;
+  std::optional<Value> value;  // a value
+  std::string text;            // a picture's SVG, an error's "L:C: error: message"
+  std::string path;            // a picture's file
+  Settings settings;           // a value's: the settings it was printed with (:notation may change later)
+};
+
+struct TranscriptEntry {
+  std::string input;  // the statement as typed
+  std::vector<TranscriptItem> items;
+};
+
+// At most this many statements are kept; later ones are not recorded (the page says so).
+inline constexpr std::size_t max_transcript_entries = 10000;
+
 // What one statement may spend, across the bodies of the user functions it calls: nodes nested
 // (each costs stack; a tree the parser allowed, run in a call the call limit allowed, could
 // still exhaust it) and nodes evaluated (f1(x) = f0(x) + f0(x), …, f30(1) doubles its work with

@@ -1,0 +1,296 @@
+// The pictures in a real browser: quatcalc writes each SVG (and the :export page), xmllint
+// validates it, headless Chromium renders it to PNG, and the test reads the PNG's pixels where a
+// thing must be seen. Every position is computed here from the view's formula as the manual
+// states it and from rotations worked out here (Rodrigues' formula, the DH matrices), not by the
+// drawing code:
+//   page(p) = (cx + s ⟨p − c, r⟩, cy − s ⟨p − c, u⟩), r = (−sin a, cos a, 0),
+//   u = (−sin e cos a, −sin e sin a, cos e), azimuth a = 30°, elevation e = 20°.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "png.hpp"
+#include "subprocess.hpp"
+
+namespace {
+
+using qc::test::Image;
+using qc::test::Rgb;
+
+struct V {
+  double x = 0, y = 0, z = 0;
+};
+V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V operator*(double s, V a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V cross(V a, V b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double length(V a) { return std::sqrt(dot(a, a)); }
+
+struct Px {
+  double x, y;
+};
+
+struct View {
+  V centre;
+  double cx = 240, cy = 240, s = 160;
+  Px page(V p) const {
+    const double a = 30 * M_PI / 180, e = 20 * M_PI / 180;
+    V r{-std::sin(a), std::cos(a), 0}, u{-std::sin(e) * std::cos(a), -std::sin(e) * std::sin(a), std::cos(e)};
+    V d = p - centre;
+    return {cx + s * dot(d, r), cy - s * dot(d, u)};
+  }
+};
+
+// Rodrigues: v turned by θ about the unit axis k.
+V rodrigues(V k, double theta, V v) {
+  return std::cos(theta) * v + std::sin(theta) * cross(k, v) + (1 - std::cos(theta)) * dot(k, v) * k;
+}
+
+bool red(Rgb c) { return c.r > 150 && c.g < 90 && c.b < 90; }
+bool green(Rgb c) { return c.g > 110 && c.r < 90 && c.b < 90; }
+bool blue(Rgb c) { return c.b > 150 && c.r < 90 && c.g < 90; }
+bool purple(Rgb c) { return c.r > 80 && c.r < 180 && c.b > 140 && c.g < 70; }
+bool orange(Rgb c) { return c.r > 190 && c.g > 60 && c.g < 150 && c.b < 60; }
+bool grey(Rgb c) { return c.r > 50 && c.r < 150 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }
+bool white(Rgb c) { return c.r > 245 && c.g > 245 && c.b > 245; }
+const std::array<bool (*)(Rgb), 3> k_axis = {red, green, blue};
+
+std::string describe(Rgb c) {
+  return "rgb(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ")";
+}
+
+// The pixel at p, or one of its eight neighbours (a line's edge is anti-aliased), passes `is`.
+bool seen(const Image& img, Px p, bool (*is)(Rgb)) {
+  int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (is(img.at(x + dx, y + dy))) return true;
+  return false;
+}
+
+// 7 pixels back from the tip b of an arrow from a: inside its head.
+Px inside_head(Px a, Px b) {
+  double dx = b.x - a.x, dy = b.y - a.y, n = std::hypot(dx, dy);
+  return {b.x - 7 * dx / n, b.y - 7 * dy / n};
+}
+
+std::string work(const std::string& name) {
+  std::filesystem::create_directories(QUATCALC_BROWSER_DIR);
+  return std::string(QUATCALC_BROWSER_DIR) + "/" + name;
+}
+
+void quatcalc(const std::string& program) {
+  qc::test::Completed run = qc::test::run_process(qc::test::quatcalc_path(), {"-e", program}, {}, {"NO_COLOR=1"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+}
+
+void valid_xml(const std::string& path) {
+  qc::test::Completed run = qc::test::run_process(QUATCALC_XMLLINT, {"--noout", path});
+  INFO(path << ": " << run.err);
+  REQUIRE(run.status == 0);
+}
+
+std::vector<std::string> chromium_flags() {
+  std::filesystem::remove_all(work("profile"));
+  return {"--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+          "--disable-background-networking", "--disable-component-update", "--disable-sync",
+          "--user-data-dir=" + work("profile"), "--force-device-scale-factor=1", "--hide-scrollbars"};
+}
+
+Image screenshot(const std::string& file, int width, int height) {
+  std::string png = file + ".png";
+  std::filesystem::remove(png);
+  auto args = chromium_flags();
+  args.push_back("--screenshot=" + png);
+  args.push_back("--window-size=" + std::to_string(width) + "," + std::to_string(height));
+  args.push_back("file://" + file);
+  qc::test::Completed run = qc::test::run_process(QUATCALC_CHROMIUM, args, {}, {}, 60);
+  INFO(run.err);
+  REQUIRE(std::filesystem::exists(png));
+  Image img = qc::test::read_png(png);
+  REQUIRE(img.width == width);
+  REQUIRE(img.height == height);
+  return img;
+}
+
+}  // namespace
+
+TEST_CASE("Example 1's rotation in Chromium: each axis tip in its colour, x and R(x) where the view puts them",
+          "[browser]") {
+  std::string svg = work("example-1.svg");
+  quatcalc("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + svg + "\")");
+  valid_xml(svg);
+  Image img = screenshot(svg, 480, 480);
+  View view;  // the rotation figure: the origin at (240, 240), 160 px a unit (‖x‖ = 1)
+  V k{1 / std::sqrt(2.0), 0, 1 / std::sqrt(2.0)};
+  const V e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int i = 0; i < 3; ++i) {
+    Px tip = view.page(rodrigues(k, M_PI / 2, e[i]));
+    Px at = inside_head(view.page({}), tip);
+    INFO("axis " << i << " at " << at.x << ", " << at.y << ": " << describe(img.at(int(at.x), int(at.y))));
+    CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
+  }
+  // the document: R(x) = (1/2, 1/√2, 1/2), drawn purple; x orange
+  Px rx = view.page({0.5, 1 / std::sqrt(2.0), 0.5}), x = view.page({1, 0, 0});
+  INFO("R(x) " << describe(img.at(int(rx.x), int(rx.y))) << ", x " << describe(img.at(int(x.x), int(x.y))));
+  CHECK(seen(img, rx, purple));
+  CHECK(seen(img, x, orange));
+  CHECK(white(img.at(5, 5)));
+  CHECK(white(img.at(240, 470)));  // below the sphere (its bottom is at y = 400)
+}
+
+TEST_CASE("Example 2's translation in Chromium: the moved frame at t = (0, 2, 4), the arrow to it", "[browser]") {
+  std::string svg = work("example-2.svg");
+  quatcalc("draw(trans([0, 2, 4]), \"" + svg + "\")");
+  valid_xml(svg);
+  Image img = screenshot(svg, 480, 480);
+  // key points 0 and t: centre (0, 1, 2), ρ = √5, 160/ρ px a unit, axes 0.3ρ long
+  View view;
+  view.centre = {0, 1, 2};
+  const double rho = std::sqrt(5.0);
+  view.s = 160 / rho;
+  V t{0, 2, 4};
+  const V e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int i = 0; i < 3; ++i) {
+    Px tip = view.page(t + 0.3 * rho * e[i]);
+    Px at = inside_head(view.page(t), tip);
+    INFO("axis " << i << ": " << describe(img.at(int(at.x), int(at.y))));
+    CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
+  }
+  // half way along the translation arrow (the screw axis, dashed black, runs along it too)
+  Px mid = view.page(0.5 * t);
+  CHECK(seen(img, mid, [](Rgb c) { return c.r < 130 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }));
+  CHECK(white(img.at(470, 240)));
+}
+
+TEST_CASE("the UR5 at its pose in Chromium: the links between the joints, the tool frame's axes", "[browser]") {
+  std::string svg = work("ur5.svg");
+  quatcalc("draw(dh(0, 0.089159, 0, π/2), dh(-π/2, 0, -0.425, 0), dh(0, 0, -0.39225, 0), "
+           "dh(-π/2, 0.10915, 0, π/2), dh(0, 0.09465, 0, -π/2), dh(0, 0.0823, 0, 0), \"" + svg + "\")");
+  valid_xml(svg);
+  Image img = screenshot(svg, 480, 480);
+  // standard DH: A = Rz(θ) Tz(d) Tx(a) Rx(α); the frames T_k = A_1 … A_k
+  const double table[6][4] = {{0, 0.089159, 0, M_PI / 2},  {-M_PI / 2, 0, -0.425, 0},       {0, 0, -0.39225, 0},
+                              {-M_PI / 2, 0.10915, 0, M_PI / 2}, {0, 0.09465, 0, -M_PI / 2}, {0, 0.0823, 0, 0}};
+  double T[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  std::vector<V> origins{{0, 0, 0}};
+  for (const auto& row : table) {
+    double th = row[0], d = row[1], a = row[2], al = row[3];
+    double A[4][4] = {{std::cos(th), -std::sin(th) * std::cos(al), std::sin(th) * std::sin(al), a * std::cos(th)},
+                      {std::sin(th), std::cos(th) * std::cos(al), -std::cos(th) * std::sin(al), a * std::sin(th)},
+                      {0, std::sin(al), std::cos(al), d},
+                      {0, 0, 0, 1}};
+    double P[4][4] = {};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        for (int m = 0; m < 4; ++m) P[r][c] += T[r][m] * A[m][c];
+    std::copy(&P[0][0], &P[0][0] + 16, &T[0][0]);
+    origins.push_back({T[0][3], T[1][3], T[2][3]});
+  }
+  // the tool at (0, -0.19145, 1.001059), as examples/robot-arm-dh.qc has it by hand
+  REQUIRE(origins.back().y == Approx(-0.19145));
+  REQUIRE(origins.back().z == Approx(1.001059));
+  V lo = origins[0], hi = origins[0];
+  for (V o : origins) {
+    lo = {std::min(lo.x, o.x), std::min(lo.y, o.y), std::min(lo.z, o.z)};
+    hi = {std::max(hi.x, o.x), std::max(hi.y, o.y), std::max(hi.z, o.z)};
+  }
+  View view;
+  view.centre = 0.5 * (lo + hi);
+  double rho = 0;
+  for (V o : origins) rho = std::max(rho, length(o - view.centre));
+  view.s = 160 / rho;
+  // the tool frame, drawn last: its axes are T's columns, 0.3ρ long
+  V tool = origins.back();
+  for (int i = 0; i < 3; ++i) {
+    V axis{T[0][i], T[1][i], T[2][i]};
+    Px at = inside_head(view.page(tool), view.page(tool + 0.3 * rho * axis));
+    INFO("tool axis " << i << ": " << describe(img.at(int(at.x), int(at.y))));
+    CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
+  }
+  // the two long links (a2 = 0.425, a3 = 0.39225), grey half way along (the frames' axes, 0.3ρ long,
+  // run along the upright arm's links from both ends)
+  for (int k : {1, 2}) {
+    Px at = view.page(origins[static_cast<std::size_t>(k)] +
+                      0.5 * (origins[static_cast<std::size_t>(k + 1)] - origins[static_cast<std::size_t>(k)]));
+    INFO("link " << k + 1 << ": " << describe(img.at(int(at.x), int(at.y))));
+    CHECK(seen(img, at, grey));
+  }
+}
+
+TEST_CASE("a slerp strip in Chromium: frame k of three turned by k·π/4 about z", "[browser]") {
+  std::string svg = work("strip.svg");
+  quatcalc("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + svg + "\")");
+  valid_xml(svg);
+  Image img = screenshot(svg, 450, 200);
+  for (int k = 0; k < 3; ++k) {
+    View view;  // panel k: the origin at (75 + 150k, 95), 55 px a unit
+    view.cx = 75 + 150 * k;
+    view.cy = 95;
+    view.s = 55;
+    for (int i = 0; i < 2; ++i) {
+      V e = i == 0 ? V{1, 0, 0} : V{0, 1, 0};
+      Px at = inside_head(view.page({}), view.page(rodrigues({0, 0, 1}, k * M_PI / 4, e)));
+      INFO("frame " << k << " axis " << i << ": " << describe(img.at(int(at.x), int(at.y))));
+      CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
+    }
+    Px z = inside_head(view.page({}), view.page({0, 0, 1}));
+    CHECK(seen(img, z, blue));
+  }
+}
+
+TEST_CASE("the :export page in Chromium: each result as MathML, the picture inline, no script", "[browser]") {
+  std::string page = work("lesson.html"), picture = work("lesson-rotation.svg"), script = work("lesson.qc");
+  {
+    std::ofstream qc(script);
+    qc << "q = rot([1/√2, 0, 1/√2], π/2)\nq\nR(q, [1, 0, 0])\ndraw(q, [1, 0, 0], \"" << picture
+       << "\")\ntrans([0, 2, 4])\n:export " << page << "\n";
+  }
+  qc::test::Completed run = qc::test::run_process(qc::test::quatcalc_path(), {script}, {}, {"NO_COLOR=1"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  valid_xml(page);
+  std::ifstream in(page);
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("http://") == html.find("http://www.w3.org/"));  // namespaces only, nothing fetched
+  // Chromium's DOM of the page: the three results as math, with their text, and the picture
+  auto args = chromium_flags();
+  args.push_back("--dump-dom");
+  args.push_back("file://" + page);
+  qc::test::Completed dom = qc::test::run_process(QUATCALC_CHROMIUM, args, {}, {}, 60);
+  REQUIRE(dom.status == 0);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = dom.out.find(what); p != std::string::npos; p = dom.out.find(what, p + 1)) ++n;
+    return n;
+  };
+  CHECK(count("<math") == 4);  // q, R(q, x), the picture's path, trans(…)
+  CHECK(count("alttext=\"(1/√2, (1/2, 0, 1/2))\"") == 1);
+  CHECK(count("alttext=\"(1/2, 1/√2, 1/2)\"") == 1);
+  CHECK(count("alttext=\"(1, 0, 0, (0, 1, 2))\"") == 1);
+  CHECK(count("<mfrac><mn>1</mn><msqrt><mn>2</mn></msqrt></mfrac>") >= 2);
+  CHECK(count("<svg") == 1);
+  // rendered: the inline picture's axes are there in their colours, the rest of the page is text
+  Image img = screenshot(page, 900, 1400);
+  std::size_t reds = 0, greens = 0, blues = 0, dark = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      Rgb c = img.at(x, y);
+      reds += c.r == 0xd0 && c.g == 0 && c.b == 0;
+      greens += c.r == 0 && c.g == 0xa0 && c.b == 0;
+      blues += c.r == 0 && c.g == 0 && c.b == 0xd0;
+      dark += c.r < 60 && c.g < 60 && c.b < 60;
+    }
+  CHECK(reds > 100);
+  CHECK(greens > 100);
+  CHECK(blues > 100);
+  CHECK(dark > 500);
+}
