@@ -50,6 +50,15 @@ P2 beyond(P2 a, P2 b, double by) {
   return b + scaled(by, u) + P2{-4, 5};
 }
 
+// A label near `at`: to its right, or — in the right half of the page — ending left of it, so that
+// it stays on the page; kept off the top and bottom edges.
+void label(Svg& svg, P2 at, double dy, std::string_view text, const std::string& colour, double width = 480,
+           double height = 480) {
+  const bool right_half = at.x > 0.55 * width;
+  P2 where{right_half ? at.x - 9 : at.x + 9, std::clamp(at.y + dy, 16.0, height - 8)};
+  svg.text(where, text, colour, 14, right_half ? "end" : "start");
+}
+
 std::vector<P2> on_page(const Projection& p, const std::vector<P3>& points) {
   std::vector<P2> out;
   for (const P3& x : points) out.push_back(p.page(x));
@@ -92,7 +101,7 @@ std::string rotation_svg(const RotationFigure& f) {
   P3 a = normalized(f.axis);
   svg.line(p.page(-1.25 * a), p.page({}), Pen{k_rotation_axis_colour, 1.5, "none", "5 4"});
   arrow(svg, p.page({}), p.page(1.3 * a), k_rotation_axis_colour, 2, 12);
-  svg.text(beyond(p.page({}), p.page(1.3 * a), 10), f.axis_label, k_rotation_axis_colour, 14);
+  label(svg, p.page(1.3 * a), -6, f.axis_label, k_rotation_axis_colour);
   svg.end_group();
 
   // the arc θ about the axis, at 0.55 along it, radius 0.3, from the side where x lies
@@ -123,8 +132,8 @@ std::string rotation_svg(const RotationFigure& f) {
     P2 x = p.page(f.point), rx = p.page(f.image);
     svg.circle(x, 5, Pen{"#ffffff", 1, k_point_colour});
     svg.circle(rx, 5, Pen{"#ffffff", 1, k_image_colour});
-    svg.text(x + P2{9, 18}, f.point_label, k_point_colour, 14);
-    svg.text(rx + P2{9, -9}, f.image_label, k_image_colour, 14);
+    label(svg, x, 18, f.point_label, k_point_colour);
+    label(svg, rx, -9, f.image_label, k_image_colour);
     svg.end_group();
   }
   return svg.str();
@@ -134,6 +143,7 @@ Projection frames_projection(const FramesFigure& f, double* axis_length) {
   std::vector<P3> keys{{0, 0, 0}};
   for (const Frame& fr : f.frames) keys.push_back(fr.origin);
   keys.insert(keys.end(), f.chain.begin(), f.chain.end());
+  if (f.has_point) keys.insert(keys.end(), {f.point, f.image});
   P3 lo = keys[0], hi = keys[0];
   for (const P3& k : keys) {
     lo = {std::min(lo.x, k.x), std::min(lo.y, k.y), std::min(lo.z, k.z)};
@@ -164,8 +174,7 @@ std::string frames_svg(const FramesFigure& f) {
     P3 foot = f.screw_point + dot(p.centre - f.screw_point, d) * d;
     double half = 240 / p.scale;
     svg.line(p.page(foot - half * d), p.page(foot + half * d), Pen{k_rotation_axis_colour, 1.5, "none", "8 5"});
-    P2 label = p.page(foot + 0.8 * half * d);
-    svg.text(label + P2{8, -8}, f.screw_label, k_rotation_axis_colour, 14);
+    label(svg, p.page(foot + 0.7 * half * d), -8, f.screw_label, k_rotation_axis_colour);
     svg.end_group();
   }
   if (!f.chain.empty()) {
@@ -179,7 +188,7 @@ std::string frames_svg(const FramesFigure& f) {
     svg.begin_group("translation");
     P2 a = p.page({}), b = p.page(f.translation);
     arrow(svg, a, b, k_link_colour, 2, 12);
-    svg.text(scaled(0.5, a + b) + P2{10, 16}, f.translation_label, k_link_colour, 14);
+    label(svg, scaled(0.5, a + b), 16, f.translation_label, k_link_colour);
     svg.end_group();
   }
 
@@ -212,6 +221,16 @@ std::string frames_svg(const FramesFigure& f) {
     }
   }
   svg.end_group();
+  if (f.has_point) {
+    svg.begin_group("point");
+    P2 x = p.page(f.point), fx = p.page(f.image);
+    svg.line(x, fx, Pen(k_image_colour, 2, "none", "6 4"));
+    svg.circle(x, 5, Pen("#ffffff", 1, k_point_colour));
+    svg.circle(fx, 5, Pen("#ffffff", 1, k_image_colour));
+    label(svg, x, 18, f.point_label, k_point_colour);
+    label(svg, fx, -9, f.image_label, k_image_colour);
+    svg.end_group();
+  }
   return svg.str();
 }
 

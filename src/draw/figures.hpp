@@ -8,8 +8,8 @@
 // view's formula):
 // - rotation_svg: 480×480, the origin at (240, 240), 160/max(1, ‖x‖) pixels a unit; the frames
 //   have unit axes, the rotated frame's axis i ends at R(e_i).
-// - frames_svg: 480×480. The key points are the origin and every frame's origin (and the chain's
-//   points); their bounding box's centre c goes to (240, 240); with ρ the largest distance of a key
+// - frames_svg: 480×480. The key points are the origin, every frame's origin, the chain's points
+//   and a pose's x and F(x); their bounding box's centre c goes to (240, 240); with ρ the largest distance of a key
 //   point from c, the scale is 160/ρ pixels a unit and each frame's axes are 0.3ρ long (ρ = 0: 160
 //   pixels a unit, axes 0.8 long).
 // - strip_svg: panels of 150×200 side by side, frame k's origin at (75 + 150k, 95), 55 pixels a
@@ -59,6 +59,9 @@ struct FramesFigure {
   bool has_translation = false;
   P3 translation;  // an arrow from the origin to it
   std::string translation_label;
+  bool has_point = false;
+  P3 point, image;  // x and F(x): orange and purple, joined by a dashed line
+  std::string point_label, image_label;
   bool has_screw = false;
   P3 screw_point, screw_direction;  // the screw axis: a dashed line, the direction a unit vector
   std::string screw_label;

@@ -130,6 +130,17 @@ std::string pose(const Figure& f, const Labels& label) {
               label.angle(s.angle) + " about it and the displacement d = " + label(s.displacement) + " along it";
   }
   g.desc += ".";
+  if (f.values.size() == 2) {
+    const Vector3& x = std::get<Vector3>(f.values[1]);
+    // F(q̌, x̌) = q̌ x̌ conj(q̌) = (1, 0, 0, F(x)), as F prints it (the document's Example 2)
+    Vector3 fx = algebra::transform(d, DualQuaternion::point(x)).dual().vector();
+    g.has_point = true;
+    g.point = p3(x);
+    g.image = p3(fx);
+    g.point_label = "x = " + label(x);
+    g.image_label = "F(x) = " + label(fx);
+    g.desc += " The point x = " + label(x) + " (orange) goes to F(x) = " + label(fx) + " (purple).";
+  }
   return draw::frames_svg(g);
 }
 

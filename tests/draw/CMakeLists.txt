@@ -21,3 +21,13 @@ target_compile_definitions(test_browser PRIVATE QUATCALC_CHROMIUM="${chromium}" 
                            QUATCALC_BROWSER_DIR="${CMAKE_CURRENT_BINARY_DIR}/browser")
 add_dependencies(test_browser quatcalc)
 catch_discover_tests(test_browser TEST_PREFIX "browser: " PROPERTIES TIMEOUT 90 LABELS browser)
+
+# examples/pictures: each lesson's expectations, and its SVGs byte for byte as committed.
+file(GLOB pictures CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/pictures/*.qc)
+foreach(example ${pictures})
+  get_filename_component(name ${example} NAME_WE)
+  add_test(NAME "pictures: ${name}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check-pictures.sh $<TARGET_FILE:run_example> ${xmllint}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pictures ${name})
+  set_tests_properties("pictures: ${name}" PROPERTIES TIMEOUT 60)
+endforeach()

@@ -20,7 +20,7 @@ class Session;
 struct Figure {
   enum class Kind {
     rotation,   // values: q, or q and the point x
-    pose,       // values: one dual quaternion
+    pose,       // values: a dual quaternion, or it and the point x
     chain,      // values: the links, base first
     path,       // values: q0, q1; frames at t = 0, 1/steps, …, 1 (slerp, or sclerp for duals)
     animation,  // the same, as one frame moving through `steps` + 1 key frames

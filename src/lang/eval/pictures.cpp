@@ -85,7 +85,7 @@ Value drawpath_fn(std::span<const Value> args, Session& s) { return paint(s, pat
 const BuiltinRow k_pictures[] = {
     {"draw(x: any, more...: any)",
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
-     "draw(q), draw(q, x), draw(q̌), draw(link1, link2, …); a string ending in .svg is the file "
+     "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
      "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
@@ -104,8 +104,8 @@ Figure figure_of(std::span<const Value> args) {
   std::vector<Value> values = read_strings(args, f);
   auto kind_error = [] {
     return NumberError(
-        "draw takes a quaternion (and a point, a vector), a dual quaternion, or several links (quaternions or dual "
-        "quaternions)");
+        "draw takes a quaternion or a dual quaternion (and a point, a vector), or several links (quaternions or "
+        "dual quaternions)");
   };
   if (values.empty()) throw kind_error();
   Kind first = kind_of(values[0]);
@@ -115,6 +115,8 @@ Figure figure_of(std::span<const Value> args) {
   } else if (values.size() == 1 && (first == Kind::quaternion || first == Kind::scalar)) {
     f.kind = Figure::Kind::rotation;
   } else if (values.size() == 1 && first == Kind::dual_quaternion) {
+    f.kind = Figure::Kind::pose;
+  } else if (values.size() == 2 && first == Kind::dual_quaternion && kind_of(values[1]) == Kind::vector) {
     f.kind = Figure::Kind::pose;
   } else if (values.size() >= 2 && std::all_of(values.begin(), values.end(), is_transform)) {
     if (values.size() > 64) throw NumberError("draw: a chain has at most 64 links");
