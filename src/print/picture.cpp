@@ -2,6 +2,7 @@
 // doubles the geometry (a picture needs no more than a pixel's accuracy).
 #include "print/picture.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "algebra/rotation.hpp"
@@ -226,9 +227,17 @@ std::string page_of(const lang::Session& session) {
   std::string body;
   for (const lang::TranscriptEntry& e : session.transcript) {
     body += "<section class=\"entry\">\n<pre class=\"input\">" + escaped(e.input) + "</pre>\n";
+    // a statement that drew shows the picture, with its file as the caption, not the file again
+    auto drawn = [&](const Value& v) {
+      const lang::Text* t = std::get_if<lang::Text>(&v);
+      return t != nullptr && std::any_of(e.items.begin(), e.items.end(), [&](const lang::TranscriptItem& i) {
+               return i.kind == lang::TranscriptItem::Kind::picture && i.path == t->text;
+             });
+    };
     for (const lang::TranscriptItem& item : e.items) {
       switch (item.kind) {
         case lang::TranscriptItem::Kind::value: {
+          if (drawn(*item.value)) break;
           Style style = style_for(item.settings);
           style.flavour = Flavour::unicode;
           std::string math = format_mathml(*item.value, style);
@@ -262,7 +271,8 @@ std::string page_of(const lang::Session& session) {
          "pre.input::before { content: \"> \"; color: #808080; }\n"
          "pre.error { font-family: monospace; color: #b00000; }\n"
          "div.result { font-size: 1.3em; }\n"
-         "div.result math { text-align: left; margin: 0.2em 0 0.2em 1.5em; }\n"
+         "div.result { margin: 0.2em 0 0.2em 1.5em; }\n"
+         "div.result math { display: inline math; }\n"
          "figure { margin: 0.5em 0 0.5em 1.5em; }\n"
          "figcaption { font-family: monospace; color: #606060; }\n"
          "</style>\n</head>\n<body>\n<h1>quatcalc session</h1>\n" +

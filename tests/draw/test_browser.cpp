@@ -146,17 +146,19 @@ TEST_CASE("Example 1's rotation in Chromium: each axis tip in its colour, x and 
   CHECK(white(img.at(240, 470)));  // below the sphere (its bottom is at y = 400)
 }
 
-TEST_CASE("Example 2's translation in Chromium: the moved frame at t = (0, 2, 4), the arrow to it", "[browser]") {
+TEST_CASE("Example 2's translation in Chromium: the moved frame at T = (0, 2, 4), x and F(x) = (3, 3, 4)",
+          "[browser]") {
   std::string svg = work("example-2.svg");
-  quatcalc("draw(trans([0, 2, 4]), \"" + svg + "\")");
+  quatcalc("draw(trans([0, 2, 4]), [3, 1, 0], \"" + svg + "\")");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
-  // key points 0 and t: centre (0, 1, 2), ρ = √5, 160/ρ px a unit, axes 0.3ρ long
+  // key points 0, T, x, F(x) = x + T: their box is [0, 3] × [0, 3] × [0, 4], centre (3/2, 3/2, 2),
+  // ρ = √(9/4 + 9/4 + 4) = √(17/2); 160/ρ px a unit, the frames' axes 0.3ρ long
   View view;
-  view.centre = {0, 1, 2};
-  const double rho = std::sqrt(5.0);
+  view.centre = {1.5, 1.5, 2};
+  const double rho = std::sqrt(8.5);
   view.s = 160 / rho;
-  V t{0, 2, 4};
+  V t{0, 2, 4}, x{3, 1, 0}, fx{3, 3, 4};
   const V e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int i = 0; i < 3; ++i) {
     Px tip = view.page(t + 0.3 * rho * e[i]);
@@ -164,10 +166,13 @@ TEST_CASE("Example 2's translation in Chromium: the moved frame at t = (0, 2, 4)
     INFO("axis " << i << ": " << describe(img.at(int(at.x), int(at.y))));
     CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
   }
-  // half way along the translation arrow (the screw axis, dashed black, runs along it too)
-  Px mid = view.page(0.5 * t);
-  CHECK(seen(img, mid, [](Rgb c) { return c.r < 130 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }));
-  CHECK(white(img.at(470, 240)));
+  CHECK(seen(img, view.page(x), orange));
+  CHECK(seen(img, view.page(fx), purple));
+  // a third of the way along the translation's arrow (the screw axis, dashed black, runs along it)
+  Px along = view.page((1.0 / 3) * t);
+  INFO("arrow " << describe(img.at(int(along.x), int(along.y))));
+  CHECK(seen(img, along, [](Rgb c) { return c.r < 130 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }));
+  CHECK(white(img.at(470, 470)));
 }
 
 TEST_CASE("the UR5 at its pose in Chromium: the links between the joints, the tool frame's axes", "[browser]") {
@@ -272,7 +277,7 @@ TEST_CASE("the :export page in Chromium: each result as MathML, the picture inli
     for (std::size_t p = dom.out.find(what); p != std::string::npos; p = dom.out.find(what, p + 1)) ++n;
     return n;
   };
-  CHECK(count("<math") == 4);  // q, R(q, x), the picture's path, trans(…)
+  CHECK(count("<math") == 3);  // q, R(q, x), trans(…); the draw statement shows its picture
   CHECK(count("alttext=\"(1/√2, (1/2, 0, 1/2))\"") == 1);
   CHECK(count("alttext=\"(1/2, 1/√2, 1/2)\"") == 1);
   CHECK(count("alttext=\"(1, 0, 0, (0, 1, 2))\"") == 1);
