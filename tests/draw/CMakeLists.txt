@@ -31,3 +31,9 @@ foreach(example ${pictures})
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pictures ${name})
   set_tests_properties("pictures: ${name}" PROPERTIES TIMEOUT 60)
 endforeach()
+
+# draw through the language and the printers; the transcript and :export; JSON and :draw (the binary)
+quatcalc_unit_test(test_pictures SOURCES test_pictures.cpp
+                   LIBS quatcalc_eval quatcalc_print quatcalc_test_support)
+target_compile_definitions(test_pictures PRIVATE QUATCALC_PICTURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/pictures-unit")
+add_dependencies(test_pictures quatcalc)

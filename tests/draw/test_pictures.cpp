@@ -1,0 +1,224 @@
+// What draw asks for and what the painter writes, through the interpreter: the kinds of figure
+// and the errors, the labels and <desc> in the session's notation, the same bytes each time; the
+// MathML printer; the transcript and the :export page; --format json's "svg" field and :draw in
+// the REPL (the real binary).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "../eval/capture.hpp"
+#include "lang/eval/picture.hpp"
+#include "print/mathml.hpp"
+#include "subprocess.hpp"
+
+using qc::test::eval_in;
+
+namespace {
+
+std::string work(const std::string& name) {
+  std::filesystem::create_directories(QUATCALC_PICTURES_DIR);
+  return std::string(QUATCALC_PICTURES_DIR) + "/" + name;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Drawing {
+  qc::lang::Session session;
+  std::vector<std::string> values, errors;
+  Drawing() { session.painter = &qc::print::painter(); }
+  std::string run(const std::string& program) {
+    values = eval_in(session, program, &errors);
+    return session.pictures.empty() ? std::string() : session.pictures.back().svg;
+  }
+};
+
+std::string between(const std::string& s, const std::string& open, const std::string& close) {
+  auto a = s.find(open);
+  if (a == std::string::npos) return {};
+  a += open.size();
+  return s.substr(a, s.find(close, a) - a);
+}
+
+}  // namespace
+
+TEST_CASE("draw: the value decides the figure; strings are the file and the view", "[draw][pictures]") {
+  // the values live in this session (a number keeps its session's context)
+  qc::lang::Session s;
+  using qc::lang::Figure;
+  using qc::lang::Text;
+  using qc::lang::Value;
+  auto of = [&](std::vector<std::string> exprs) {
+    std::vector<Value> args;
+    for (const auto& e : exprs) {
+      if (e.front() == '"') {
+        args.push_back(Text{e.substr(1, e.size() - 2)});
+        continue;
+      }
+      qc::test::Capture c(s);
+      qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "__v = " + e), c);
+      args.push_back(s.variables.at("__v"));
+    }
+    return qc::lang::figure_of(args);
+  };
+  CHECK(of({"rot([0, 0, 1], π/2)"}).kind == Figure::Kind::rotation);
+  CHECK(of({"rot([0, 0, 1], π/2)", "[1, 0, 0]"}).kind == Figure::Kind::rotation);
+  CHECK(of({"trans([1, 2, 3])"}).kind == Figure::Kind::pose);
+  CHECK(of({"trans([1, 2, 3])", "[1, 0, 0]"}).kind == Figure::Kind::pose);
+  Figure chain = of({"dh(0, 1, 0, 0)", "dh(π/2, 0, 1, 0)", "i", "\"arm.svg\"", "\"azimuth=45°\"", "\"elevation=-10\""});
+  CHECK(chain.kind == Figure::Kind::chain);
+  CHECK(chain.values.size() == 3);
+  CHECK(chain.path == "arm.svg");
+  CHECK(chain.azimuth == 45);
+  CHECK(chain.elevation == -10);
+  CHECK(of({"i"}).path == "quatcalc.svg");
+  CHECK_THROWS_WITH(of({"[1, 2, 3]"}), Catch::Contains("draw takes a quaternion or a dual quaternion"));
+  CHECK_THROWS_WITH(of({"i", "\"picture.png\""}), Catch::Contains("neither a file name ending in .svg"));
+  CHECK_THROWS_WITH(of({"i", "\"azimuth=east\""}), Catch::Contains("azimuth takes an angle in degrees"));
+}
+
+TEST_CASE("draw through the language: errors at the call, the path printed, the file written", "[draw][pictures]") {
+  Drawing d;
+  std::string file = work("quarter.svg");
+  std::string svg = d.run("draw(rot([0, 0, 1], π/2), \"" + file + "\")");
+  REQUIRE(d.errors.empty());
+  CHECK(d.values == std::vector<std::string>{"\"" + file + "\""});
+  CHECK(read(file) == svg);
+  d.run("draw(0*i)\ndraw(i, \"/nonexistent-dir/x.svg\")\ndrawpath(1, i, 100)\ndraw((0, 0, 0, [1, 2, 3]))");
+  REQUIRE(d.errors.size() == 4);
+  CHECK(d.errors[0] == "1:1: error: draw: the zero quaternion is no rotation");
+  CHECK(d.errors[1] == "2:1: error: cannot write '/nonexistent-dir/x.svg': No such file or directory");
+  CHECK(d.errors[2] == "3:1: error: drawpath: the number of steps must be a whole number from 1 to 64");
+  CHECK(d.errors[3] == "4:1: error: draw: a dual quaternion with zero real part is no pose");
+  // without a painter (a session no CLI set up) drawing is an error, not a crash
+  qc::lang::Session bare;
+  std::vector<std::string> errors;
+  eval_in(bare, "draw(i)", &errors);
+  CHECK(errors == std::vector<std::string>{"1:1: error: pictures cannot be drawn here"});
+}
+
+TEST_CASE("the rotation's title and desc hold its values in the document's notation", "[draw][pictures]") {
+  Drawing d;
+  std::string svg = d.run("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + work("e1.svg") + "\")");
+  REQUIRE(d.errors.empty());
+  CHECK(between(svg, "<title>", "</title>") == "The rotation q = (1/√2, (1/2, 0, 1/2))");
+  std::string desc = between(svg, "<desc>", "</desc>");
+  CHECK(desc.find("turns by θ = π/2 about the axis v̂ = (1/√2, 0, 1/√2)") != std::string::npos);
+  CHECK(desc.find("R(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)") != std::string::npos);
+  CHECK(desc.find("x red, y green, z blue") != std::string::npos);
+  CHECK(svg.find(">θ = π/2</text>") != std::string::npos);
+  CHECK(svg.find(">R(x) = (1/2, 1/√2, 1/2)</text>") != std::string::npos);
+  // the same input gives the same bytes
+  Drawing again;
+  CHECK(again.run("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + work("e1.svg") + "\")") == svg);
+  // the session's notation and angles, in unicode whatever the output format
+  Drawing sum;
+  sum.session.settings.notation = qc::lang::Notation::sum;
+  sum.session.settings.degrees = true;
+  sum.session.settings.format = qc::lang::OutputFormat::ascii;
+  std::string s2 = sum.run("draw(rot([1/√2, 0, 1/√2], π/2), \"" + work("e1-sum.svg") + "\")");
+  CHECK(between(s2, "<title>", "</title>") == "The rotation q = 1/√2 + 1/2 i + 1/2 k");
+  CHECK(s2.find(">θ = 90°</text>") != std::string::npos);
+}
+
+TEST_CASE("poses, chains and paths say what they draw", "[draw][pictures]") {
+  Drawing d;
+  std::string pose = d.run("draw(trans([0, 2, 4]), [3, 1, 0], \"" + work("e2.svg") + "\")");
+  REQUIRE(d.errors.empty());
+  CHECK(between(pose, "<title>", "</title>") == "The pose q̌ = (1, 0, 0, (0, 1, 2))");
+  CHECK(pose.find(">t = (0, 2, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">F(x) = (3, 3, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">screw: θ = 0, d = 2√5</text>") != std::string::npos);
+  std::string chain = d.run("draw(dh(0, 1, 0, 0), dh(π/2, 0, 1, 0), \"" + work("two.svg") + "\")");
+  CHECK(between(chain, "<title>", "</title>") == "A chain of 2 links, its end at (0, 1, 1)");
+  std::string strip = d.run("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + work("strip.svg") + "\")");
+  CHECK(strip.find("width=\"450\" height=\"200\"") != std::string::npos);
+  CHECK(strip.find(">t = 1/2</text>") != std::string::npos);
+  std::string anim = d.run("drawpath(1, rot([0, 0, 1], π/2), 3, \"animate\", \"" + work("anim.svg") + "\")");
+  CHECK(anim.find("<animate attributeName=\"x2\"") != std::string::npos);
+  CHECK(anim.find("<script") == std::string::npos);
+  // 4 key frames: each animated attribute has 4 values
+  std::string values = between(anim, "attributeName=\"x2\" values=\"", "\"");
+  CHECK(std::count(values.begin(), values.end(), ';') == 3);
+  std::string screw = d.run("drawpath(1, rot([0, 0, 1], π/2) * trans([1, 0, 0]), \"" + work("sclerp.svg") + "\")");
+  CHECK(between(screw, "<title>", "</title>").starts_with("The frames of sclerp(q0, q1, t)"));
+}
+
+TEST_CASE("MathML: fractions, roots, π; the pair and sum notations; the 0 of a dual quaternion", "[draw][mathml]") {
+  qc::lang::Session s;
+  auto math = [&](const std::string& e, qc::print::Notation n = qc::print::Notation::pair) {
+    qc::test::Capture c(s);
+    qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "__v = " + e), c);
+    qc::print::Style style;
+    style.notation = n;
+    std::string m = qc::print::format_mathml(s.variables.at("__v"), style);
+    return between(m, ">", "</math>");
+  };
+  CHECK(math("1/√2") == "<mfrac><mn>1</mn><msqrt><mn>2</mn></msqrt></mfrac>");
+  CHECK(math("3π/4") == "<mfrac><mrow><mn>3</mn><mo>\u2062</mo><mi>π</mi></mrow><mn>4</mn></mfrac>");
+  CHECK(math("-2") == "<mrow><mo>−</mo><mn>2</mn></mrow>");
+  CHECK(math("[1, 0, 2]") == "<mrow><mo>(</mo><mn>1</mn><mo>,</mo><mn>0</mn><mo>,</mo><mn>2</mn><mo>)</mo></mrow>");
+  CHECK(math("trans([0, 2, 4])") ==
+        "<mrow><mo>(</mo><mn>1</mn><mo>,</mo><mn>0</mn><mo>,</mo><mn>0</mn><mo>,</mo><mrow><mo>(</mo><mn>0</mn>"
+        "<mo>,</mo><mn>1</mn><mo>,</mo><mn>2</mn><mo>)</mo></mrow><mo>)</mo></mrow>");
+  CHECK(math("1 + 2j - k", qc::print::Notation::sum) ==
+        "<mrow><mn>1</mn><mo>+</mo><mrow><mn>2</mn><mo>\u2062</mo><mi>j</mi></mrow><mo>−</mo><mi>k</mi></mrow>");
+  CHECK(math("cos(1)").find("<mo>≈</mo><mn>0.54030230586814</mn>") != std::string::npos);
+}
+
+TEST_CASE("the transcript: each statement's input, values in the notation of their time, errors, pictures",
+          "[draw][export]") {
+  Drawing d;
+  std::string page = work("session.html");
+  d.run("q = rot([0, 0, 1], π/2)\nq\n:notation sum\nq\ninv(0*i)\ndraw(q, \"" + work("t.svg") + "\")\n:export " + page);
+  REQUIRE(d.errors.size() == 1);
+  const auto& t = d.session.transcript;
+  REQUIRE(t.size() == 6);  // the :export statement is no part of it
+  CHECK(t[0].input == "q = rot([0, 0, 1], π/2)");
+  CHECK(t[0].items.empty());
+  REQUIRE(t[1].items.size() == 1);
+  CHECK(t[1].items[0].settings.notation == qc::lang::Notation::pair);
+  CHECK(t[3].items[0].settings.notation == qc::lang::Notation::sum);
+  CHECK(t[4].items[0].kind == qc::lang::TranscriptItem::Kind::error);
+  CHECK(t[4].items[0].text == "5:1: error: the zero quaternion has no inverse");
+  CHECK(t[5].items[0].kind == qc::lang::TranscriptItem::Kind::picture);
+  std::string html = read(page);
+  CHECK(html.find("alttext=\"(1/√2, (0, 0, 1/√2))\"") != std::string::npos);
+  CHECK(html.find("alttext=\"1/√2 + 1/√2 k\"") != std::string::npos);
+  CHECK(html.find("<pre class=\"error\">5:1: error: the zero quaternion has no inverse</pre>") != std::string::npos);
+  CHECK(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
+  CHECK(html.find("<?xml") == std::string::npos);  // the picture inline, without its declaration
+  CHECK(html.find("<script") == std::string::npos);
+  d.run(":export page.txt");
+  CHECK(d.errors == std::vector<std::string>{"1:9: error: the page's file name must end in .html"});
+}
+
+TEST_CASE("--format json: a statement that draws carries its file and its SVG", "[draw][cli]") {
+  std::string file = work("json.svg");
+  auto run = qc::test::run_process(qc::test::quatcalc_path(), {"--format", "json", "-e", "draw(i, \"" + file + "\")"});
+  REQUIRE(run.status == 0);
+  CHECK(run.out.starts_with("{\"type\": \"string\", \"text\": \"\\\"" + file + "\\\"\""));
+  CHECK(run.out.find(", \"path\": \"" + file + "\", \"svg\": \"<?xml version=\\\"1.0\\\"") != std::string::npos);
+  CHECK(run.out.find("</svg>\\n\"}\n") != std::string::npos);
+  // a statement that draws nothing has no such field
+  auto plain = qc::test::run_process(qc::test::quatcalc_path(), {"--format", "json", "-e", "i"});
+  CHECK(plain.out.find("\"svg\"") == std::string::npos);
+}
+
+TEST_CASE(":draw FILE EXPR in the REPL: the expression's picture, its path printed", "[draw][repl]") {
+  std::string file = work("repl.svg");
+  std::filesystem::remove(file);
+  auto run = qc::test::run_process(qc::test::quatcalc_path(), {"--interactive", "--no-history"},
+                                   "q = rot([0, 0, 1], π/2)\n:draw " + file + " q * trans([1, 0, 0])\n:draw " + file +
+                                       "\n:draw x.svg 1 +\n");
+  CHECK(run.out.find("\"" + file + "\"") != std::string::npos);
+  // (q, 0)(1, ε(0, u)) = (q, ε q(0, u)), q(0, u) = (−⟨v, u⟩, a u + v × u) = (0, (1/(2√2), 1/(2√2), 0))
+  CHECK(read(file).find("<title>The pose q̌ = (1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))</title>") !=
+        std::string::npos);
+  CHECK(run.err.find("error: usage: :draw FILE.svg EXPRESSION") != std::string::npos);
+  CHECK(run.err.find("error: :draw wants one expression after the file") != std::string::npos);
+}
