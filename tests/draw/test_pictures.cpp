@@ -197,7 +197,7 @@ TEST_CASE("the transcript: each statement's input, values in the notation of the
   CHECK(d.errors == std::vector<std::string>{"1:9: error: the page's file name must end in .html"});
 }
 
-TEST_CASE("--format json: a statement that draws carries its file and its SVG", "[draw][cli]") {
+TEST_CASE("JSON output (--format json): a statement that draws carries its file and its SVG", "[draw][cli]") {
   std::string file = work("json.svg");
   auto run = qc::test::run_process(qc::test::quatcalc_path(), {"--format", "json", "-e", "draw(i, \"" + file + "\")"});
   REQUIRE(run.status == 0);
