@@ -113,13 +113,8 @@ Polar polar(const Quaternion& q) {
 Quaternion power_by_products(const Quaternion& q, long n) {
   Quaternion base = n < 0 ? q.inverse() : q;
   unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
-  Quaternion out = Quaternion::one(q.context());
-  while (e != 0) {
-    if (e & 1UL) out = out * base;
-    e >>= 1;
-    if (e != 0) base = base * base;
-  }
-  return out;
+  return power_by_squaring(std::move(base), e, Quaternion::one(q.context()),
+                           [](const Quaternion& a, const Quaternion& b) { return a * b; });
 }
 
 // ---- Euler sequences ----
@@ -224,7 +219,7 @@ std::string short_decimal(double x) {
   return buf;
 }
 
-Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
+Quaternion from_rotation_matrix(const Matrix3& m_in) {
   Context& ctx = m_in(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   Matrix3 m = m_in;
@@ -252,7 +247,9 @@ Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
                         short_decimal(worst) + " away from " + (orthogonal ? "1" : "the identity") +
                         " (up to " + short_decimal(k_matrix_tolerance) + " is taken as rounding)");
     }
-    if (corrected != nullptr) *corrected = worst;
+    if (worst > k_rotation_tolerance)
+      ctx.events.warn("the matrix is " + short_decimal(worst) +
+                      " away from a rotation; it is read as the rotation it approximates");
     m = m.unaryExpr([](const Number& x) { return x.to_approximate(); });
   }
 
@@ -287,14 +284,14 @@ Quaternion from_rotation_matrix(const Matrix3& m_in, double* corrected) {
   return sign < 0 ? -q : q;
 }
 
-DualQuaternion from_homogeneous_matrix(const Matrix4& m, double* corrected) {
+DualQuaternion from_homogeneous_matrix(const Matrix4& m) {
   Context& ctx = m(0, 0).context();
   Number zero = Number::integer(ctx, 0), one = Number::integer(ctx, 1);
   for (int j = 0; j < 4; ++j)
     if (!matches(m(3, j), j == 3 ? one : zero))
       throw NumberError("not a homogeneous transform: the last row is not (0, 0, 0, 1)");
   Matrix3 r = m.block<3, 3>(0, 0);
-  Quaternion q = from_rotation_matrix(r, corrected);
+  Quaternion q = from_rotation_matrix(r);
   Vector3 half_t = m.block<3, 1>(0, 3) / two(ctx);
   return DualQuaternion(q, Quaternion::pure(half_t) * q);
 }
@@ -402,9 +399,7 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
   return out;
 }
 
-}  // namespace
-
-EulerAngles euler(const Quaternion& q, std::string_view sequence) {
+EulerAngles exact_or_approximate_euler(const Quaternion& q, std::string_view sequence) {
   Sequence s = parse_sequence(sequence);
   Matrix3 r = rotation_matrix(q);
   if (!all_exact(r)) return angles_from_matrix(r, s);
@@ -432,6 +427,17 @@ EulerAngles euler(const Quaternion& q, std::string_view sequence) {
     }
   }
   return angles_from_matrix(r, s);
+}
+
+}  // namespace
+
+EulerAngles euler(const Quaternion& q, std::string_view sequence) {
+  EulerAngles e = exact_or_approximate_euler(q, sequence);
+  if (e.gimbal_lock)
+    q.context().events.warn(
+        "gimbal lock: the first and third axes line up, so only the sum or the difference of their angles is "
+        "determined; the third angle is set to 0");
+  return e;
 }
 
 // ---- exponential, logarithm, power ----
@@ -549,13 +555,8 @@ DualQuaternion pow(const DualQuaternion& d, const Number& t) {
     if (d.real().is_zero()) throw NumberError("a dual quaternion with zero real part has no power");
     DualQuaternion base = n < 0 ? d.inverse() : d;
     unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
-    DualQuaternion out(Quaternion::one(d.context()), Quaternion::real(Number::integer(d.context(), 0)));
-    while (e != 0) {
-      if (e & 1UL) out = out * base;
-      e >>= 1;
-      if (e != 0) base = base * base;
-    }
-    return out;
+    return power_by_squaring(std::move(base), e, DualQuaternion::rotation(Quaternion::one(d.context())),
+                             [](const DualQuaternion& a, const DualQuaternion& b) { return a * b; });
   }
   Screw s = screw(d);
   s.angle *= t;

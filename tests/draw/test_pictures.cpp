@@ -219,6 +219,6 @@ TEST_CASE(":draw FILE EXPR in the REPL: the expression's picture, its path print
   // (q, 0)(1, ε(0, u)) = (q, ε q(0, u)), q(0, u) = (−⟨v, u⟩, a u + v × u) = (0, (1/(2√2), 1/(2√2), 0))
   CHECK(read(file).find("<title>The pose q̌ = (1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))</title>") !=
         std::string::npos);
-  CHECK(run.err.find("error: usage: :draw FILE.svg EXPRESSION") != std::string::npos);
+  CHECK(run.err.find("error: usage: :draw FILE.svg EXPR") != std::string::npos);
   CHECK(run.err.find("error: :draw wants one expression after the file") != std::string::npos);
 }

@@ -2,6 +2,7 @@
 // change settings; every failure becomes one diagnostic for its statement and the run goes on.
 #include "lang/eval/interpreter.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <new>
 
@@ -41,11 +42,14 @@ class Runner {
   }
 
  private:
-  // The warnings raised while the statement ran; an expression statement reports them before its
-  // value, so that they come first in every format and on both streams.
+  // The warnings and notes raised while the statement ran, each where it was raised (the
+  // statement when no call was marked); an expression statement reports them before its value,
+  // so that they come first in every format and on both streams.
   void report_warnings(diag::Span span) {
-    for (std::string& w : session_.warnings) report(*source_, diag::Severity::warning, span, std::move(w));
-    session_.warnings.clear();
+    for (diag::Event& e : session_.context.events.take()) {
+      if (e.source == nullptr) e.diagnostic.span = span;
+      show(e.source ? *e.source : *source_, e.diagnostic);
+    }
   }
 
   // The statement's entry in the transcript (for :export), unless the transcript is full.
@@ -131,6 +135,15 @@ class Runner {
       for (const auto& spec : commands()) known += (known.empty() ? ":" : ", :") + std::string(spec.name);
       throw EvalError{source_, s.name_span, "unknown command ':" + s.name + "'; the commands are " + known};
     }
+    // the declaration's arity and values, checked here once for every command
+    const int n = static_cast<int>(s.args.size());
+    if (n < c->min_args || n > c->max_args) {
+      diag::Span at = n > c->max_args ? s.arg_spans[static_cast<std::size_t>(c->max_args)] : s.name_span;
+      throw EvalError{source_, at, "usage: " + c->usage()};
+    }
+    if (!c->values.empty() && n > 0 &&
+        std::find(c->values.begin(), c->values.end(), s.args[0]) == c->values.end())
+      throw EvalError{source_, s.arg_spans[0], "'" + s.args[0] + "' is not one of the choices: usage: " + c->usage()};
     try {
       c->run(session_, s.args, out_);
     } catch (const CommandError& e) {

@@ -145,8 +145,8 @@ Value paint(Session& session, const Figure& figure) {
   return Text{figure.path};
 }
 
+// The interpreter has checked the arity its row declares (commands.cpp).
 void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  if (args.size() < 2) throw CommandError("usage: :draw FILE.svg EXPRESSION", -1);
   // the expression is the rest of the line, its words joined again
   std::string text;
   for (std::size_t i = 1; i < args.size(); ++i) text += (i > 1 ? " " : "") + args[i];
@@ -170,7 +170,6 @@ void draw_command(Session& session, const std::vector<std::string>& args, Output
 }
 
 void export_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  if (args.size() != 1) throw CommandError("usage: :export FILE.html", args.empty() ? -1 : 1);
   const std::string& path = args[0];
   if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
     throw CommandError("the page's file name must end in .html", 0);

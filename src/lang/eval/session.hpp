@@ -11,13 +11,11 @@
 
 #include "diag/source.hpp"
 #include "lang/ast.hpp"
+#include "lang/eval/choices.hpp"
 #include "lang/eval/picture.hpp"
 #include "lang/eval/value.hpp"
 
 namespace qc::lang {
-
-enum class Notation { pair, sum };
-enum class OutputFormat { unicode, ascii, latex, json };
 
 struct Settings {
   bool approximate = false;  // :mode approx — literals and results as doubles
@@ -78,9 +76,7 @@ class Session {
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
-  // Warnings a built-in raised during the current statement (euler at gimbal lock); the
-  // interpreter reports them after it and clears them.
-  std::vector<std::string> warnings;
+  // Warnings and notes raised while a statement runs are on context.events (diag/events.hpp).
   // What makes pictures and the :export page (set by the CLI; without one, draw is an error).
   const Painter* painter = nullptr;
   // The pictures drawn in the current statement (cleared at its start), for --format json.
