@@ -50,13 +50,15 @@ P2 beyond(P2 a, P2 b, double by) {
   return b + scaled(by, u) + P2{-4, 5};
 }
 
-// A label near `at`: to its right, or — in the right half of the page — ending left of it, so that
-// it stays on the page; kept off the top and bottom edges.
+// A label near `at`: to its right, or ending left of it where it would run off the page (its width
+// reckoned as 0.52 em a character); kept off the top and bottom edges.
 void label(Svg& svg, P2 at, double dy, std::string_view text, const std::string& colour, double width = 480,
            double height = 480) {
-  const bool right_half = at.x > 0.55 * width;
-  P2 where{right_half ? at.x - 9 : at.x + 9, std::clamp(at.y + dy, 16.0, height - 8)};
-  svg.text(where, text, colour, 14, right_half ? "end" : "start");
+  double characters = 0;
+  for (char c : text) characters += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  const bool left = at.x + 9 + 0.52 * 14 * characters > width - 4;
+  P2 where{left ? at.x - 9 : at.x + 9, std::clamp(at.y + dy, 16.0, height - 8)};
+  svg.text(where, text, colour, 14, left ? "end" : "start");
 }
 
 std::vector<P2> on_page(const Projection& p, const std::vector<P3>& points) {
@@ -104,20 +106,19 @@ std::string rotation_svg(const RotationFigure& f) {
   label(svg, p.page(1.3 * a), -6, f.axis_label, k_rotation_axis_colour);
   svg.end_group();
 
-  // the arc θ about the axis, at 0.55 along it, radius 0.3, from the side where x lies
+  // the arc θ about the axis, at 0.75 along it, radius 0.3, from the side where x lies
   if (std::fabs(f.angle) > 1e-12) {
     svg.begin_group("angle");
     P3 side = f.has_point ? normalized(f.point - dot(f.point, a) * a) : P3{};
     if (norm(side) < 1e-9) side = orthogonal(a);
-    P3 centre = 0.55 * a;
+    P3 centre = 0.75 * a;
     std::vector<P2> pts = on_page(p, arc(a, centre + 0.3 * side, f.angle, 48, centre));
     svg.polyline(pts, Pen{k_point_colour, 2});
     if (pts.size() >= 2) {
       Head h = head_of(pts[pts.size() - 2], pts.back(), 9);
       svg.polygon(h.triangle, Pen{"none", 1, k_point_colour});
     }
-    P2 mid = pts[pts.size() / 2], c = p.page(centre);
-    svg.text(beyond(c, mid, 10), f.angle_label, k_point_colour, 14);
+    svg.text(pts.front() + P2{-6, 5}, f.angle_label, k_point_colour, 14, "end");  // at the arc's start
     svg.end_group();
   }
 
