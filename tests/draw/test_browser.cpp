@@ -97,17 +97,19 @@ void valid_xml(const std::string& path) {
   REQUIRE(run.status == 0);
 }
 
-std::vector<std::string> chromium_flags() {
-  std::filesystem::remove_all(work("profile"));
+// A fresh profile of its own for each page (CTest runs the tests side by side).
+std::vector<std::string> chromium_flags(const std::string& page) {
+  std::string profile = page + ".profile";
+  std::filesystem::remove_all(profile);
   return {"--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
           "--disable-background-networking", "--disable-component-update", "--disable-sync",
-          "--user-data-dir=" + work("profile"), "--force-device-scale-factor=1", "--hide-scrollbars"};
+          "--user-data-dir=" + profile, "--force-device-scale-factor=1", "--hide-scrollbars"};
 }
 
 Image screenshot(const std::string& file, int width, int height) {
   std::string png = file + ".png";
   std::filesystem::remove(png);
-  auto args = chromium_flags();
+  auto args = chromium_flags(png);
   args.push_back("--screenshot=" + png);
   args.push_back("--window-size=" + std::to_string(width) + "," + std::to_string(height));
   args.push_back("file://" + file);
@@ -267,7 +269,7 @@ TEST_CASE("the :export page in Chromium: each result as MathML, the picture inli
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("http://") == html.find("http://www.w3.org/"));  // namespaces only, nothing fetched
   // Chromium's DOM of the page: the three results as math, with their text, and the picture
-  auto args = chromium_flags();
+  auto args = chromium_flags(page + ".dom");
   args.push_back("--dump-dom");
   args.push_back("file://" + page);
   qc::test::Completed dom = qc::test::run_process(QUATCALC_CHROMIUM, args, {}, {}, 60);
