@@ -253,6 +253,31 @@ TEST_CASE("a slerp strip in Chromium: frame k of three turned by k·π/4 about z
   }
 }
 
+TEST_CASE("the slerp animation in Chromium: z stays put, x is somewhere on its quarter circle", "[browser]") {
+  std::string svg = work("animation.svg");
+  quatcalc("drawpath(1, rot([0, 0, 1], π/2), \"animate\", \"" + svg + "\")");
+  valid_xml(svg);
+  Image img = screenshot(svg, 480, 480);
+  View view;  // every origin at 0: 160 px a unit, the axes 0.8 long
+  // a turn about z leaves the z axis where it is, whenever the screenshot is taken
+  CHECK(seen(img, inside_head(view.page({}), view.page({0, 0, 0.8})), blue));
+  // the x axis is at 0.8 (cos φ, sin φ, 0) for some φ in [0, π/2]: its shaft crosses the circle of
+  // radius 0.4 somewhere on that quarter
+  bool found = false;
+  for (int k = 0; k <= 90 && !found; ++k) {
+    double phi = k * M_PI / 180;
+    found = seen(img, view.page({0.4 * std::cos(phi), 0.4 * std::sin(phi), 0}), red);
+  }
+  CHECK(found);
+  // and nowhere on the other three quarters
+  bool elsewhere = false;
+  for (int k = 100; k <= 350; ++k) {
+    double phi = k * M_PI / 180;
+    elsewhere = elsewhere || seen(img, view.page({0.4 * std::cos(phi), 0.4 * std::sin(phi), 0}), red);
+  }
+  CHECK_FALSE(elsewhere);
+}
+
 TEST_CASE("the :export page in Chromium: each result as MathML, the picture inline, no script", "[browser]") {
   std::string page = work("lesson.html"), picture = work("lesson-rotation.svg"), script = work("lesson.qc");
   {
