@@ -67,7 +67,8 @@ class Writer {
         std::string out = form(f.args[0]);
         for (std::size_t i = 1; i < f.args.size(); ++i) {
           const Form& t = f.args[i];
-          out += t.kind == Form::Kind::neg ? mo("−") + wrap(t.args[0], level_product) : mo("+") + wrap(t, level_product);
+          out += t.kind == Form::Kind::neg ? mo("−") + wrap(t.args[0], level_product)
+                                           : mo("+") + wrap(t, level_product);
         }
         return mrow(out);
       }
@@ -111,11 +112,13 @@ class Writer {
         return mrow(mo("[") + "<mtable>" + rows + "</mtable>" + mo("]"));
       }
       case Kind::text: return "<mtext>\"" + escaped(std::get<lang::Text>(v).text) + "\"</mtext>";
-      case Kind::boolean: return std::string("<mtext>") + (std::get<lang::Boolean>(v).value ? "true" : "false") + "</mtext>";
+      case Kind::boolean:
+        return std::string("<mtext>") + (std::get<lang::Boolean>(v).value ? "true" : "false") + "</mtext>";
       case Kind::record: {
         std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          fields += (fields.empty() ? "" : mo(",")) + "<mtext>" + escaped(f.name) + "</mtext>" + mo(":") + value(f.value);
+          fields += (fields.empty() ? "" : mo(",")) + "<mtext>" + escaped(f.name) + "</mtext>" + mo(":") +
+                    value(f.value);
         return fenced(fields);
       }
       case Kind::degrees: {

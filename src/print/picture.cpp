@@ -76,7 +76,8 @@ std::string rotation(const Figure& f, const Labels& label) {
   r.axis_label = "v̂ = " + label(axis);
   r.angle_label = "θ = " + label.angle(theta);
   r.title = "The rotation q = " + label(q);
-  Number one = Number::integer(lang::context_of(f.values[0]), 1), zero = Number::integer(lang::context_of(f.values[0]), 0);
+  number::Context& ctx = lang::context_of(f.values[0]);
+  Number one = Number::integer(ctx, 1), zero = Number::integer(ctx, 0);
   std::string images;
   const char* names[] = {"eₓ", "e_y", "e_z"};
   for (int i = 0; i < 3; ++i) {
@@ -176,7 +177,8 @@ std::string path(const Figure& f, const Labels& label) {
   Value a = lang::to_approximate(f.values[0]), b = lang::to_approximate(f.values[1]);
   number::Context& ctx = lang::context_of(a);
   const char* how = duals ? "sclerp" : "slerp";
-  std::string what = std::string(how) + "(q0, q1, t) from q0 = " + label(f.values[0]) + " to q1 = " + label(f.values[1]);
+  std::string what =
+      std::string(how) + "(q0, q1, t) from q0 = " + label(f.values[0]) + " to q1 = " + label(f.values[1]);
   auto at = [&](int k, int n) {
     Number t = Number::rational(ctx, k, n);
     if (duals) return frame_of(algebra::sclerp(lang::to_dual_quaternion(a), lang::to_dual_quaternion(b), t));

@@ -33,7 +33,8 @@ bool option(std::string_view text, std::string_view name, double& out) {
   double x = 0;
   auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), x);
   if (ec != std::errc() || end != number.data() + number.size() || !(x >= -360 && x <= 360))
-    throw NumberError(std::string("draw: ") + std::string(name) + " takes an angle in degrees from -360 to 360, as in " +
+    throw NumberError(std::string("draw: ") + std::string(name) +
+                      " takes an angle in degrees from -360 to 360, as in " +
                       std::string(name) + "=30");
   out = x;
   return true;
