@@ -18,6 +18,8 @@
 
 #include "cli/options.hpp"
 #include "cli/serve.hpp"
+#include "print/picture.hpp"
+#include "print/stream_output.hpp"
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/lessons.hpp"
@@ -180,6 +182,7 @@ int run(int argc, char** argv) {
   }
 
   lang::Session session;
+  session.painter = &print::painter();
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
   session.context.set_digits(opt.digits);

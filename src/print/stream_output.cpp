@@ -42,6 +42,12 @@ void StreamOutput::value(const lang::Value& v) {
 std::string StreamOutput::with_trace(std::string obj) const {
   Style style = style_for(session_.settings);
   const lang::StatementTrace& trace = session_.trace;
+  // a statement that drew: its object carries the (last) picture's file and SVG text
+  if (!session_.pictures.empty()) {
+    const lang::Picture& p = session_.pictures.back();
+    obj.pop_back();
+    obj += ", \"path\": " + json_string(p.path) + ", \"svg\": " + json_string(p.svg) + "}";
+  }
   if (!trace.steps.empty()) obj = "{\"steps\": " + format_steps_json(trace, style) + ", " + obj.substr(1);
   if (trace.cost) {
     obj.pop_back();

@@ -35,6 +35,8 @@ function files(dir) {
   return out.sort();
 }
 
+// the examples run in a scratch folder: those that draw write their SVG files there
+const scratch = fs.mkdtempSync(path.join(require('os').tmpdir(), 'quatcalc-katex-'));
 const inputs = files(path.join(sourceDir, 'examples')).concat([path.join(sourceDir, 'tests/teaching/latex-expressions.qc')]);
 let strings = 0, blocks = 0;
 for (const file of inputs) {
@@ -45,7 +47,7 @@ for (const file of inputs) {
       // lines, so that all it prints is LaTeX
       const text = fs.readFileSync(file, 'utf8').split('\n').filter((l) => !/^\s*:format\b/.test(l)).join('\n');
       stdout = execFileSync(quatcalc, ['--format', 'latex', '--steps', '--cost', '--notation', notation, '-'],
-                            { encoding: 'utf8', input: text, stdio: ['pipe', 'pipe', 'ignore'], cwd: path.dirname(file) });
+                            { encoding: 'utf8', input: text, stdio: ['pipe', 'pipe', 'ignore'], cwd: scratch });
     } catch (e) {
       stdout = e.stdout;  // an example that expects an error exits 1; its output is still checked
     }
@@ -67,4 +69,5 @@ if (blocks < 50 || strings < 500) {
   console.error(`katex: only ${strings} strings (${blocks} step blocks) were checked`);
   process.exit(1);
 }
+fs.rmSync(scratch, { recursive: true, force: true });
 console.log(`katex: ${strings} LaTeX strings typeset (${blocks} step blocks) from ${inputs.length} files, 0 failed`);

@@ -404,6 +404,7 @@ const BuiltinLibrary k_libraries[] = {
     {"Scalar functions", k_scalars},
     {"Symbols", symbol_builtins()},
     {"Teaching", teaching_builtins()},
+    {"Pictures", picture_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {

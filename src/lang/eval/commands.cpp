@@ -9,6 +9,7 @@
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/lessons.hpp"
+#include "lang/eval/picture.hpp"
 #include "lang/eval/session.hpp"
 #include "lang/eval/symbols.hpp"
 
@@ -156,6 +157,10 @@ const CommandSpec k_commands[] = {
      1, 1, cmd_cost},
     {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
      cmd_lesson},
+    {"draw", "FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {}, 2,
+     1 << 20, draw_command},
+    {"export", "FILE.html", "write the session so far (inputs, results, pictures) as one HTML page", {}, 1, 1,
+     export_command},
 };
 
 const char* k_syntax =

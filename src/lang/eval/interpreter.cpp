@@ -25,6 +25,8 @@ class Runner {
 
   void statement(Stmt& stmt) {
     session_.trace = StatementTrace{};
+    session_.pictures.clear();
+    record_input(stmt);
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
@@ -53,6 +55,17 @@ class Runner {
     }
   }
 
+  // The statement's entry in the transcript (for :export), unless the transcript is full.
+  void record_input(const Stmt& stmt) {
+    recording_ = session_.transcript.size() < max_transcript_entries;
+    if (!recording_) return;
+    std::string text = source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin);
+    session_.transcript.push_back(TranscriptEntry{std::move(text), {}});
+  }
+  void record(TranscriptItem item) {
+    if (recording_ && !session_.transcript.empty()) session_.transcript.back().items.push_back(std::move(item));
+  }
+
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
     show(source, diag::Diagnostic{severity, span, std::move(message)});
   }
@@ -60,6 +73,12 @@ class Runner {
   // Shows a diagnostic unless its line has had max_errors_per_line errors already.
   void show(const diag::Source& source, const diag::Diagnostic& d) {
     if (d.severity == diag::Severity::error) ++errors;
+    if (d.severity == diag::Severity::error) {
+      diag::Location at = source.locate(d.span.begin);
+      record(TranscriptItem{TranscriptItem::Kind::error, std::nullopt,
+                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {},
+                            session_.settings});
+    }
     const int line = source.locate(d.span.begin).line;
     if (&source != line_source_ || line != line_) {
       line_source_ = &source;
@@ -80,6 +99,7 @@ class Runner {
     Value v = Evaluator(session_, source_).evaluate_statement(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
+    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings});
     out_.value(v);
   }
 
@@ -165,6 +185,7 @@ class Runner {
   const diag::Source* line_source_ = nullptr;
   int line_ = 0;
   int line_errors_ = 0;
+  bool recording_ = false;  // the current statement has its transcript entry
 };
 
 }  // namespace

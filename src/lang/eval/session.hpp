@@ -14,6 +14,7 @@
 #include "lang/ast.hpp"
 #include "lang/eval/choices.hpp"
 #include "lang/eval/trace.hpp"
+#include "lang/eval/picture.hpp"
 #include "lang/eval/value.hpp"
 
 namespace qc::lang {
@@ -28,6 +29,26 @@ struct Settings {
   bool steps = false;        // :steps on — each statement shows its worked steps
   bool cost = false;         // :cost on — each value shows the operations its formulas used
 };
+
+// The transcript keeps what a session did, statement by statement (its input, its values, its
+// pictures, its errors), for :export. An item is one kind of thing shown; a later kind (worked
+// steps, say) is one more enumerator and the page writer's case for it.
+struct TranscriptItem {
+  enum class Kind { value, picture, error };
+  Kind kind = Kind::value;
+  std::optional<Value> value;  // a value
+  std::string text;            // a picture's SVG, an error's "L:C: error: message"
+  std::string path;            // a picture's file
+  Settings settings;           // a value's: the settings it was printed with (:notation may change later)
+};
+
+struct TranscriptEntry {
+  std::string input;  // the statement as typed
+  std::vector<TranscriptItem> items;
+};
+
+// At most this many statements are kept; later ones are not recorded (the page says so).
+inline constexpr std::size_t max_transcript_entries = 10000;
 
 // What one statement may spend, across the bodies of the user functions it calls: nodes nested
 // (each costs stack; a tree the parser allowed, run in a call the call limit allowed, could
@@ -72,6 +93,12 @@ class Session {
   // Called between the statements of a lesson (:lesson, --lesson): waits for Enter on a terminal;
   // false ends the lesson (end of input, Ctrl-C). Unset: a lesson runs straight through.
   std::function<bool()> lesson_pause;
+  // What makes pictures and the :export page (set by the CLI; without one, draw is an error).
+  const Painter* painter = nullptr;
+  // The pictures drawn in the current statement (cleared at its start), for --format json.
+  std::vector<Picture> pictures;
+  // The session so far, a statement an entry, for :export.
+  std::vector<TranscriptEntry> transcript;
 };
 
 }  // namespace qc::lang
