@@ -102,6 +102,10 @@ TEST_CASE("type errors name both kinds", "[eval]") {
 TEST_CASE("names, calls and their errors", "[eval]") {
   CHECK(eval1("foo") == "error: unknown name 'foo'");
   CHECK(eval1("pj") == "error: unknown name 'pj'; did you mean 'pi'?");
+  // a letter of a formula: a value or a symbol, not a guess at a constant (the 'did you mean i')
+  CHECK(eval1("a") == "error: unknown name 'a'; give a a value first (a = 2), or declare it: sym a");
+  CHECK(eval1("2*v̂") == "error: unknown name 'v̂'; give v̂ a value first (v̂ = 2), or declare it: sym v̂");
+  CHECK(eval1("sym a\na + 1") == "a + 1");
   CHECK(eval1("cso(1)") == "error: unknown function 'cso'; did you mean 'cos'?");
   CHECK(eval1("rot([0, 0, 1])") == "error: rot takes 2 arguments: rot(axis, θ); got 1");
   CHECK(eval1("cos") == "error: 'cos' is a function; call it as cos(…)");
