@@ -67,6 +67,10 @@ struct Call {
   std::string callee;
   diag::Span callee_span;
   std::vector<ExprPtr> args;
+  // The arguments written name = value (subs(e, a = 1/2)): for each, the index of its name, a Name
+  // in args, whose value is the argument after it. Only a parameter declared to take bindings
+  // accepts them (the evaluator checks).
+  std::vector<std::size_t> bound;
 };
 
 // x.name: a component of a vector (x, y, z) or quaternion (w, x, y, z), or a field of a record.

@@ -2,6 +2,8 @@
 // which the parser bounds.
 #include "lang/dump.hpp"
 
+#include <algorithm>
+
 namespace qc::lang {
 namespace {
 
@@ -46,7 +48,23 @@ void write(std::string& out, const Expr& expr) {
                    write(out, *b.rhs);
                    out += ')';
                  },
-                 [&](const Call& c) { write_list(out, "call " + c.callee, c.args); },
+                 [&](const Call& c) {
+                   out += "(call " + c.callee;
+                   for (std::size_t i = 0; i < c.args.size(); ++i) {
+                     out += ' ';
+                     const bool bound = std::find(c.bound.begin(), c.bound.end(), i) != c.bound.end();
+                     if (!bound) {
+                       write(out, *c.args[i]);
+                       continue;
+                     }
+                     out += "(= ";  // name = value
+                     write(out, *c.args[i]);
+                     out += ' ';
+                     write(out, *c.args[++i]);
+                     out += ')';
+                   }
+                   out += ')';
+                 },
                  [&](const Member& m) {
                    out += "(. ";
                    write(out, *m.object);

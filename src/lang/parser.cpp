@@ -505,7 +505,7 @@ class Parser {
       expected("'‖' to close '‖' at " + std::to_string(at.line) + ':' + std::to_string(at.column), close);
     }
     advance();
-    Call call{"norm", open.span, {}};
+    Call call{"norm", open.span, {}, {}};
     call.args.push_back(std::move(operand.expr));
     return make(join(open.span, close.span), std::move(call), operand.height, close);
   }
@@ -515,7 +515,7 @@ class Parser {
     // The lecture's ⟨v, u⟩, a call of dot.
     const Token& open = advance();
     const Nesting nesting(*this, open);
-    Call call{"dot", open.span, {}};
+    Call call{"dot", open.span, {}, {}};
     int height = 0;
     const Token& close = items(open, call.args, height);
     if (call.args.size() != 2)
@@ -525,14 +525,45 @@ class Parser {
   }
 
   Parsed call() {
-    // grammar: call ::= identifier '(' [ expression { ',' expression } ] ')'
+    // grammar: call ::= identifier '(' [ argument { ',' argument } ] ')'
     const Token& callee = advance();
     const Token& open = advance();
     const Nesting nesting(*this, open);
-    Call call{std::string(callee.text), callee.span, {}};
+    Call call{std::string(callee.text), callee.span, {}, {}};
     int height = 0;
-    const Token& close = peek().kind == TokenKind::right_paren ? advance() : items(open, call.args, height);
-    return make(join(callee.span, close.span), std::move(call), height, close);
+    if (peek().kind == TokenKind::right_paren) {
+      const Token& close = advance();
+      return make(join(callee.span, close.span), std::move(call), height, close);
+    }
+    const int norms = std::exchange(norms_, 0);  // a '‖' inside the parentheses opens a norm of its own
+    for (;;) {
+      argument(call, height);
+      const Token& next = peek();
+      if (next.kind == TokenKind::comma) {
+        advance();
+      } else if (next.kind == TokenKind::right_paren) {
+        norms_ = norms;
+        const Token& close = advance();
+        return make(join(callee.span, close.span), std::move(call), height, close);
+      } else {
+        const diag::Location at = source_.locate(open.span.begin);
+        expected("')' to close '(' at " + std::to_string(at.line) + ':' + std::to_string(at.column), next);
+      }
+    }
+  }
+
+  void argument(Call& call, int& height) {
+    // grammar: argument ::= [ identifier '=' ] expression
+    // name = value, as subs(e, a = 1/2) takes its bindings; '==' is a comparison, as ever.
+    if (peek().kind == TokenKind::identifier && tokens_.at(pos_ + 1).kind == TokenKind::equals) {
+      const Token& name = advance();
+      advance();
+      call.bound.push_back(call.args.size());
+      call.args.push_back(make(name.span, Name{std::string(name.text)}, 0, name).expr);
+    }
+    Parsed item = expression();
+    height = std::max(height, item.height);
+    call.args.push_back(std::move(item.expr));
   }
 
   Parsed group() {

@@ -77,3 +77,14 @@ TEST_CASE("symbols: JSON marks a symbolic value", "[eval][symbols]") {
   REQUIRE(v.size() == 1);
   CHECK(v[0] == "a + 1");
 }
+
+TEST_CASE("subs takes its bindings as name = value, and only subs does", "[eval][symbols]") {
+  // a² + 1 at a = 1/2 is 5/4; a b at (2, 3) is 6, worked by hand
+  CHECK(eval1("sym a; subs(a^2 + 1, a = 1/2)") == "5/4");
+  CHECK(eval1("sym a b; subs(a*b, a = 2, b = 3)") == "6");
+  CHECK(eval1("sym a; sym v : vector; subs(a*v, a = 2, v = [1, 0, 3])") == "(2, 0, 6)");
+  CHECK(eval1("sym a; subs(a^2, a = 3) == subs(a^2, a, 3)") == "true");
+  CHECK(eval1("rot(axis = [0, 0, 1], π)") == "error: rot takes no name = value argument here");
+  CHECK(eval1("f(x) = x; f(x = 2)") == "error: f takes no name = value argument here");
+  CHECK(eval1("sym a; subs(a = 2, a)") == "error: subs takes no name = value argument here");
+}

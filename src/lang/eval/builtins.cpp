@@ -484,7 +484,10 @@ Builtin declare(const BuiltinRow& row, std::string_view library) {
     if (colon == std::string_view::npos) throw bad("parameter '" + std::string(item) + "' has no kinds");
     Parameter p;
     std::string_view name = trim(item.substr(0, colon));
-    if (name.ends_with("...")) {
+    if (name.ends_with("=...")) {
+      p.variadic = p.bindings = true;
+      name.remove_suffix(4);
+    } else if (name.ends_with("...")) {
       p.variadic = true;
       name.remove_suffix(3);
     } else if (name.ends_with("?")) {

@@ -26,6 +26,8 @@ struct Parameter {
   KindSet accepts = 0;
   bool optional = false;  // p?: may be left out, as may every parameter after it
   bool variadic = false;  // p...: the last parameter, taken any number of times (none too)
+  bool bindings = false;  // p=...: variadic, and an argument may be written name = value, which is
+                          // the two arguments name and value (subs(e, a = 1/2) is subs(e, a, 1/2))
 };
 
 // How the evaluator calls a built-in: with its arguments' values (every ordinary function), or as
@@ -38,6 +40,7 @@ enum class SpecialForm { none, steps, cost };
 // accepts:
 //   "rot(axis: vector, θ: scalar)", "slerp(q0: rotation, q1: rotation, t: scalar)",
 //   "draw(x: any, more...: any)", "pow(x: algebraic, t: scalar)", "f(x: scalar, n?: scalar)"
+// A parameter `p=...: kinds` is variadic and takes name = value arguments as well.
 // Kinds: scalar vector quaternion dual matrix string record bool, joined with |; rotation is
 // scalar|quaternion, transform scalar|quaternion|dual, algebraic scalar|vector|quaternion|dual,
 // any every kind. The evaluator checks the arity and every argument's kind against it before the

@@ -240,7 +240,7 @@ const char* k_symbols_help =
     "are the same rational function (an identity). A vector whose components are one expression\n"
     "in vector symbols prints by their names: F(trans(T), point(x)) is (1, 0, 0, x + T), and\n"
     "conj((a, v, aε, vε)) is (a, -v, -aε, vε); expand(x) shows the components.\n"
-    "subs(x, a, 1/2, v, [1, 0, 0]) puts values in and evaluates exactly; expand(x) multiplies\n"
+    "subs(x, a = 1/2, v = [1, 0, 0]) puts values in and evaluates exactly; expand(x) multiplies\n"
     "out; factor(x) factors over the rationals; coeff(x, a, n) is the coefficient of aⁿ.\n"
     "Assigning a name (a = 2) ends its symbol; :vars lists symbols and assumptions apart;\n"
     ":clear forgets them all.\n";

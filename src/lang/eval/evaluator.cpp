@@ -297,6 +297,13 @@ std::string Evaluator::call_text(const Expr& expr, const Call& call) const {
 }
 
 Value Evaluator::eval_call(const Expr& expr, const Call& call) {
+  // name = value only where a parameter takes bindings (subs), so that it never passes silently as
+  // two arguments
+  const Builtin* declared = find_builtin(call.callee);
+  for (std::size_t i : call.bound)
+    if (session_.functions.count(call.callee) != 0 || declared == nullptr || !declared->parameter(i).bindings)
+      fail(diag::Span{call.args[i]->span.begin, call.args[i + 1]->span.end},
+           call.callee + " takes no name = value argument here");
   if (auto f = session_.functions.find(call.callee); f != session_.functions.end()) {
     const UserFunction& fn = f->second;
     if (call.args.size() != fn.params.size())

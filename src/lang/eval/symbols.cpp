@@ -161,9 +161,9 @@ Value assume_fn(std::span<const Value> args, Session& s) {
 }
 
 const BuiltinRow k_symbols[] = {
-    {"subs(expr: algebraic|matrix, bindings...: algebraic|string)",
-     "expr with symbols replaced by values (pairs: a symbol, or its name, and its value), evaluated exactly",
-     "subs(f(a), a, x) = f(x)", "sym a; subs(a^2 + 1, a, 1/2)", "5/4", subs_fn},
+    {"subs(expr: algebraic|matrix, bindings=...: algebraic|string)",
+     "expr with symbols replaced by values (a = value, or a symbol or its name and its value), evaluated exactly",
+     "subs(f(a), a = x) = f(x)", "sym a; subs(a^2 + 1, a = 1/2)", "5/4", subs_fn},
     {"expand(x: algebraic|matrix)", "x multiplied out: no common factor before parentheses",
      "2(a + b) = 2a + 2b", "sym a b; expand(2*(a + b))", "2a + 2b", expand_fn},
     {"factor(x: algebraic|matrix)", "x as a product of irreducible factors over the rationals",
