@@ -218,12 +218,8 @@ int run(int argc, char** argv) {
   // a lesson waits for Enter only where someone can press it
   if (stdin_terminal && !opt.interactive) session.lesson_pause = [&session] { return wait_for_enter(session); };
   if (!opt.lesson.empty()) {
-    const lang::Lesson* lesson = lang::find_lesson(opt.lesson);
-    if (lesson == nullptr) {
-      std::cerr << "quatcalc: " << lang::unknown_lesson(opt.lesson) << "\n";
-      return k_exit_usage;
-    }
-    errors += lang::run_lesson(session, *lesson, out).errors;
+    // the option table's choices are the lessons' names, so CLI11 has refused any other
+    errors += lang::run_lesson(session, *lang::find_lesson(opt.lesson), out).errors;
     if (out.failed()) return k_exit_usage;
     return written(errors > 0 ? 1 : 0);
   }

@@ -64,4 +64,15 @@ std::string_view Source::line_text(int line) const {
   return content;
 }
 
+std::size_t display_width(std::string_view text) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    auto c = static_cast<unsigned char>(text[i]);
+    bool continuation = (c & 0xC0) == 0x80;
+    bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0xB0);
+    if (!continuation && !combining) ++w;
+  }
+  return w;
+}
+
 }  // namespace qc::diag

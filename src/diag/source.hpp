@@ -56,4 +56,8 @@ class Source {
   mutable Memo memo_;
 };
 
+// The columns a terminal gives UTF-8 text: its code points, less combining marks (U+0300 to
+// U+036F, the ̌ of q̌), which take none. Help tables align by it; a name of width 1 is one letter.
+std::size_t display_width(std::string_view text);
+
 }  // namespace qc::diag

@@ -45,12 +45,7 @@ bool has_symbol(const Value& v) {
       v);
 }
 
-// Code points, the width a terminal gives the text (combining marks aside).
-std::size_t width(const std::string& s) {
-  std::size_t w = 0;
-  for (unsigned char c : s) w += (c & 0xC0) != 0x80 ? 1 : 0;
-  return w;
-}
+std::size_t width(const std::string& s) { return diag::display_width(s); }
 
 // A tuple of symbolic components longer than this is written one component a line.
 constexpr std::size_t k_wrap_width = 80;

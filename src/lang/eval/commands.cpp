@@ -349,18 +349,7 @@ namespace {
 // The column the summaries of :help commands and :help constants start in.
 constexpr std::size_t k_column = 34;
 
-// What a terminal shows: code points, less combining marks (the ̌ of q̌).
-std::size_t display_width(std::string_view text) {
-  std::size_t w = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    auto c = static_cast<unsigned char>(text[i]);
-    bool continuation = (c & 0xC0) == 0x80;
-    bool combining = c == 0xCC || (c == 0xCD && i + 1 < text.size() &&
-                                   static_cast<unsigned char>(text[i + 1]) < 0xB0);  // U+0300–U+036F
-    if (!continuation && !combining) ++w;
-  }
-  return w;
-}
+using diag::display_width;
 
 // The cells of a table are spelt first, so that its columns line up in ASCII too.
 std::string spelt(std::string_view text, bool ascii) { return ascii ? ascii_text(text) : std::string(text); }

@@ -46,22 +46,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-namespace {
-
-// One code point (a letter: the lexer made it a name) and its combining marks (v̂, q̌).
-bool one_letter(const std::string& name) {
-  std::size_t letters = 0;
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    auto c = static_cast<unsigned char>(name[i]);
-    bool continuation = (c & 0xC0) == 0x80;
-    bool combining = c == 0xCC || (c == 0xCD && i + 1 < name.size() && static_cast<unsigned char>(name[i + 1]) < 0xB0);
-    if (!continuation && !combining) ++letters;
-  }
-  return letters == 1;
-}
-
-}  // namespace
-
 std::string suggest(const Session& session, const std::string& name, bool functions) {
   std::vector<std::string> candidates;
   if (functions) {
@@ -202,7 +186,7 @@ Value Evaluator::eval_name(const Expr& expr, const Name& name) {
     fail(expr.span, "'" + name.name + "' is a function; call it as " + name.name + "(…)");
   if (is_command_word(name.name)) fail(expr.span, "unknown name '" + name.name + "'" + k_command_hint);
   // a, θ, v̂: a letter of a formula, more likely meant as a symbol than as a misspelt constant
-  if (one_letter(name.name))
+  if (diag::display_width(name.name) == 1)  // one letter and its marks (v̂, q̌)
     fail(expr.span, "unknown name '" + name.name + "'; give " + name.name + " a value first (" + name.name +
                         " = 2), or declare it: sym " + name.name);
   std::string hint = suggest(session_, name.name, false);
