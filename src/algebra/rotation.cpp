@@ -368,8 +368,10 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
       lock = compare(abs(sb), sb.one()) == 0;
       out.second = lock ? pi * Number::rational(ctx, sb.sign(), 2) : asin(sb);
     } else {
+      // cos b from its ball: locked only where the ball contains 0, the rule of every decision on
+      // balls, so that --digits 30 tells a pitch of π/2 − 10⁻¹⁰ from π/2
       Number cb = sqrt(r(i, i) * r(i, i) + r(i, j) * r(i, j));
-      lock = cb.to_double() <= k_rotation_tolerance;
+      lock = cb.is_zero();
       out.second = atan2(sb, cb);
     }
     if (!lock) {
@@ -385,7 +387,7 @@ EulerAngles angles_from_matrix(const Matrix3& r, const Sequence& s) {
       out.second = lock ? (cb.sign() > 0 ? cb.zero() : pi) : acos(cb);
     } else {
       Number sb = sqrt(r(i, j) * r(i, j) + r(i, m) * r(i, m));
-      lock = sb.to_double() <= k_rotation_tolerance;
+      lock = sb.is_zero();
       out.second = atan2(sb, cb);
     }
     if (!lock) {

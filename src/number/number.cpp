@@ -17,6 +17,7 @@
 // huge argument such as sin(10^100) is as accurate as sin(1).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -263,8 +264,23 @@ Number pi_times(Context& ctx, slong p, ulong q) {
   return out;
 }
 
+// A ball that no longer allows the one rule for balls (:help exact): one around 0 wider than the
+// digits a decimal shows (10^-digits; a ball that contains 0 counts as 0 only when it is
+// narrower), or one away from 0 with no correct digit ([1, 3] prints as nothing true). Such a
+// value is refused where it is made, before any decision or decimal is taken from it.
+void check_digits(const Context& ctx, const arb_t v) {
+  bool lost = arb_contains_zero(v) ? mag_cmp_2exp_si(arb_radref(v), -(ctx.precision() - Context::k_guard_bits)) > 0
+                                   : arb_rel_accuracy_bits(v) < 4;
+  if (!lost) return;
+  char radius[32];
+  std::snprintf(radius, sizeof radius, "%.1e", mag_get_d(arb_radref(v)));
+  throw NumberError(std::string("the approximate result has lost its digits (it is known only to within ±") + radius +
+                    "): precision ran out; give the input exactly or raise --digits");
+}
+
 Number ball_result(Context& ctx, const arb_t v) {
   if (!arb_is_finite(v)) throw NumberError("the result is not a finite number");
+  check_digits(ctx, v);
   Number out = Inspector::blank_ball(ctx);
   arb_set(Inspector::ball(out), v);
   return out;
@@ -1032,7 +1048,12 @@ Number atan2(const Number& y, const Number& x) {
     slong prec = ctx.precision();
     to_ball(bx.v, x, prec);
     to_ball(by.v, y, prec);
-    if (sx == 0 && sy == 0) return Number::approximate(ctx, 0.0);
+    // The one rule for balls: one that contains 0 counts as 0, so atan2(0, x < 0) is π, the end
+    // of the range (−π, π] that it includes, and not the ball across the branch cut at ±π.
+    if (sy == 0) {
+      if (sx >= 0) return Number::approximate(ctx, 0.0);
+      return Number::pi(ctx).to_approximate();
+    }
     arb_atan2(out.v, by.v, bx.v, prec);
     if (!arb_is_finite(out.v)) {
       // x's ball contains 0 and y's sign is known: the angle is ±π/2 to within the precision
@@ -1051,12 +1072,17 @@ Number atan2(const Number& y, const Number& x) {
   return sy >= 0 ? t + Number::pi(ctx) : t - Number::pi(ctx);
 }
 
+namespace {
+// |n| as an unsigned long, defined for LONG_MIN too (−LONG_MIN is not a long).
+ulong magnitude_of(long n) { return n < 0 ? 0UL - static_cast<ulong>(n) : static_cast<ulong>(n); }
+}  // namespace
+
 Number pow(const Number& x, long n) {
   if (x.is_symbolic()) return symbolic_pow(x, n);
   Context& ctx = x.context();
   if (n < 0 && x.is_zero()) throw NumberError("division by zero (0 to a negative power)");
   auto in_balls = [n](arb_t out, const arb_t a, slong prec) {
-    arb_pow_ui(out, a, static_cast<ulong>(n < 0 ? -n : n), prec);
+    arb_pow_ui(out, a, magnitude_of(n), prec);
     if (n < 0) arb_inv(out, out, prec);
   };
   if (!x.is_exact()) return ball_function(x, in_balls);
@@ -1071,7 +1097,7 @@ Number pow(const Number& x, long n) {
     fmpz_abs(magnitude.v, CA_FMPQ_NUMREF(base));
     double ln_num = fmpz_is_zero(magnitude.v) ? 0.0 : fmpz_dlog(magnitude.v);
     double log2_part = std::max(ln_num, fmpz_dlog(CA_FMPQ_DENREF(base))) / std::log(2.0);
-    double bits = log2_part * static_cast<double>(std::labs(n));
+    double bits = log2_part * static_cast<double>(magnitude_of(n));
     if (bits > static_cast<double>(ctx.limits.max_bits))
       throw NumberError("exact result too large (about " + std::to_string(static_cast<long>(bits * 0.30103)) +
                         " digits; the limit is " + std::to_string(ctx.limits.max_bits * 3 / 10) + ")");
@@ -1084,7 +1110,8 @@ Number pow(const Number& x, long n) {
   }
   // An irrational base: in its own field, and in balls past max_irrational_exponent, where the
   // exact form would be enormous.
-  if (std::labs(n) > ctx.limits.max_irrational_exponent && !ctx.limits.strict) return ball_function(x, in_balls);
+  if (magnitude_of(n) > static_cast<ulong>(ctx.limits.max_irrational_exponent) && !ctx.limits.strict)
+    return ball_function(x, in_balls);
   Number out = Inspector::blank(ctx);
   ca_pow_si(Inspector::ca(out), base, n, raw(ctx));
   Inspector::checked(out);
@@ -1100,6 +1127,19 @@ Number pow(const Number& x, const Number& y) {
   if (sx == 0) {
     if (y.sign() > 0) return x.is_exact() && y.is_exact() ? x.zero() : x.zero().to_approximate();
     throw NumberError("0 to a power that is not positive");
+  }
+  if (!x.is_exact() && y.is_exact() && y.is_rational()) {
+    // a ball to an exact rational power p/q: real for a negative base when q is odd (∛(−8) = −2)
+    Fmpq r;
+    ca_get_fmpq(r.v, Inspector::ca(y), raw(ctx));
+    if (sx < 0 && fmpz_is_even(fmpq_denref(r.v)))
+      throw NumberError("a negative number to a power with an even root has no real value");
+    Number out = ball_function(abs(x), [&r](arb_t o, const arb_t a, slong p) {
+      Arb e;
+      arb_set_fmpq(e.v, r.v, p);
+      arb_pow(o, a, e.v, p);
+    });
+    return sx < 0 && fmpz_is_odd(fmpq_numref(r.v)) ? -out : out;
   }
   if (x.is_exact() && y.is_exact() && y.is_rational()) {
     Fmpq r;

@@ -446,11 +446,17 @@ TEST_CASE_METHOD(Rot, "Euler angles of approximate rotations, near and at gimbal
   CHECK(close(e.first, 0.3));
   CHECK(close(e.second, -1.2));
   CHECK(close(e.third, 2.5));
+  // β = 10⁻¹³ is not 0: the ball of sin β excludes 0, so the angles are resolved (a fixed 1e-9
+  // tolerance took this for the lock); β = 0 itself is the lock
   e = algebra::euler(algebra::from_euler("zxz", approx(0.3), approx(1e-13), approx(0.4)), "zxz");
+  CHECK_FALSE(e.gimbal_lock);
+  CHECK(close(e.first, 0.3, 1e-9));
+  CHECK(close(e.third, 0.4, 1e-9));
+  e = algebra::euler(algebra::from_euler("zxz", approx(0.3), approx(0.0), approx(0.4)), "zxz");
   CHECK(e.gimbal_lock);
   CHECK(close(e.first, 0.7));  // extrinsic too: the third returned angle is 0, as in SciPy
   CHECK(close(e.third, 0.0));
-  // just off the lock (|cos β| ≈ 1e-6 > 1e-9): the angles are still resolved
+  // just off the lock (|cos β| ≈ 1e-6): the angles are still resolved
   e = algebra::euler(algebra::from_euler("ZYX", approx(0.5), approx(std::numbers::pi / 2 - 1e-6), approx(0.25)), "ZYX");
   CHECK_FALSE(e.gimbal_lock);
   CHECK(close(e.first, 0.5, 1e-8));
@@ -719,11 +725,19 @@ TEST_CASE_METHOD(Rot, "gimbal lock as SciPy resolves it, for intrinsic and extri
                {"xyx", 0, 1.3},         {"ZYX", M_PI / 2, -0.5}, {"XYZ", M_PI / 2, 1.3}, {"ZXZ", 0, 1.3}};
   for (const Case& c : cases) {
     INFO(c.seq);
-    auto e = algebra::euler(algebra::from_euler(c.seq, approx(0.4), approx(c.b), approx(0.9)), c.seq);
+    // the pitch as a ball that contains π/2 (or 0) itself: the double nearest π/2 is 6e-17 off
+    // the lock, and the ball rule resolves its angles (0.4, 0.9) instead
+    Number b = c.b == 0 ? approx(0.0) : (pi() / n(2)).to_approximate();
+    auto e = algebra::euler(algebra::from_euler(c.seq, approx(0.4), b, approx(0.9)), c.seq);
     CHECK(e.gimbal_lock);
     CHECK(close(e.first, c.first, 1e-12));
     CHECK(close(e.second, c.b, 1e-12));
     CHECK(close(e.third, 0.0, 1e-12));
+    auto off =
+        algebra::euler(algebra::from_euler(c.seq, approx(0.4), approx(c.b == 0 ? 1e-15 : c.b), approx(0.9)), c.seq);
+    CHECK_FALSE(off.gimbal_lock);
+    CHECK(close(off.first, 0.4, 1e-6));
+    CHECK(close(off.third, 0.9, 1e-6));
   }
 }
 

@@ -70,7 +70,9 @@ TEST_CASE("printed exact scalars and tuples read back as the same value", "[eval
     CHECK(eval1(cat({"(", again, ") - (", printed, ")"})) == zero);
     ++checked;
   }
-  CHECK(checked == 209);  // of 400: the others divide by zero or print as decimals
+  // of 400: the others divide by zero or print as decimals (209 before the closed forms of roots
+  // of sums, of fields Q(ⁿ√c) and of sums of cosines)
+  CHECK(checked == 367);
 }
 
 TEST_CASE("what the printer writes for roots and π reads back", "[eval][read-back]") {

@@ -142,7 +142,9 @@ TEST_CASE_METHOD(Printing, "rounded decimals carry ≈ and 15 significant digits
   CHECK(text(tiny) == "≈1e-20");
   CHECK(latex(tiny) == "\\approx 1 \\cdot 10^{-20}");
   CHECK(text(Number::approximate(ctx, 1.2345e20)) == "≈1.2345e20");
-  CHECK(text(sqrt(pi())) == "≈1.77245385090552");  // exact, but with no closed form to print
+  CHECK(text(sqrt(pi())) == "√π");  // the square root of a value written exactly is written so
   CHECK(sqrt(pi()).is_exact());
+  // exact, but with no closed form the printer finds: √cos(π/7) = 0.9491937989169648…
+  CHECK(text(sqrt(cos(pi() / q(7, 1)))) == "≈0.949193798916965");
   CHECK(ctx.events.pending().empty());
 }
