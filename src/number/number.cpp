@@ -547,11 +547,26 @@ void Number::check_size() const {
 
 // ---- arithmetic ----
 
+namespace {
+// The terms of an exact value's numerator and denominator in a field of several generators (1 for
+// a rational or a number-field element): what a product of two such values costs.
+double generic_terms(const ca_struct* x, ca_ctx_struct* ctx) {
+  if (!ca_is_generic_elem(x, ctx)) return 1.0;
+  const fmpz_mpoly_ctx_struct* mctx = CA_FIELD_MCTX(CA_FIELD(x, ctx), ctx);
+  const fmpz_mpoly_q_struct* f = CA_MPOLY_Q(x);
+  return static_cast<double>(fmpz_mpoly_length(fmpz_mpoly_q_numref(f), mctx) +
+                             fmpz_mpoly_length(fmpz_mpoly_q_denref(f), mctx));
+}
+}  // namespace
+
 template <typename ExactOp, typename BallOp>
 Number& Number::combine(const Number& rhs, ExactOp exact, BallOp ball) {
   if (ctx_ == nullptr || rhs.ctx_ == nullptr) throw std::logic_error("use of an empty Number");
   ca_ctx_struct* ctx = raw(*ctx_);
-  if (kind_ == Kind::exact && rhs.kind_ == Kind::exact) {
+  if (kind_ == Kind::exact && rhs.kind_ == Kind::exact &&
+      (ctx_->limits.strict ||
+       generic_terms(static_cast<const ca_struct*>(ca()), ctx) * generic_terms(Inspector::ca(rhs), ctx) <=
+           static_cast<double>(ctx_->limits.max_generic_terms))) {
     ca_struct* a = static_cast<ca_struct*>(ca());
     const ca_struct* b = Inspector::ca(rhs);
     if (ca_is_qq_elem(a, ctx) || ca_is_qq_elem(b, ctx) || CA_FIELD(a, ctx) == CA_FIELD(b, ctx)) {

@@ -70,6 +70,11 @@ struct Limits {
   // one would need its square factors: 0.6 s at 1660 bits, minutes past that): past it √x is a
   // ball.
   long max_sqrt_bits = 256;
+  // Largest product of the operands' term counts for exact arithmetic in a field with π or other
+  // transcendental generators (its elements are fractions of polynomials in them, which squaring
+  // doubles): past it the result is a ball. π adds no algebraic degree, so without this bound
+  // ((π, [1, √2, √3]) / (π+√3, [π, √7, √5]))^255 worked for 23 s in exact polynomials in π.
+  long max_generic_terms = 1024;
 };
 
 struct TrigFields;  // number.cpp: the fields Q(cos(π/N)) that exact sin and cos live in

@@ -1307,9 +1307,12 @@ Form Number::form(int digits, bool rationalize) const {
   if (auto f = over_surd_form(*this)) return *f;
   // otherwise the shortest of the sums that exist (the earlier on a tie): the value with its
   // cosines in radicals, the sum of radicals of a field of trigonometry, the sum of cosines
+  // (past k_max_form_width only under :exact strict, which prints the exact form however long)
   std::optional<Form> best;
-  auto consider = [&best](std::optional<Form> f) {
-    if (f && form_width(*f) <= k_max_form_width && (!best || form_width(*f) < form_width(*best))) best = std::move(f);
+  const bool any_width = context().limits.strict;
+  auto consider = [&best, any_width](std::optional<Form> f) {
+    if (f && (any_width || form_width(*f) <= k_max_form_width) && (!best || form_width(*f) < form_width(*best)))
+      best = std::move(f);
   };
   consider(std::move(direct));
   consider(radicalized_form(x, ctx, rationalize));

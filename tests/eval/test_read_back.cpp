@@ -72,7 +72,7 @@ TEST_CASE("printed exact scalars and tuples read back as the same value", "[eval
   }
   // of 400: the others divide by zero or print as decimals (209 before the closed forms of roots
   // of sums, of fields Q(ⁿ√c) and of sums of cosines)
-  CHECK(checked == 367);
+  CHECK(checked == 369);
 }
 
 TEST_CASE("what the printer writes for roots and π reads back", "[eval][read-back]") {
