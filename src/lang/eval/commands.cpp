@@ -217,10 +217,14 @@ const char* k_exact =
     "guarantees (≈0 when the ball holds 0); a function of an exact argument gets full precision\n"
     "however large the argument (sin(10^100)). approx(x), --approx and :mode approx make balls.\n"
     "An approximate operand gives an approximate result. Decisions on a ball (division, a zero\n"
-    "vector, gimbal lock, frommatrix's checks) take a ball that holds 0 as 0: the tolerance is\n"
-    "its radius, about 10^-digits relative to the operands.\n"
-    "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
-    "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
+    "vector, gimbal lock, atan2, frommatrix's checks) take a ball that holds 0 as 0: the tolerance\n"
+    "is its radius, about 10^-digits relative to the operands. A ball that lost its digits (one\n"
+    "around 0 wider than 10^-digits, or one with no correct digit) is an error where it is made.\n"
+    "Exact work in fields with π stops at 1024 for the product of the operands' term counts.\n"
+    "An exact value prints as an integer, fraction, radical (1 + ∛2, (4+√2+√6)/8), cos(pπ/q) or\n"
+    "sin(pπ/q), a sum of cosines (1/2 + cos(2π/7)/2), or a multiple of π; a form longer than 80\n"
+    "characters (or none) prints as a ≈ decimal, and JSON says \"exact\": false for it;\n"
+    ":exact strict prints the long forms too.\n";
 
 const char* k_symbols_help =
     "Symbols: the lecture's formulas in letters.\n"
