@@ -95,7 +95,30 @@ Number Quaternion::norm2() const {
   return a_ * a_ + dot(v_, v_);
 }
 
+namespace {
+// The one nonzero number of xs, or null when none or several are nonzero.
+const Number* sole_nonzero(std::initializer_list<const Number*> xs) {
+  const Number* only = nullptr;
+  for (const Number* x : xs) {
+    if (x->is_zero()) continue;
+    if (only != nullptr) return nullptr;
+    only = x;
+  }
+  return only;
+}
+}  // namespace
+
+Number norm(const Vector3& v) {
+  if (is_zero(v)) return v(0).zero();
+  if (const Number* x = sole_nonzero({&v(0), &v(1), &v(2)})) return abs(*x);
+  Number n2 = dot(v, v);
+  count(0, 0, 0, 1);
+  return sqrt(n2);
+}
+
+// ‖q‖, as |q_i| when only one component is nonzero, as norm(v) is.
 Number Quaternion::norm() const {
+  if (const Number* x = sole_nonzero({&a_, &v_(0), &v_(1), &v_(2)})) return abs(*x);
   Number n2 = norm2();
   count(0, 0, 0, 1);
   return sqrt(n2);

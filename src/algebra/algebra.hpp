@@ -20,6 +20,10 @@ using Vector3 = Eigen::Matrix<Number, 3, 1>;
 Vector3 make_vector(Number x, Number y, Number z);
 Vector3 zero_vector(Context& ctx);
 Number dot(const Vector3& a, const Vector3& b);
+// ‖v‖, as |v_i| when only one component is nonzero: sqrt(x²) is not always simplified back to
+// |x| (an exact |x| = π/4 keeps cos ‖v‖ exact), and no square of a large component passes the
+// size limit the norm itself is far within (‖(10^20000, 0, 0)‖).
+Number norm(const Vector3& v);
 Vector3 cross(const Vector3& a, const Vector3& b);
 bool is_zero(const Vector3& v);
 bool equal(const Vector3& a, const Vector3& b);

@@ -38,22 +38,6 @@ bool matches(const Number& x, const Number& y) {
   return std::fabs(x.to_double() - y.to_double()) <= k_rotation_tolerance;
 }
 
-// ‖v‖, as |v_i| when only one component is nonzero: sqrt(x²) is not always simplified back to |x|,
-// and an exact |x| = π/4 keeps cos ‖v‖ exact.
-Number vector_norm(const Vector3& v) {
-  int nonzero = 0, last = 0;
-  for (int i = 0; i < 3; ++i)
-    if (!v(i).is_zero()) {
-      ++nonzero;
-      last = i;
-    }
-  if (nonzero == 0) return v(0).zero();
-  if (nonzero == 1) return abs(v(last));
-  Number n2 = dot(v, v);
-  count(0, 0, 0, 1);
-  return sqrt(n2);
-}
-
 // p/q with q ≤ 360 when x/π is that fraction to 1e-12: a candidate for an exact angle pπ/q.
 bool pi_fraction(double x, long& p, long& q) {
   double turns = x / std::numbers::pi;
@@ -106,7 +90,7 @@ struct Polar {
 Polar polar(const Quaternion& q) {
   Number n2 = q.norm2();
   if (n2.is_zero()) throw NumberError("the zero quaternion has no polar form");
-  Number vn = vector_norm(q.vector());
+  Number vn = norm(q.vector());
   if (vn.is_zero()) {
     Number phi = q.scalar().sign() > 0 ? q.scalar().zero() : Number::pi(q.context());
     return {n2, phi, unit_x(q.context())};
@@ -117,7 +101,7 @@ Polar polar(const Quaternion& q) {
 
 Quaternion power_by_products(const Quaternion& q, long n) {
   Quaternion base = n < 0 ? q.inverse() : q;
-  unsigned long e = static_cast<unsigned long>(n < 0 ? -n : n);
+  unsigned long e = n < 0 ? 0UL - static_cast<unsigned long>(n) : static_cast<unsigned long>(n);  // |LONG_MIN| too
   return power_by_squaring(std::move(base), e, Quaternion::one(q.context()),
                            [](const Quaternion& a, const Quaternion& b) { return a * b; });
 }
@@ -314,12 +298,12 @@ DualQuaternion from_homogeneous_matrix(const Matrix4& m) {
 Number angle(const Quaternion& q) {
   if (q.is_zero()) throw NumberError("the zero quaternion is not a rotation");
   count(1, 0, 0, 0, 1);  // 2 atan2(‖v‖, |a|)
-  return two(q.context()) * atan2(vector_norm(q.vector()), abs(q.scalar()));
+  return two(q.context()) * atan2(norm(q.vector()), abs(q.scalar()));
 }
 
 Vector3 axis(const Quaternion& q) {
   if (q.is_zero()) throw NumberError("the zero quaternion is not a rotation");
-  Number vn = vector_norm(q.vector());
+  Number vn = norm(q.vector());
   if (vn.is_zero()) return unit_x(q.context());
   Vector3 v = q.vector() / vn;
   return q.scalar().sign() < 0 ? Vector3(-v) : v;
@@ -329,7 +313,7 @@ Vector3 rotvec(const Quaternion& q) { return axis(q) * angle(q); }
 
 Quaternion from_rotvec(const Vector3& v) {
   if (is_zero(v)) return Quaternion::one(v(0).context());
-  return axis_angle(v, vector_norm(v));
+  return axis_angle(v, norm(v));
 }
 
 // ---- Euler angles ----
@@ -460,7 +444,7 @@ EulerAngles euler(const Quaternion& q, std::string_view sequence) {
 
 Quaternion exp(const Quaternion& q) {
   Number scale = number::exp(q.scalar());
-  Number vn = vector_norm(q.vector());
+  Number vn = norm(q.vector());
   count(0, 0, 0, 0, 1);  // eᵃ
   if (vn.is_zero()) return Quaternion::real(scale);
   count(5, 0, 1, 0, 2);  // eᵃ cos ‖v‖, eᵃ sin ‖v‖ / ‖v‖ and its product with v
@@ -496,8 +480,8 @@ Quaternion slerp(const Quaternion& q0, const Quaternion& q1, const Number& t) {
   Quaternion a = unit(q0), b = unit(q1);
   if (quaternion_dot(a, b).sign() < 0) b = -b;
   Quaternion rel = a.conj() * b;
-  if (!rel.is_exact() && 2.0 * std::atan2(vector_norm(rel.vector()).to_double(), rel.scalar().to_double()) <
-                             k_rotation_tolerance)
+  if (!rel.is_exact() &&
+      2.0 * std::atan2(norm(rel.vector()).to_double(), rel.scalar().to_double()) < k_rotation_tolerance)
     return nlerp(a, b, t);
   return a * pow(rel, t);
 }
@@ -524,10 +508,10 @@ Screw screw(const DualQuaternion& d) {
   Context& ctx = d.context();
   const Quaternion& q = u.real();
   Vector3 t = (u.dual() * q.conj()).vector() * two(ctx);
-  Number vn = vector_norm(q.vector());
+  Number vn = norm(q.vector());
   if (vn.is_zero()) {
     // a pure translation: the screw's line is any line along t, the one through the origin
-    Number tn = vector_norm(t);
+    Number tn = norm(t);
     Vector3 dir = tn.is_zero() ? unit_x(ctx) : Vector3(t / tn);
     return {dir, q.scalar().zero(), tn, zero_vector(ctx)};
   }
@@ -543,7 +527,7 @@ DualQuaternion from_screw(const Screw& s) {
   Context& ctx = s.angle.context();
   Number half = s.angle / two(ctx), hd = s.displacement / two(ctx);
   Number c = cos(half), sn = sin(half);
-  Vector3 l = s.axis / vector_norm(s.axis);
+  Vector3 l = s.axis / norm(s.axis);
   return DualQuaternion(Quaternion(c, l * sn), Quaternion(-hd * sn, l * (hd * c) + s.moment * sn));
 }
 
@@ -561,7 +545,7 @@ DualQuaternion exp(const DualQuaternion& xi) {
   Context& ctx = xi.context();
   const Vector3& w = xi.real().vector();
   const Vector3& u = xi.dual().vector();
-  Number half_angle = vector_norm(w);
+  Number half_angle = norm(w);
   if (half_angle.is_zero()) return DualQuaternion(Quaternion::one(ctx), Quaternion::pure(u));
   Vector3 l = w / half_angle;
   Number half_disp = dot(u, l);

@@ -55,7 +55,7 @@ Value inv_fn(std::span<const Value> args, Session&) {
 
 Value norm_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  if (kind_of(x) == Kind::vector) return sqrt(algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x)));
+  if (kind_of(x) == Kind::vector) return algebra::norm(std::get<Vector3>(x));
   if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).norm();
   if (kind_of(x) == Kind::dual_quaternion) {
     // the dual number ‖q‖ + ε ⟨q, qε⟩/‖q‖, as the dual quaternion (‖q‖, 0, ⟨q, qε⟩/‖q‖, 0)
@@ -80,7 +80,7 @@ Value unit_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
   if (kind_of(x) == Kind::vector) {
     const Vector3& v = std::get<Vector3>(x);
-    Number n = sqrt(algebra::dot(v, v));
+    Number n = algebra::norm(v);
     if (n.is_zero()) throw NumberError("unit: the zero vector has no direction");
     return Vector3(v / n);
   }
