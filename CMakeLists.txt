@@ -15,7 +15,8 @@ endif()
 
 option(QUATCALC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUATCALC_FUZZ "Build the libFuzzer target (needs clang)" OFF)
-option(QUATCALC_TESTS "Build the tests" ON)
+option(QUATCALC_TESTS "Build the tests (they need Catch2 and zlib; scripts/run turns them off)" ON)
+option(QUATCALC_BENCH "Build the benchmarks of bench/ (bench/run and scripts/test turn them on)" OFF)
 
 option(QUATCALC_WERROR "Treat warnings as errors (the developers' and CI's builds: scripts/test, scripts/run)" OFF)
 
@@ -40,7 +41,9 @@ if(QUATCALC_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+if(QUATCALC_BENCH)
+  add_subdirectory(bench)
+endif()
 
 # ---- install rules (cmake --install, and the Debian packages of the CPack section) ----------
 # Two components: quatcalc (the calculator; a rule without COMPONENT lands here) and jupyter
