@@ -17,23 +17,39 @@ function(quatcalc_require_library var name package)
   endif()
 endfunction()
 
-# FLINT's Calcium and what it stands on.
-quatcalc_require_header(CALCIUM_INCLUDE_DIR calcium/ca.h libcalcium-dev)
+# FLINT with Calcium, Arb and Antic, and what they stand on. FLINT 3 holds the other three (one
+# library, headers under <flint/>); FLINT 2.9 with Calcium 0.4 (Debian 12) has four libraries, and
+# Calcium's headers include <flint.h> and <arb.h> without a prefix. src/number/calcium_access.hpp
+# is the one header that includes them, for either. CMAKE_PREFIX_PATH may name another FLINT (an
+# unpacked tree: scripts/check-flint3).
 quatcalc_require_header(FLINT_INCLUDE_DIR flint/flint.h libflint-dev)
-quatcalc_require_header(ARB_INCLUDE_DIR arb.h libflint-arb-dev)
-quatcalc_require_header(ANTIC_INCLUDE_DIR antic/nf.h libantic-dev)
 quatcalc_require_header(GMP_INCLUDE_DIR gmp.h libgmp-dev)
 quatcalc_require_header(MPFR_INCLUDE_DIR mpfr.h libmpfr-dev)
-quatcalc_require_library(CALCIUM_LIBRARY calcium libcalcium-dev)
 quatcalc_require_library(FLINT_LIBRARY flint libflint-dev)
-quatcalc_require_library(ARB_LIBRARY flint-arb libflint-arb-dev)
-quatcalc_require_library(ANTIC_LIBRARY antic libantic-dev)
 quatcalc_require_library(GMP_LIBRARY gmp libgmp-dev)
 quatcalc_require_library(MPFR_LIBRARY mpfr libmpfr-dev)
+file(STRINGS ${FLINT_INCLUDE_DIR}/flint/flint.h quatcalc_flint_major REGEX "^#define __FLINT_VERSION [0-9]+")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" QUATCALC_FLINT_MAJOR "${quatcalc_flint_major}")
+if(NOT QUATCALC_FLINT_MAJOR MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "quatcalc: no __FLINT_VERSION in ${FLINT_INCLUDE_DIR}/flint/flint.h")
+endif()
 add_library(quatcalc_calcium INTERFACE)
-# Calcium's headers include <flint.h> and <arb.h> without a prefix.
-target_include_directories(quatcalc_calcium SYSTEM INTERFACE ${CALCIUM_INCLUDE_DIR}
-                           ${FLINT_INCLUDE_DIR}/flint ${ARB_INCLUDE_DIR})
+if(QUATCALC_FLINT_MAJOR GREATER_EQUAL 3)
+  foreach(part CALCIUM ARB ANTIC)
+    set(${part}_LIBRARY "")  # within libflint
+  endforeach()
+  target_include_directories(quatcalc_calcium SYSTEM INTERFACE ${FLINT_INCLUDE_DIR})
+else()
+  quatcalc_require_header(CALCIUM_INCLUDE_DIR calcium/ca.h libcalcium-dev)
+  quatcalc_require_header(ARB_INCLUDE_DIR arb.h libflint-arb-dev)
+  quatcalc_require_header(ANTIC_INCLUDE_DIR antic/nf.h libantic-dev)
+  quatcalc_require_library(CALCIUM_LIBRARY calcium libcalcium-dev)
+  quatcalc_require_library(ARB_LIBRARY flint-arb libflint-arb-dev)
+  quatcalc_require_library(ANTIC_LIBRARY antic libantic-dev)
+  target_include_directories(quatcalc_calcium SYSTEM INTERFACE ${FLINT_INCLUDE_DIR} ${CALCIUM_INCLUDE_DIR}
+                             ${FLINT_INCLUDE_DIR}/flint ${ARB_INCLUDE_DIR})
+endif()
+message(STATUS "quatcalc: FLINT ${QUATCALC_FLINT_MAJOR}.x (${FLINT_LIBRARY})")
 target_link_libraries(quatcalc_calcium INTERFACE ${CALCIUM_LIBRARY} ${ANTIC_LIBRARY} ${ARB_LIBRARY}
                       ${FLINT_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
 

@@ -1,11 +1,34 @@
 // Private to src/number: the one header that includes Calcium, and the door from Number's opaque
 // storage to its ca_t. Nothing outside src/number includes this file.
+//
+// It builds against either FLINT: from FLINT 3.0 on, Calcium, Arb and Antic are part of FLINT
+// (one library, every header under <flint/>); before, Debian 12's FLINT 2.9 comes with Calcium 0.4
+// (<calcium/…>), Arb 2.23 (<arb.h>) and Antic 0.2 (<antic/…>) apart. The functions quatcalc calls
+// have the same names and arguments in both (cmake/Dependencies.cmake finds which one is there;
+// scripts/check-flint3 builds against FLINT 3).
 #pragma once
 
 #include <cstddef>
 
 #include <flint/flint.h>
 
+#if __FLINT_RELEASE >= 30000
+// fexpr.h first: qqbar.h declares its fexpr functions (qqbar_get_fexpr_formula, QQBAR_FORMULA_*)
+// only when fexpr.h was read before it
+#include <flint/fexpr.h>
+#include <flint/fexpr_builtin.h>
+#include <flint/qqbar.h>
+#include <flint/acb.h>
+#include <flint/arb.h>
+#include <flint/ca.h>
+#include <flint/fmpq.h>
+#include <flint/fmpz_factor.h>  // in fmpz.h before FLINT 3
+#include <flint/fmpz_mpoly_q.h>
+#include <flint/nf.h>
+#include <flint/nf_elem.h>
+// Calcium's version is FLINT's own from FLINT 3 on, which has no calcium_version()
+inline const char* calcium_version() { return flint_version; }
+#else
 // Calcium 0.4's inline functions assign flint_malloc's void* to typed pointers, which is C but
 // not C++. While its headers are read, the allocators return a value that converts to any pointer
 // type, so the headers compile as C++ under both g++ and clang without -fpermissive.
@@ -35,6 +58,7 @@ inline AnyPointer flint_calloc_any(std::size_t n, std::size_t size) { return {fl
 #include <antic/nf.h>
 #include <antic/nf_elem.h>
 #include <flint/fmpq.h>
+#endif
 
 #include "number/number.hpp"
 
