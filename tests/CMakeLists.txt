@@ -3,6 +3,10 @@ include(Catch)
 add_library(quatcalc_catch_main STATIC catch_main.cpp)
 target_link_libraries(quatcalc_catch_main PUBLIC Catch2::Catch2)
 
+# A temporary directory, and a scope that works in one: tests write files only there.
+add_library(quatcalc_test_scratch STATIC support/temp_dir.cpp)
+target_include_directories(quatcalc_test_scratch PUBLIC support)
+
 # Runs the real binary as a child process (CLI, golden and REPL tests).
 add_library(quatcalc_test_support STATIC support/subprocess.cpp)
 target_include_directories(quatcalc_test_support PUBLIC support)

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "capture.hpp"
+#include "temp_dir.hpp"
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 
@@ -173,11 +175,17 @@ TEST_CASE("approximate values are marked and rounding noise is not shown", "[eva
 }
 
 TEST_CASE("every built-in's :help example prints its stated result", "[eval][help]") {
+  // draw's and drawpath's examples write rotation.svg and slerp.svg where they run: here, a scratch
+  // directory
+  qc::test::TempDir scratch;
+  const qc::test::InDirectory in_scratch(scratch.path());
   for (const auto& b : qc::lang::builtins()) {
     INFO(b.name);
     CHECK(eval1(std::string(b.example)) == std::string(b.result));
     CHECK_FALSE(qc::lang::help_text(b.name).empty());
   }
+  CHECK(std::filesystem::is_regular_file(scratch.path() + "/rotation.svg"));
+  CHECK(std::filesystem::is_regular_file(scratch.path() + "/slerp.svg"));
   CHECK(qc::lang::help_text("nonsense").empty());
   CHECK(qc::lang::help_text("").find("Topics") != std::string::npos);
 }

@@ -49,21 +49,17 @@ TEST_CASE("limits: the steps of one statement are bounded", "[eval][limits]") {
     program.append("f").append(std::to_string(n)).append("(x) = ").append(prev).append(" + ").append(prev).append("\n");
   }
   qc::lang::Session s;
-  CHECK(s.limits.max_steps == 10'000'000);
-#if defined(__SANITIZE_ADDRESS__)
-  // 10^7 steps take a minute under ASan, half this test's timeout: the same limit, lower (f18(1)
-  // takes 6·2^18 - 3 = 1572861 steps).
-  s.limits.max_steps = 2'000'000;
-  const std::string limit = "2000000";
-#else
-  const std::string limit = "10000000";
-#endif
+  CHECK(s.limits.max_steps == 10'000'000);  // the limit a session starts with (README, man page)
+  // The test lowers it, so that it walks a few thousand steps, not 10^7, and holds in any build on
+  // a busy machine. f_n(1) takes 6·2^n - 3 steps (f0(1): 3, f_n: its call, the sum and twice
+  // f_(n-1)'s), f8(1) 1533 and f9(1) 3069, so f8 fits under 2000 and f9 does not.
+  s.limits.max_steps = 2000;
   std::vector<std::string> errors;
-  // 2^15 = 32768 and 2^18: below the limit, exact
-  auto values = eval_in(s, program + "f15(1)\nf18(1)\nf30(1)\nf3(1)\n", &errors);
-  CHECK(values == std::vector<std::string>{"32768", "262144", "8"});
-  REQUIRE(errors.size() == 1);
-  CHECK(errors[0] == "34:1: error: evaluation takes more than " + limit + " steps (the limit for one statement)");
+  auto values = eval_in(s, program + "f5(1)\nf8(1)\nf9(1)\nf30(1)\nf3(1)\n", &errors);
+  CHECK(values == std::vector<std::string>{"32", "256", "8"});
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0] == "34:1: error: evaluation takes more than 2000 steps (the limit for one statement)");
+  CHECK(errors[1] == "35:1: error: evaluation takes more than 2000 steps (the limit for one statement)");
 }
 
 TEST_CASE("limits: a line shows at most 10 errors, and counts them all", "[eval][limits]") {

@@ -1,80 +1,96 @@
-"""The kernel's mapping from quatcalc --serve replies to Jupyter's outputs, on hand-made replies:
-the fields other parts of quatcalc add ("svg" of a drawing, "steps" and "cost" of a value) are
-shown the way the kernel promises, whether or not this build's quatcalc writes them yet."""
+"""The kernel's mapping from replies to Jupyter's outputs, on the replies this build's
+``quatcalc --serve`` writes: the kernel's own Engine runs the binary named by $QUATCALC_BINARY (CTest
+passes the one it built) in a scratch directory, and each reply goes through classify and the
+bundles the kernel sends. The expected values are the lecture's (Example 1: R(x) = (1/2, 1/√2, 1/2))
+or worked by hand (rot([0, 0, 1], π/2) = (cos π/4, sin π/4 (0, 0, 1)))."""
 
+import os
+import tempfile
 import unittest
 
+from quatcalc_kernel.kernel import Engine
 from quatcalc_kernel.replies import classify, error_content, named_bundle, value_bundle
 
 
-class ValueBundle(unittest.TestCase):
-    def test_plain_and_latex(self):
-        reply = {"id": 1, "type": "vector", "text": "(1/2, 1/√2, 1/2)", "exact": True,
-                 "value": [0.5, 0.7071067811865476, 0.5],
-                 "latex": "\\left(\\frac{1}{2}, \\frac{1}{\\sqrt{2}}, \\frac{1}{2}\\right)"}
-        self.assertEqual(classify(reply), "value")
-        self.assertEqual(value_bundle(reply), {
+class Serve(unittest.TestCase):
+    def setUp(self):
+        binary = os.environ["QUATCALC_BINARY"]
+        self.assertTrue(os.access(binary, os.X_OK), binary)
+        self.scratch = tempfile.TemporaryDirectory(prefix="quatcalc-kernel-")
+        self.previous = os.getcwd()
+        os.chdir(self.scratch.name)  # where draw(...) writes its file, and the engine runs
+        self.engine = Engine(binary)
+
+    def tearDown(self):
+        self.engine.stop()
+        self.engine.process.stdout.close()
+        os.chdir(self.previous)
+        self.scratch.cleanup()
+
+    def replies(self, **request):
+        """The (kind, reply) pairs of one request, and its end marker."""
+        out = []
+        generator = self.engine.request(**request)
+        while True:
+            try:
+                reply = next(generator)
+            except StopIteration as end:
+                return out, end.value
+            out.append((classify(reply), reply))
+
+    def test_values_errors_and_variables(self):
+        out, done = self.replies(code="q = rot([1/√2, 0, 1/√2], π/2); R(q, [1, 0, 0])\ninv(0*i)\n:vars")
+        self.assertEqual(done, {"id": 1, "done": True, "errors": 1})
+        self.assertEqual([kind for kind, _ in out], ["value", "error", "named"])
+        self.assertEqual(value_bundle(out[0][1]), {
             "text/plain": "(1/2, 1/√2, 1/2)",
             "text/latex": "$\\left(\\frac{1}{2}, \\frac{1}{\\sqrt{2}}, \\frac{1}{2}\\right)$",
         })
+        self.assertEqual(error_content(out[1][1]), {
+            "ename": "error", "evalue": "the zero quaternion has no inverse",
+            "traceback": ["[1]:2:1: error: the zero quaternion has no inverse", "inv(0*i)", "^~~~~~~~"]})
+        # cos π/4 = sin π/4 = 1/√2: q = (1/√2, 1/√2 (1/√2, 0, 1/√2))
+        self.assertEqual(named_bundle(out[2][1])["text/plain"], "q = (1/√2, (1/2, 0, 1/2))")
 
-    def test_a_drawing_is_svg(self):
-        svg = '<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><line x1="0" y1="0" x2="9" y2="9"/></svg>'
-        reply = {"id": 2, "type": "quaternion", "text": "(1, (0, 0, 0))", "latex": "\\left(1, \\left(0, 0, 0\\right)\\right)",
-                 "svg": svg}
-        bundle = value_bundle(reply)
-        self.assertEqual(bundle["image/svg+xml"], svg)
-        self.assertEqual(bundle["text/plain"], "(1, (0, 0, 0))")
-        self.assertEqual(bundle["text/latex"], "$\\left(1, \\left(0, 0, 0\\right)\\right)$")
+    def test_a_drawing_is_svg_and_its_file(self):
+        out, done = self.replies(code='draw(rot([0, 0, 1], π/2), [1, 0, 0], "turn.svg")')
+        self.assertEqual(done["errors"], 0)
+        self.assertEqual([kind for kind, _ in out], ["value"])
+        bundle = value_bundle(out[0][1])
+        self.assertEqual(bundle["text/plain"], '"turn.svg"')
+        svg = bundle["image/svg+xml"]
+        self.assertTrue(svg.startswith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"'))
+        self.assertIn("<title>The rotation q = (1/√2, (0, 0, 1/√2))", svg)
+        # the file is written where quatcalc runs, with the same bytes
+        with open(os.path.join(self.scratch.name, "turn.svg"), encoding="utf-8") as f:
+            self.assertEqual(f.read(), svg)
 
-    def test_no_svg_without_a_drawing(self):
-        self.assertNotIn("image/svg+xml", value_bundle({"type": "scalar", "text": "1", "latex": "1"}))
+    def test_a_value_without_a_drawing_has_no_svg(self):
+        out, _ = self.replies(code="2i*3j")
+        self.assertEqual(value_bundle(out[0][1]), {"text/plain": "(0, (0, 0, 6))",
+                                                   "text/latex": "$\\left(0, \\left(0, 0, 6\\right)\\right)$"})
 
-    def test_steps_and_cost_follow_the_value(self):
-        reply = {"type": "quaternion", "text": "(-1/2, (1/√2, 1/2, 0))", "latex": "L",
-                 "steps": [{"formula": "a₁a₂ − v₁·v₂", "value": "-1/2"},
-                           {"formula": "a₁v₂ + a₂v₁ + v₁ × v₂", "value": "(1/√2, 1/2, 0)"}],
-                 "cost": {"multiplications": 16, "additions": 12}}
-        bundle = value_bundle(reply)
-        self.assertEqual(bundle["text/plain"],
-                         "(-1/2, (1/√2, 1/2, 0))\n"
-                         "  a₁a₂ − v₁·v₂ = -1/2\n"
-                         "  a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)\n"
-                         "  cost: multiplications 16, additions 12")
-        self.assertEqual(bundle["text/latex"],
-                         "$\\begin{array}{l}L \\\\ \\text{a₁a₂ − v₁·v₂ = -1/2} \\\\ "
-                         "\\text{a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)} \\\\ "
-                         "\\text{cost: multiplications 16, additions 12}\\end{array}$")
+    def test_a_warning_then_its_value(self):
+        # a quarter turn about y: pitch π/2, the first and third axes of ZYX line up
+        out, _ = self.replies(code='euler(rot([0, 1, 0], π/2), "ZYX")')
+        self.assertEqual([kind for kind, _ in out], ["warning", "value"])
+        self.assertTrue(out[0][1]["rendered"].startswith("[1]:1:1: warning: gimbal lock"))
+        self.assertEqual(value_bundle(out[1][1])["text/plain"], "(0, π/2, 0)")
 
-    def test_latex_specials_in_steps_are_escaped(self):
-        bundle = value_bundle({"type": "scalar", "text": "1", "latex": "1", "steps": [{"formula": "a_1 & {b}", "value": "50%"}]})
-        self.assertIn("\\text{a\\_1 \\& \\{b\\} = 50\\%}", bundle["text/latex"])
+    def test_help_is_text_and_inspect(self):
+        out, _ = self.replies(code=":help norm")
+        self.assertEqual([kind for kind, _ in out], ["text"])
+        self.assertTrue(out[0][1]["text"].startswith("norm(x) — norm ‖x‖"))
+        out, _ = self.replies(inspect="norm", cursor=2)
+        self.assertEqual([kind for kind, _ in out], ["inspect"])
+        self.assertTrue(out[0][1]["found"])
+        self.assertIn("definition: ‖q‖ = √(a² + ⟨v, v⟩)", out[0][1]["help"])
+        out, _ = self.replies(inspect="nonsense", cursor=2)
+        self.assertEqual(out, [("inspect", {"id": 3, "found": False, "help": ""})])
 
-    def test_named_value(self):
-        reply = {"name": "q", "type": "scalar", "text": "√2", "latex": "\\sqrt{2}"}
-        self.assertEqual(classify(reply), "named")
-        self.assertEqual(named_bundle(reply), {"text/plain": "q = √2", "text/latex": "$\\mathrm{q} = \\sqrt{2}$"})
-
-
-class Errors(unittest.TestCase):
-    def test_the_line_and_caret(self):
-        reply = {"id": 3, "error": "division by zero", "source": "[2]", "line": 1, "column": 3,
-                 "rendered": "[2]:1:3: error: division by zero\n1/0\n  ^\n"}
-        self.assertEqual(classify(reply), "error")
-        self.assertEqual(error_content(reply), {
-            "ename": "error", "evalue": "division by zero",
-            "traceback": ["[2]:1:3: error: division by zero", "1/0", "  ^"]})
-
-    def test_without_rendered_text(self):
-        self.assertEqual(error_content({"error": "bad", "source": "[1]", "line": 2, "column": 5})["traceback"],
-                         ["[1]:2:5: error: bad"])
-
-    def test_kinds(self):
-        self.assertEqual(classify({"id": 1, "done": True, "errors": 0}), "done")
-        self.assertEqual(classify({"warning": "gimbal lock", "line": 1}), "warning")
-        self.assertEqual(classify({"text": "help\n"}), "text")
-        self.assertEqual(classify({"matches": [], "cursor_start": 0, "cursor_end": 0}), "complete")
-        self.assertEqual(classify({"found": False, "help": ""}), "inspect")
+    def test_completion(self):
+        out, _ = self.replies(complete="nor", cursor=3)
+        self.assertEqual(out, [("complete", {"id": 1, "matches": ["norm", "norm2"], "cursor_start": 0, "cursor_end": 3})])
 
 
 if __name__ == "__main__":

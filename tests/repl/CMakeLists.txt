@@ -3,7 +3,7 @@
 # history, Tab, Ctrl-C and Ctrl-D.
 add_library(quatcalc_test_terminal STATIC terminal.cpp)
 target_include_directories(quatcalc_test_terminal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatcalc_test_terminal PUBLIC util)
+target_link_libraries(quatcalc_test_terminal PUBLIC util quatcalc_test_scratch)
 
 quatcalc_unit_test(test_repl_units SOURCES test_history.cpp test_completion.cpp
                    LIBS quatcalc_repl quatcalc_test_terminal)

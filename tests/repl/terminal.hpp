@@ -16,20 +16,9 @@
 #include <string_view>
 #include <vector>
 
+#include "temp_dir.hpp"
+
 namespace qc::test {
-
-// A temporary directory, removed with everything in it when the object goes.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 class Terminal {
  public:
