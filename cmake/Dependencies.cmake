@@ -1,11 +1,11 @@
 # Finds every dependency explicitly; a missing one stops configuration with the Debian package
-# that provides it (scripts/install-deps installs them all).
+# that provides it (scripts/install-deps build installs them all).
 
 function(quatcalc_require_header var header package)
   find_path(${var} NAMES ${header})
   if(NOT ${var})
     message(FATAL_ERROR "quatcalc: ${header} not found; install the Debian package ${package} "
-                        "(scripts/install-deps does it)")
+                        "(scripts/install-deps build does it)")
   endif()
 endfunction()
 
@@ -13,7 +13,7 @@ function(quatcalc_require_library var name package)
   find_library(${var} NAMES ${name})
   if(NOT ${var})
     message(FATAL_ERROR "quatcalc: library ${name} not found; install the Debian package ${package} "
-                        "(scripts/install-deps does it)")
+                        "(scripts/install-deps build does it)")
   endif()
 endfunction()
 
@@ -71,6 +71,7 @@ endif()
 if(QUATCALC_TESTS)
   find_package(Catch2 2 QUIET)
   if(NOT Catch2_FOUND)
-    message(FATAL_ERROR "quatcalc: Catch2 v2 not found; install the Debian package catch2")
+    message(FATAL_ERROR "quatcalc: Catch2 v2 not found; install the Debian package catch2 "
+                        "(scripts/install-deps test does it), or configure with -DQUATCALC_TESTS=OFF")
   endif()
 endif()

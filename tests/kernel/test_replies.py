@@ -59,7 +59,8 @@ class Serve(unittest.TestCase):
         bundle = value_bundle(out[0][1])
         self.assertEqual(bundle["text/plain"], '"turn.svg"')
         svg = bundle["image/svg+xml"]
-        self.assertTrue(svg.startswith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"'))
+        self.assertTrue(svg.startswith('<?xml version="1.0" encoding="UTF-8"?>\n'
+                                       '<svg xmlns="http://www.w3.org/2000/svg"'))
         self.assertIn("<title>The rotation q = (1/√2, (0, 0, 1/√2))", svg)
         # the file is written where quatcalc runs, with the same bytes
         with open(os.path.join(self.scratch.name, "turn.svg"), encoding="utf-8") as f:
@@ -90,7 +91,8 @@ class Serve(unittest.TestCase):
 
     def test_completion(self):
         out, _ = self.replies(complete="nor", cursor=3)
-        self.assertEqual(out, [("complete", {"id": 1, "matches": ["norm", "norm2"], "cursor_start": 0, "cursor_end": 3})])
+        self.assertEqual(out, [("complete", {"id": 1, "matches": ["norm", "norm2"],
+                                             "cursor_start": 0, "cursor_end": 3})])
 
 
 if __name__ == "__main__":

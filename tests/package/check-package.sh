@@ -50,7 +50,7 @@ if command -v lintian >/dev/null 2>&1; then
   grep -v 'running with root privileges is not recommended' "$tmp/lintian.log" | sed 's/^/lintian: /'
   [ "$lintian_status" -eq 0 ] || fail "lintian found errors or warnings (above)"
 else
-  fail "lintian is not installed (scripts/install-deps installs it)"
+  fail "lintian is not installed (scripts/install-deps test installs it)"
 fi
 
 # ---- 3. install into a throwaway root and use -------------------------------------------------

@@ -9,7 +9,7 @@ if(QUATCALC_NODE AND EXISTS ${QUATCALC_KATEX})
 else()
   # never a silent skip: the check is part of the suite (scripts/install-deps installs both)
   add_test(NAME "teaching: katex typesets every LaTeX string"
-           COMMAND sh -c "echo 'node or KaTeX (Debian: nodejs, libjs-katex) is missing: run scripts/install-deps' >&2; exit 1")
+           COMMAND sh -c "echo 'node or KaTeX (Debian: nodejs, libjs-katex) is missing: run scripts/install-deps test' >&2; exit 1")
 endif()
 set_tests_properties("teaching: katex typesets every LaTeX string" PROPERTIES TIMEOUT 300)
 
