@@ -2,7 +2,6 @@
 // diagnostics with caret lines, usage errors.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -258,16 +257,15 @@ TEST_CASE("an unterminated string inside brackets ends its statement at its line
         "         ^~~~~\n");
 }
 
-TEST_CASE("a line of many errors gives a short report, quickly", "[cli][robust]") {
+TEST_CASE("a line of many errors gives a short report", "[cli][robust]") {
   // 100 KB of ");" made 7.5 GB of diagnostics: each echoed the whole line and a caret line as long.
+  // (What this took is the size of the report, checked below, not a time: the test's timeout
+  // stops a run that writes gigabytes.)
   std::string line;
   for (int i = 0; i < 50000; ++i) line += ");";
-  const auto start = std::chrono::steady_clock::now();
   auto r = quatcalc({}, line + "\n2\n");
-  const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(r.status == 1);
   CHECK(r.out == "2\n");
-  CHECK(seconds < 20);
   // 10 errors and a note, each with an excerpt of at most 161 characters and its caret line
   CHECK(r.err.size() < 4000);
   // the caret's character and the 79 after it, and up to 80 before it

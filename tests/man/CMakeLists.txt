@@ -7,5 +7,6 @@ foreach(check lint coverage examples)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check-man.sh ${check} $<TARGET_FILE:quatcalc>
                    ${quatcalc_man_page} ${PROJECT_SOURCE_DIR})
   # 77: lint found no groff (Debian: groff-base, which scripts/install-deps installs)
-  set_tests_properties("man: ${check}" PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # 600 s: the examples took over 120 s in the ASan build beside two CPU hogs (load 25-30)
+  set_tests_properties("man: ${check}" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach()

@@ -4,7 +4,6 @@
 // product of roots against a single root), so an assertion can only pass when the engine is right.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -123,16 +122,15 @@ TEST_CASE_METHOD(Numbers, "powers that have no exact real value throw NumberErro
   CHECK_THROWS_AS(pow(n(-4), q(1, 2)), NumberError);
 }
 
-TEST_CASE_METHOD(Numbers, "a power past the limits throws quickly", "[number][pow][limits]") {
-  auto start = std::chrono::steady_clock::now();
+TEST_CASE_METHOD(Numbers, "a power past the limits throws before computing", "[number][pow][limits]") {
+  // without the limits these would compute for minutes or exhaust memory: the test's timeout, not
+  // a clock read here, catches that
   CHECK_THROWS_AS(pow(n(2), 100001L), NumberError);
   CHECK_THROWS_AS(pow(n(2), n(100001)), NumberError);
   CHECK_THROWS_AS(pow(q(1, 2), -100001L), NumberError);
   CHECK_THROWS_AS(pow(n(10), 50000L), NumberError);           // about 50,000 digits
   CHECK_THROWS_AS(pow(n(2), dec("1e30")), NumberError);       // an exponent past a long
   CHECK_THROWS_AS(pow(n(2), q(1, 100001)), NumberError);      // a root of too high an index
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  CHECK(seconds < 5.0);
 }
 
 TEST_CASE_METHOD(Numbers, "exact equality of radicals", "[number][compare]") {

@@ -11,7 +11,8 @@ else()
   add_test(NAME "teaching: katex typesets every LaTeX string"
            COMMAND sh -c "echo 'node or KaTeX (Debian: nodejs, libjs-katex) is missing: run scripts/install-deps test' >&2; exit 1")
 endif()
-set_tests_properties("teaching: katex typesets every LaTeX string" PROPERTIES TIMEOUT 300)
+# 900 s: 57 s in Release and over 300 s in the ASan build beside two CPU hogs (load 25-30)
+set_tests_properties("teaching: katex typesets every LaTeX string" PROPERTIES TIMEOUT 900)
 
 quatcalc_unit_test(test_teaching SOURCES test_lessons.cpp LIBS quatcalc_test_support quatcalc_test_terminal)
 add_dependencies(test_teaching quatcalc)
