@@ -257,8 +257,8 @@ Quaternion from_rotation_matrix(const Matrix3& m_in) {
     double worst = std::max(off, det_off);
     if (worst > k_matrix_tolerance) {
       throw NumberError(std::string("not a rotation matrix: ") + (orthogonal ? "its determinant is " : "MᵀM is ") +
-                        short_decimal(worst) + " away from " + (orthogonal ? "1" : "the identity") +
-                        " (up to " + short_decimal(k_matrix_tolerance) + " is taken as rounding)");
+                        short_decimal(worst) + " away from " + (orthogonal ? "1" : "the identity") + " (up to " +
+                        short_decimal(k_matrix_tolerance) + " is taken as rounding)");
     }
     if (worst > k_rotation_tolerance)
       ctx.events.warn("the matrix is " + short_decimal(worst) +
@@ -488,14 +488,77 @@ Quaternion pow(const Quaternion& q, const Number& t) {
   return Quaternion(scale * cos(tphi), p.axis * (scale * sin(tphi)));
 }
 
+// ---- rotation between two directions, product matrices ----
+
+Vector3 half_turn_axis(const Vector3& u) {
+  int smallest = 0;
+  for (int i = 1; i < 3; ++i)
+    if (compare(abs(u(i)), abs(u(smallest))) < 0) smallest = i;
+  Vector3 e = zero_vector(u(0).context());
+  e(smallest) = Number::integer(u(0).context(), 1);
+  Vector3 w = cross(u, e);
+  return w / vector_norm(w);
+}
+
+Quaternion from_vectors(const Vector3& u, const Vector3& v) {
+  if (is_zero(u) || is_zero(v)) throw NumberError("fromvectors: the zero vector has no direction");
+  Number nu = vector_norm(u), nv = vector_norm(v);
+  Number d = dot(u, v);
+  Vector3 c = cross(u, v);
+  count(2, 1);  // ‖u‖‖v‖ + ⟨u, v⟩ beside the counted norms, dot and cross
+  Number a = nu * nv + d;
+  if (is_zero(c) && a.sign() <= 0) return Quaternion::pure(half_turn_axis(u));  // v against u
+  return Quaternion(a, c).normalized();
+}
+
+namespace {
+
+// rows of ±components: sign[r][c] times component index[r][c] of q
+Matrix4 product_matrix(const Quaternion& q, const int (&index)[4][4], const int (&sign)[4][4]) {
+  auto c = q.components();
+  Matrix4 m;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) {
+      const Number& x = c[static_cast<std::size_t>(index[r][k])];
+      m(r, k) = sign[r][k] < 0 ? -x : x;
+    }
+  return m;
+}
+
+}  // namespace
+
+// p q for p = (a, b, c, d): L(p) = [a −b −c −d; b a −d c; c d a −b; d −c b a]
+Matrix4 left_matrix(const Quaternion& p) {
+  static constexpr int index[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+  static constexpr int sign[4][4] = {{1, -1, -1, -1}, {1, 1, -1, 1}, {1, 1, 1, -1}, {1, -1, 1, 1}};
+  return product_matrix(p, index, sign);
+}
+
+// p q for q = (a, b, c, d): R(q) = [a −b −c −d; b a d −c; c −d a b; d c −b a]
+Matrix4 right_matrix(const Quaternion& q) {
+  static constexpr int index[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+  static constexpr int sign[4][4] = {{1, -1, -1, -1}, {1, 1, 1, -1}, {1, -1, 1, 1}, {1, 1, -1, 1}};
+  return product_matrix(q, index, sign);
+}
+
+Quaternion pow(const Quaternion& q, const Quaternion& p) {
+  if (is_zero(p.vector())) return pow(q, p.scalar());
+  if (q.is_zero()) {
+    if (p.scalar().sign() > 0) return q;
+    throw NumberError("0 to a quaternion power is defined only when the power's scalar part is positive");
+  }
+  if (is_zero(q.vector()) && q.scalar().is_one()) return q;  // log 1 = 0
+  return exp(log(q) * p);
+}
+
 // ---- interpolation ----
 
 Quaternion slerp(const Quaternion& q0, const Quaternion& q1, const Number& t) {
   Quaternion a = unit(q0), b = unit(q1);
   if (quaternion_dot(a, b).sign() < 0) b = -b;
   Quaternion rel = a.conj() * b;
-  if (!rel.is_exact() && 2.0 * std::atan2(vector_norm(rel.vector()).to_double(), rel.scalar().to_double()) <
-                             k_rotation_tolerance)
+  if (!rel.is_exact() &&
+      2.0 * std::atan2(vector_norm(rel.vector()).to_double(), rel.scalar().to_double()) < k_rotation_tolerance)
     return nlerp(a, b, t);
   return a * pow(rel, t);
 }

@@ -76,6 +76,20 @@ Vector3 rotvec(const Quaternion& q);
 // axis_angle(v, ‖v‖); the zero vector gives the identity 1.
 Quaternion from_rotvec(const Vector3& v);
 
+// The shortest rotation taking the direction of u to the direction of v (neither the zero vector):
+// q = unit((‖u‖‖v‖ + ⟨u, v⟩, u × v)), which turns by the angle between them about u × v. When v
+// points against u the rotation is by π about an axis perpendicular to u, chosen as
+// unit(u × e) with e the basis vector of u's smallest component in magnitude (the first of
+// equals): fromvectors([1, 0, 0], [-1, 0, 0]) turns about (0, 0, 1).
+Quaternion from_vectors(const Vector3& u, const Vector3& v);
+// The axis fromvectors uses when v points against u (above).
+Vector3 half_turn_axis(const Vector3& u);
+
+// The left and right product matrices of a quaternion as the column (a, b, c, d): for all p, q,
+// p q = left_matrix(p) q = right_matrix(q) p.
+Matrix4 left_matrix(const Quaternion& p);
+Matrix4 right_matrix(const Quaternion& q);
+
 // ---- Euler angles ----
 
 // A sequence is three letters of x, y, z with no letter twice in a row: upper case is intrinsic
@@ -112,6 +126,11 @@ Quaternion log(const Quaternion& q);
 // |t| ≤ 64 is computed by repeated products instead (exact for any exact q; q^−n = (q⁻¹)^n).
 // Exact when ‖q‖^t and tφ are: e.g. pow(axis_angle(z, π/2), 1/2) = axis_angle(z, π/4).
 Quaternion pow(const Quaternion& q, const Number& t);
+// q^p = exp(log(q) p) for a quaternion exponent p, the logarithm on the left (Quaternion.js's
+// order; p log(q) differs when p and q do not commute). A real p is pow(q, t) above, exact where
+// that is; 1^p = 1; 0^p = 0 when p's scalar part is positive and an error otherwise; the log of a
+// negative real base takes the axis i, as log() does: (−2)^p = exp((ln 2, π i) p).
+Quaternion pow(const Quaternion& q, const Quaternion& p);
 
 // ---- interpolation (inputs are normalised first; the zero quaternion is an error) ----
 

@@ -60,10 +60,10 @@ bool is_word_character(char c) { return is_letter(c) || is_digit(c) || c == '_';
 // Characters that would look like nothing, or like a space, inside quotes; they are shown by code
 // point instead.
 bool is_invisible(char32_t c) {
-  return c < 0x20 || (c >= 0x7F && c <= 0xA0) || c == 0xAD || (c >= 0x0300 && c <= 0x036F) ||
-         c == 0x1680 || c == 0x180E || (c >= 0x2000 && c <= 0x200F) || (c >= 0x2028 && c <= 0x202F) ||
-         (c >= 0x205F && c <= 0x206F) || c == 0x3000 || (c >= 0xFE00 && c <= 0xFE0F) || c == 0xFEFF ||
-         (c >= 0xFFF9 && c <= 0xFFFB) || (c >= 0xE000 && c <= 0xF8FF) || c >= 0xE0000;
+  return c < 0x20 || (c >= 0x7F && c <= 0xA0) || c == 0xAD || (c >= 0x0300 && c <= 0x036F) || c == 0x1680 ||
+         c == 0x180E || (c >= 0x2000 && c <= 0x200F) || (c >= 0x2028 && c <= 0x202F) || (c >= 0x205F && c <= 0x206F) ||
+         c == 0x3000 || (c >= 0xFE00 && c <= 0xFE0F) || c == 0xFEFF || (c >= 0xFFF9 && c <= 0xFFFB) ||
+         (c >= 0xE000 && c <= 0xF8FF) || c >= 0xE0000;
 }
 
 std::string code_point_name(char32_t c) {
@@ -78,7 +78,7 @@ struct Spelling {
 };
 
 // "==" before "=": the first spelling that matches is taken.
-constexpr std::array<Spelling, 28> operators{{
+constexpr std::array<Spelling, 33> operators{{
     {"==", TokenKind::equal_equal},  {"!=", TokenKind::not_equal},  {"~=", TokenKind::tilde_equal},
     {".", TokenKind::period},        {"+", TokenKind::plus},        {"-", TokenKind::minus},
     {"−", TokenKind::minus},         {"*", TokenKind::star},        {"·", TokenKind::middle_dot},
@@ -88,7 +88,8 @@ constexpr std::array<Spelling, 28> operators{{
     {",", TokenKind::comma},         {";", TokenKind::semicolon},   {":", TokenKind::colon},
     {"(", TokenKind::left_paren},    {")", TokenKind::right_paren}, {"[", TokenKind::left_bracket},
     {"]", TokenKind::right_bracket}, {"⟨", TokenKind::left_angle},  {"⟩", TokenKind::right_angle},
-    {"‖", TokenKind::double_bar},
+    {"‖", TokenKind::double_bar},    {"|", TokenKind::double_bar},  {"<", TokenKind::left_angle},
+    {">", TokenKind::right_angle},   {"\u0304", TokenKind::bar},    {"'", TokenKind::bar},
 }};
 
 constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
@@ -203,31 +204,37 @@ class Lexer {
     emit(TokenKind::identifier, begin);
   }
 
-  // name_start: an ASCII letter, '_' or a Greek letter; mark: a combining mark (U+0300 to U+036F)
-  // or a subscript digit or letter (U+2080 to U+209C).
+  // name_start: an ASCII letter, '_', a Greek letter or a precomposed Latin one (ť); mark: a combining mark (U+0300 to
+  // U+036F) but the macron U+0304, which is the postfix conjugation (q̄ is conj(q), q̌̄ is conj(q̌)), or a subscript digit
+  // or letter (U+2080 to U+209C).
   static bool is_greek(char32_t c) {
     return (c >= 0x391 && c <= 0x3A9 && c != 0x3A2) || (c >= 0x3B1 && c <= 0x3C9) || c == 0x3D1 || c == 0x3D5 ||
            c == 0x3F5;
   }
+  // A precomposed Latin letter (U+00C0 to U+024F but × and ÷): the lecture's ť, as one character.
+  static bool is_latin_letter(char32_t c) { return c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7; }
   static bool is_mark(char32_t c) {
-    return (c >= 0x300 && c <= 0x36F) || (c >= 0x2080 && c <= 0x2089) || (c >= 0x2090 && c <= 0x209C);
+    return (c >= 0x300 && c <= 0x36F && c != 0x304) || (c >= 0x2080 && c <= 0x2089) || (c >= 0x2090 && c <= 0x209C);
   }
   bool name_start(std::size_t at, std::uint32_t& length) const {
     const CodePoint c = decode(text_, at);
     length = c.length;
-    return c.length > 0 &&
-           (is_letter(static_cast<char>(c.value < 0x80 ? c.value : 0)) || c.value == '_' || is_greek(c.value));
+    return c.length > 0 && (is_letter(static_cast<char>(c.value < 0x80 ? c.value : 0)) || c.value == '_' ||
+                            is_greek(c.value) || is_latin_letter(c.value));
   }
 
   std::size_t identifier_length() const {
     std::uint32_t length = 0;
     if (pos_ >= text_.size() || !name_start(pos_, length)) return 0;
     std::size_t end = pos_ + length;
+    bool subscript = false;  // the last code point is a subscript digit: a letter after it starts a name
     while (end < text_.size()) {
       const CodePoint c = decode(text_, end);
       if (c.length == 0) break;
-      if (!(name_start(end, length) || (c.value < 0x80 && is_digit(static_cast<char>(c.value))) || is_mark(c.value)))
-        break;
+      const bool letter = name_start(end, length);
+      if (letter && subscript) break;  // v₂u₃ is v₂ u₃, as the symbolic printer writes a product
+      if (!(letter || (c.value < 0x80 && is_digit(static_cast<char>(c.value))) || is_mark(c.value))) break;
+      subscript = c.value >= 0x2080 && c.value <= 0x2089;
       end += c.length;
     }
     return end - pos_;
@@ -259,7 +266,7 @@ class Lexer {
   }
 
   bool operator_token() {
-    // grammar: operator ::= '==' | '!=' | '~=' | '.' | '+' | '-' | '−' | '*' | '·' | '⋅' | '/' | '×' | '^' | '°' | '√' | '∛' | '∜' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']' | '⟨' | '⟩' | '‖'
+    // grammar: operator ::= '==' | '!=' | '~=' | '.' | '+' | '-' | '−' | '*' | '·' | '⋅' | '/' | '×' | '^' | '°' | '√' | '∛' | '∜' | '=' | ',' | ';' | ':' | '(' | ')' | '[' | ']' | '⟨' | '⟩' | '‖' | '|' | '<' | '>' | '̄' | "'"
     for (const Spelling& spelling : operators) {
       if (rest().starts_with(spelling.text)) {
         const std::size_t begin = pos_;
@@ -332,8 +339,8 @@ class Lexer {
     std::size_t length = end - pos_;
     if (length > 0 && text_[end - 1] == '\r') --length;
     if (length <= max_line_bytes) return;
-    error(pos_, "line too long (" + std::to_string(length) + " bytes; the limit is " +
-                    std::to_string(max_line_bytes) + ")");
+    error(pos_,
+          "line too long (" + std::to_string(length) + " bytes; the limit is " + std::to_string(max_line_bytes) + ")");
     pos_ = end;
   }
 

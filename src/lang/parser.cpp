@@ -15,6 +15,7 @@
 #include <string>
 #include <utility>
 
+#include "lang/greek.hpp"
 #include "lang/lexer.hpp"
 
 namespace qc::lang {
@@ -200,7 +201,7 @@ class Parser {
     SymDecl decl;
     while (peek().kind == TokenKind::identifier) {
       const Token& name = advance();
-      decl.names.emplace_back(name.text);
+      decl.names.push_back(canonical_name(name.text));
       decl.name_spans.push_back(name.span);
     }
     if (peek().kind == TokenKind::colon) {
@@ -243,10 +244,10 @@ class Parser {
     FunctionDef def{std::string(name.text), name.span, {}, {}, nullptr};
     while (peek().kind != TokenKind::right_paren) {
       const Token& param = advance();
-      if (std::find(def.params.begin(), def.params.end(), param.text) != def.params.end()) {
+      if (std::find(def.params.begin(), def.params.end(), canonical_name(param.text)) != def.params.end()) {
         fail(param.span, "duplicate parameter '" + std::string(param.text) + "'");
       }
-      def.params.emplace_back(param.text);
+      def.params.push_back(canonical_name(param.text));
       def.param_spans.push_back(param.span);
       if (peek().kind == TokenKind::comma) advance();
     }
@@ -263,7 +264,7 @@ class Parser {
     advance();
     ExprPtr value = expression().expr;
     const diag::Span span = join(name.span, value->span);
-    return {span, Assign{std::string(name.text), name.span, std::move(value)}};
+    return {span, Assign{canonical_name(name.text), name.span, std::move(value)}};
   }
 
   void end_of_statement() {
@@ -358,21 +359,39 @@ class Parser {
     }
   }
 
-  // Implicit multiplication ("2i", "3√2", "1/2 j") needs a number literal just before, on the same
-  // line, and a name, a root sign or '(' just after; π before a root sign ("π√2", as quatcalc
-  // prints it) is one other case, and a closing bracket before an opening one or a name is the
-  // last: the lecture's (a, v)(b, u) and sin(θ/2) v. Anything else side by side ("x y", "2 3",
-  // "π i", "2° i") is an error, so a missing operator is never silently read as a product.
+  // Implicit multiplication. After a number literal: a name, a root sign or '(' ("2i", "3√2",
+  // "2(1+i)"); after π a root sign ("π√2", as quatcalc prints it). After an operand that a name,
+  // a closing bracket, a superscript or a conjugation ends ("q x", "a₁ i", "x² y", "(a, v)(b, u)",
+  // "q̄ x"): a name, a root sign, an opening '(' or '⟨', or a '‖' outside a norm — the lecture's
+  // q x q⁻¹ and a₀ + a₁ i. A name directly before '(' was taken as a call, and a name before '['
+  // is left to indexing. Two numbers side by side, a number after a name ("x 2"), anything after
+  // '°', and anything across a line break inside brackets stay errors, so a missing operator is
+  // never read as a product where it could mean something else.
   bool implicit_factor_ahead() {
-    const TokenKind next = peek().kind;
+    const TokenKind next = peek().kind;  // first: past a newline inside brackets, which `before` then is
     const Token& before = tokens_.at(pos_ - 1);
     if (before.kind == TokenKind::number)
       return next == TokenKind::identifier || is_root(next) || next == TokenKind::left_paren;
-    // a '‖' before an operator closes a norm; one after opens another, unless a norm is open
-    const bool closed = is_closer(before.kind) || before.kind == TokenKind::double_bar;
-    if (closed)
-      return next == TokenKind::identifier || is_opener(next) || (next == TokenKind::double_bar && norms_ == 0);
-    return before.kind == TokenKind::identifier && (before.text == "π" || before.text == "pi") && is_root(next);
+    if (before.kind == TokenKind::identifier && (before.text == "π" || before.text == "pi") && is_root(next))
+      return true;
+    return ends_operand(before) && starts_juxtaposed(next, before.kind);
+  }
+
+  // A token after which an operand is complete: a name, a closing bracket or '‖', a superscript
+  // power or a conjugation.
+  static bool ends_operand(const Token& token) {
+    return token.kind == TokenKind::identifier || is_closer(token.kind) || token.kind == TokenKind::double_bar ||
+           token.kind == TokenKind::superscript || token.kind == TokenKind::bar;
+  }
+
+  // A token that can open the second factor of a product written without an operator. After a
+  // closing bracket an opening '[' too ((a, v)[1, 0, 0]); a '‖' opens a norm only outside one.
+  bool starts_juxtaposed(TokenKind next, TokenKind before) const {
+    if (next == TokenKind::identifier || is_root(next) || next == TokenKind::left_paren ||
+        next == TokenKind::left_angle)
+      return true;
+    if (next == TokenKind::left_bracket) return is_closer(before) || before == TokenKind::double_bar;
+    return next == TokenKind::double_bar && norms_ == 0;
   }
 
   Parsed implicit_factor() {
@@ -429,11 +448,15 @@ class Parser {
   }
 
   Parsed member() {
-    // grammar: member ::= primary { '.' identifier | superscript }
+    // grammar: member ::= primary { '.' identifier | superscript | conjugate }
     Parsed object = primary();
     for (;;) {
       if (peek().kind == TokenKind::superscript) {
         object = superscript_power(std::move(object));
+        continue;
+      }
+      if (peek().kind == TokenKind::bar) {
+        object = conjugate(std::move(object));
         continue;
       }
       if (peek().kind != TokenKind::period) return object;
@@ -444,6 +467,18 @@ class Parser {
       const diag::Span span = join(object.expr->span, name.span);
       object = make(span, Member{std::move(object.expr), std::string(name.text), name.span}, object.height, name);
     }
+  }
+
+  Parsed conjugate(Parsed operand) {
+    // grammar: conjugate ::= '̄' | "'"
+    // q̄ and q̌̄ as the lecture writes them (a combining macron after the operand), q' in ASCII: a call
+    // of conj, which conjugates in the sense of the value's kind (the combined conjugate of a dual
+    // quaternion).
+    const Token& op = advance();
+    Call call{"conj", op.span, {}, {}};
+    call.args.push_back(std::move(operand.expr));
+    const diag::Span span = join(call.args.front()->span, op.span);
+    return make(span, std::move(call), operand.height, op);
   }
 
   // x² is x^2 and q⁻¹ is q^-1, the exponent a number literal spelt in ASCII digits.
@@ -482,7 +517,7 @@ class Parser {
       case TokenKind::identifier:
         if (tokens_.at(pos_ + 1).kind == TokenKind::left_paren) return call();
         advance();
-        return make(token.span, Name{std::string(token.text)}, 0, token);
+        return make(token.span, Name{canonical_name(token.text)}, 0, token);
       case TokenKind::left_paren: return group();
       case TokenKind::left_bracket: return bracket();
       case TokenKind::double_bar: return norm();
@@ -519,8 +554,8 @@ class Parser {
     int height = 0;
     const Token& close = items(open, call.args, height);
     if (call.args.size() != 2)
-      fail(join(open.span, close.span), "⟨x, y⟩ is the inner product of two operands, got " +
-                                            std::to_string(call.args.size()));
+      fail(join(open.span, close.span),
+           "⟨x, y⟩ is the inner product of two operands, got " + std::to_string(call.args.size()));
     return make(join(open.span, close.span), std::move(call), height, close);
   }
 
@@ -559,7 +594,7 @@ class Parser {
       const Token& name = advance();
       advance();
       call.bound.push_back(call.args.size());
-      call.args.push_back(make(name.span, Name{std::string(name.text)}, 0, name).expr);
+      call.args.push_back(make(name.span, Name{canonical_name(name.text)}, 0, name).expr);
     }
     Parsed item = expression();
     height = std::max(height, item.height);
@@ -614,8 +649,8 @@ class Parser {
         const char* spelt = closer == TokenKind::right_paren     ? "')'"
                             : closer == TokenKind::right_bracket ? "']'"
                                                                  : "'⟩'";
-        expected(std::string(spelt) + " to close '" + std::string(open.text) + "' at " +
-                     std::to_string(at.line) + ':' + std::to_string(at.column),
+        expected(std::string(spelt) + " to close '" + std::string(open.text) + "' at " + std::to_string(at.line) + ':' +
+                     std::to_string(at.column),
                  next);
       }
     }
@@ -623,8 +658,8 @@ class Parser {
 
   [[noreturn]] void missing_operand(const Token& found) {
     if (previous_ != nullptr && wants_operand(previous_->kind)) {
-      const bool signed_root = is_root(previous_->kind) &&
-                               (found.kind == TokenKind::minus || found.kind == TokenKind::plus);
+      const bool signed_root =
+          is_root(previous_->kind) && (found.kind == TokenKind::minus || found.kind == TokenKind::plus);
       expected("an expression after '" + std::string(previous_->text) + "'", found,
                signed_root ? " (put a signed operand in parentheses: √(-x))" : "");
     }

@@ -39,7 +39,8 @@ enum class TokenKind {
   right_bracket,
   left_angle,   // ⟨ of ⟨x, y⟩, the inner product
   right_angle,  // ⟩
-  double_bar,   // ‖ on either side of ‖x‖, the norm
+  double_bar,   // ‖ (or |) on either side of ‖x‖, the norm
+  bar,          // postfix conjugation: the combining macron of q̄, or ' (q')
   superscript,  // ², ⁻¹: a power as the lecture writes it
   newline,
   end_of_input,

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <string_view>
 
+#include "lang/greek.hpp"
+
 namespace qc::print {
 
 namespace {
@@ -35,19 +37,8 @@ bool symbolic(const Form& f) {
   return false;
 }
 
-struct Letter {
-  std::string_view glyph, ascii, latex;
-};
-constexpr Letter k_greek[] = {
-    {"α", "alpha", "\\alpha"}, {"β", "beta", "\\beta"},     {"γ", "gamma", "\\gamma"},   {"δ", "delta", "\\delta"},
-    {"ε", "eps", "\\varepsilon"}, {"ζ", "zeta", "\\zeta"},  {"η", "eta", "\\eta"},       {"θ", "theta", "\\theta"},
-    {"ι", "iota", "\\iota"},   {"κ", "kappa", "\\kappa"},   {"λ", "lambda", "\\lambda"}, {"μ", "mu", "\\mu"},
-    {"ν", "nu", "\\nu"},       {"ξ", "xi", "\\xi"},         {"ρ", "rho", "\\rho"},       {"σ", "sigma", "\\sigma"},
-    {"τ", "tau", "\\tau"},     {"υ", "upsilon", "\\upsilon"}, {"φ", "phi", "\\varphi"},  {"χ", "chi", "\\chi"},
-    {"ψ", "psi", "\\psi"},     {"ω", "omega", "\\omega"},   {"Γ", "Gamma", "\\Gamma"},   {"Δ", "Delta", "\\Delta"},
-    {"Θ", "Theta", "\\Theta"}, {"Λ", "Lambda", "\\Lambda"}, {"Ξ", "Xi", "\\Xi"},         {"Σ", "Sigma", "\\Sigma"},
-    {"Φ", "Phi", "\\Phi"},     {"Ψ", "Psi", "\\Psi"},       {"Ω", "Omega", "\\Omega"},
-};
+using Letter = lang::GreekLetter;
+constexpr const auto& k_greek = lang::k_greek_letters;
 constexpr std::string_view k_subscripts[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
 constexpr std::string_view k_superscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
 

@@ -9,6 +9,7 @@
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
+#include "lang/greek.hpp"
 
 namespace qc::repl {
 
@@ -49,7 +50,6 @@ std::optional<bool> sequence_string(std::string_view before) {
   return callee == "euler" || callee == "fromeuler";
 }
 
-
 void add_names(const lang::Session& session, std::map<std::string, Kind>& names) {
   for (const auto& b : lang::builtins())
     if (is_ascii_name(b.name)) names.emplace(b.name, Kind::function);
@@ -66,7 +66,8 @@ const std::string& word_break_characters() {
   static const std::string characters = [] {
     std::string s;
     for (int c = 1; c < 256; ++c) {
-      bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':';
+      bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':' ||
+                  c == '\\';  // \theta, complete_backslash
       if (!word) s += static_cast<char>(c);
     }
     return s;
@@ -74,10 +75,47 @@ const std::string& word_break_characters() {
   return characters;
 }
 
+namespace {
+
+struct Spelling {
+  std::string_view name, character;
+};
+
+// The \names complete_backslash knows besides the Greek letters' LaTeX names.
+constexpr Spelling k_backslash_names[] = {
+    {"bar", "\u0304"}, {"check", "\u030C"}, {"hat", "\u0302"}, {"inv", "⁻¹"},   {"sqrt", "√"},     {"cbrt", "∛"},
+    {"times", "×"},    {"cdot", "·"},       {"langle", "⟨"},   {"rangle", "⟩"}, {"norm", "‖"},     {"deg", "°"},
+    {"minus", "−"},    {"pi", "π"},         {"epsilon", "ε"},  {"phi", "φ"},    {"supminus", "⁻"}, {"sup0", "⁰"},
+    {"sup1", "¹"},     {"sup2", "²"},       {"sup3", "³"},     {"sup4", "⁴"},   {"sup5", "⁵"},     {"sup6", "⁶"},
+    {"sup7", "⁷"},     {"sup8", "⁸"},       {"sup9", "⁹"},     {"_0", "₀"},     {"_1", "₁"},       {"_2", "₂"},
+    {"_3", "₃"},       {"_4", "₄"},         {"_5", "₅"},       {"_6", "₆"},     {"_7", "₇"},       {"_8", "₈"},
+    {"_9", "₉"},
+};
+
+}  // namespace
+
+std::optional<Completion> complete_backslash(std::string_view word) {
+  const std::size_t slash = word.rfind('\\');
+  if (slash == std::string_view::npos) return std::nullopt;
+  const std::string_view kept = word.substr(0, slash), name = word.substr(slash + 1);
+  std::map<std::string, std::string> spellings;
+  for (const lang::GreekLetter& l : lang::k_greek_letters) spellings.emplace(l.latex.substr(1), l.glyph);
+  for (const Spelling& s : k_backslash_names) spellings.emplace(s.name, s.character);
+  Completion result;
+  if (auto exact = spellings.find(std::string(name)); exact != spellings.end()) {
+    result.matches.push_back(std::string(kept) + exact->second);
+    return result;
+  }
+  for (const auto& [spelt, character] : spellings)
+    if (std::string_view(spelt).starts_with(name)) result.matches.push_back(std::string(kept) + "\\" + spelt);
+  return result;
+}
+
 Completion complete(const lang::Session& session, std::string_view line, std::size_t start, std::size_t end) {
   Completion result;
   if (start > end || end > line.size()) return result;
   std::string_view text = line.substr(start, end - start);
+  if (auto backslash = complete_backslash(text)) return *backslash;
   std::string_view before = line.substr(0, start);
   std::size_t first = before.find_first_not_of(" \t");
 

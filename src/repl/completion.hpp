@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,12 +22,20 @@ struct Completion {
   char append = '\0';                // after a sole match: '(' for a function, ' ' for a :command
 };
 
+// A \name typed for a character, as Julia's REPL takes it: a Greek letter by its LaTeX name
+// (\theta, \alpha, \Omega, \epsilon), the marks of a name (q\bar is q̄, q\check is q̌, v\hat is v̂),
+// \inv for ⁻¹, \sup2 and \_1 for a superscript or subscript digit (\supminus ⁻), and the operators quatcalc reads
+// (\sqrt √, \times ×, \cdot ·, \langle ⟨, \rangle ⟩, \norm ‖, \deg °, \minus −). `word` is the
+// word before the cursor; when it holds a backslash, the completions of what follows it (the name,
+// or its character once the name is whole), each keeping the text before the backslash.
+std::optional<Completion> complete_backslash(std::string_view word);
+
 // The completions of line[start, end), the word before the cursor as word_break_characters()
 // delimits it. After a number ("2p" of 2pi) the number stays and the name after it is completed;
 // so do the trailing bytes of a non-ASCII character the word starts with.
 Completion complete(const lang::Session& session, std::string_view line, std::size_t start, std::size_t end);
 
-// Every byte that cannot be part of a name or a :command: ASCII punctuation and blanks, and every
+// Every byte that cannot be part of a name, a :command or a \name: ASCII punctuation and blanks, and every
 // byte of a non-ASCII character (√, ×, °, π …), so that "rot([0,0,1], √p" completes the "p".
 const std::string& word_break_characters();
 

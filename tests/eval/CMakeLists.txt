@@ -1,1 +1,1 @@
-quatcalc_unit_test(test_eval SOURCES test_eval.cpp test_toolkit.cpp test_limits.cpp test_read_back.cpp test_symbols.cpp test_teaching.cpp LIBS quatcalc_eval quatcalc_print)
+quatcalc_unit_test(test_eval SOURCES test_eval.cpp test_toolkit.cpp test_limits.cpp test_read_back.cpp test_symbols.cpp test_teaching.cpp test_next_lesson.cpp LIBS quatcalc_eval quatcalc_print)

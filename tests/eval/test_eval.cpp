@@ -95,7 +95,8 @@ TEST_CASE("type errors name both kinds", "[eval]") {
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: x must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: axis must be a vector, got a scalar");
   CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
-  CHECK(eval1("2 ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
+  CHECK(eval1("2 ^ [1, 2, 3]") == "error: the exponent of ^ must be a scalar or a quaternion, not a vector");
+  CHECK(eval1("ε ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
   CHECK(eval1("√i") == "error: √ takes a scalar, got a quaternion");
 }
 
@@ -112,7 +113,12 @@ TEST_CASE("names, calls and their errors", "[eval]") {
   CHECK(eval1("ans") == "error: 'ans' has no value yet: no expression has been evaluated");
   CHECK(eval1("rot([0, 0, 0], 1)") == "error: the rotation axis is the zero vector");
   CHECK(eval1("i = 3") == "error: cannot use the constant 'i' as a variable");
-  CHECK(eval1("cos = 3") == "error: cannot use the built-in function 'cos' as a variable");
+  // a built-in's name may name a variable; before '(' it still calls the built-in
+  CHECK(eval1("cos = 3; cos + cos(0)") == "4");
+  CHECK(eval1("cos(x) = 3") ==
+        "error: cannot define the built-in function 'cos' again; name the function otherwise (mycos)");
+  CHECK(eval1("q = 1 + i; q (2)") ==
+        "error: 'q' is not a function; a name before '(' is a call, so write q*(…) for a product");
 }
 
 TEST_CASE("statements: assignment, ans, functions, recovery", "[eval]") {

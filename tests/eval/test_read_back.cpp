@@ -88,7 +88,8 @@ TEST_CASE("what the printer writes for roots and π reads back", "[eval][read-ba
   CHECK(eval1("∛[1, 2, 3]") == "error: ∛ takes a scalar, got a vector");
   // π multiplies only a root sign after it; other names and a closing parenthesis still do not
   CHECK(eval1("2π∛3 - 2*pi*3^(1/3)") == "0");
-  CHECK(eval1("π i").starts_with("error: expected an operator or end of statement, found name 'i'"));
-  CHECK(eval1("x = 2; x √2").starts_with("error: expected an operator or end of statement, found '√'"));
+  CHECK(eval1("π 2").starts_with("error: expected an operator or end of statement, found number '2'"));
+  CHECK(eval1("π i") == "(0, (π, 0, 0))");  // two operands side by side are a product: q x q⁻¹
+  CHECK(eval1("x = 2; x √2") == "2√2");
   CHECK(eval1("(2)π") == "2π");  // a closing bracket before a name is a product: sin(θ/2) v
 }

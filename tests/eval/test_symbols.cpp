@@ -19,7 +19,7 @@ TEST_CASE("symbols: sym declares scalars, vectors, quaternions and dual quaterni
   CHECK(eval1("sym q : matrix") ==
         "error: unknown kind 'matrix' for sym: the kinds are scalar, vector, quaternion and dual");
   CHECK(eval1("sym pi") == "error: cannot use the constant 'pi' as a symbol");
-  CHECK(eval1("sym rot") == "error: cannot use the built-in function 'rot' as a symbol");
+  CHECK(eval1("sym rot; rot + rot([0, 0, 1], 0)") == "(rot + 1, (0, 0, 0))");
   // sym is a name like any other where no name follows it
   CHECK(eval1("sym = 3; sym + 1") == "4");
 }

@@ -187,3 +187,24 @@ TEST_CASE("completion: the word break characters", "[repl][completion]") {
   for (char c : std::string("√×π°ε"))  // every byte of a non-ASCII character
     CHECK(breaks.find(c) != std::string::npos);
 }
+
+TEST_CASE("completion: \\theta and friends become their characters, as in Julia's REPL", "[repl][completion]") {
+  qc::lang::Session session;
+  // the whole name gives the character; the text before the backslash stays
+  CHECK(at_end(session, "\\theta", 0).matches == Names{"θ"});
+  CHECK(at_end(session, "x = \\alpha", 4).matches == Names{"α"});
+  CHECK(at_end(session, "\\Omega", 0).matches == Names{"Ω"});
+  CHECK(at_end(session, "q\\bar", 0).matches == Names{"q\u0304"});
+  CHECK(at_end(session, "q\\check", 0).matches == Names{"q\u030C"});
+  CHECK(at_end(session, "v\\hat", 0).matches == Names{"v\u0302"});
+  CHECK(at_end(session, "q\\inv", 0).matches == Names{"q⁻¹"});
+  CHECK(at_end(session, "a\\_1", 0).matches == Names{"a₁"});
+  CHECK(at_end(session, "x\\sup2", 0).matches == Names{"x²"});
+  CHECK(at_end(session, "\\langle", 0).matches == Names{"⟨"});
+  // a prefix gives the names it starts
+  CHECK(at_end(session, "\\the", 0).matches == Names{"\\theta"});
+  CHECK(at_end(session, "\\ch", 0).matches == Names{"\\check", "\\chi"});
+  CHECK(at_end(session, "\\nosuch", 0).matches.empty());
+  // the backslash is part of the word readline hands over
+  CHECK(qc::repl::word_break_characters().find('\\') == std::string::npos);
+}

@@ -232,6 +232,18 @@ TEST_CASE("Tab completes functions with '(', variables, and :commands", "[repl][
     repl.enter("i)");
     repl.terminal.expect("(0, (0, 0, 1))\r\n> ");
   }
+  SECTION("\\theta and q\\bar become their characters") {
+    repl.enter("q = 1 + i");
+    repl.terminal.expect("> ");
+    repl.terminal.send("\\the\t");
+    repl.terminal.expect("\\theta");
+    repl.terminal.send("\t");
+    repl.terminal.expect("θ");
+    repl.terminal.send(" = 2; q\\bar\t");
+    repl.terminal.expect("\u0304");  // readline redraws from the q, which stays
+    repl.enter("");
+    repl.terminal.expect("(1, (-1, 0, 0))\r\n> ");
+  }
   SECTION("a :command after a leading ':'") {
     repl.terminal.send(":qu\t");
     repl.terminal.expect(":quit ");

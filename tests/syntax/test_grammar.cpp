@@ -123,8 +123,8 @@ std::vector<std::string> lines_of(const std::map<std::string, std::string>& rule
 TEST_CASE("grammar: the file reads cleanly", "[grammar]") {
   CHECK(grammar().problems == std::vector<std::string>{});
   CHECK(names(grammar().rules.at("syntax")) ==
-        std::vector<std::string>{"argument", "assignment", "bracket",      "call",      "command",         "comparison",
-                                 "expression", "function_def", "group",     "implicit_factor", "inner",
+        std::vector<std::string>{"argument",   "assignment",   "bracket", "call",            "command", "comparison",
+                                 "conjugate",  "expression",   "function_def", "group", "implicit_factor", "inner",
                                  "member",     "norm",         "postfix",   "power",           "prefix",
                                  "primary",    "program",      "separator", "statement",       "sum",
                                  "sym_declaration", "term",       "unary"});

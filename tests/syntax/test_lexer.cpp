@@ -47,6 +47,7 @@ std::string kind_name(TokenKind kind) {
     case TokenKind::left_angle: return "left_angle";
     case TokenKind::right_angle: return "right_angle";
     case TokenKind::double_bar: return "double_bar";
+    case TokenKind::bar: return "bar";
     case TokenKind::superscript: return "superscript";
     case TokenKind::newline: return "newline";
     case TokenKind::end_of_input: return "end_of_input";
@@ -213,7 +214,9 @@ TEST_CASE("lexer: invalid UTF-8 is rejected at its first bad byte", "[lexer]") {
 
 TEST_CASE("lexer: other characters are unexpected, invisible ones shown by code point", "[lexer]") {
   CHECK(tokens("1 $") == "number:1 error:unexpected character '$'");
-  CHECK(tokens("'") == "error:unexpected character '''");
+  CHECK(tokens("`") == "error:unexpected character '`'");
+  CHECK(tokens("q' q̄ |v| <v, u>") == "identifier:q bar:' identifier:q bar:̄ double_bar:| identifier:v double_bar:| "
+                                      "left_angle:< identifier:v comma:, identifier:u right_angle:>");
   CHECK(tokens("1\x01") == "number:1 error:unexpected character U+0001");
   CHECK(tokens("1\xC2\xA0+") == "number:1 error:unexpected character U+00A0 plus:+");       // no-break space
   CHECK(tokens("\xE2\x80\x8B") == "error:unexpected character U+200B");                     // zero-width space

@@ -89,7 +89,7 @@ TEST_CASE("errors: an unclosed bracket names where it opened", "[errors]") {
   CHECK(located("[1, 2") == "1:6 expected ']' to close '[' at 1:1, found end of input");
   CHECK(located("(1]") == "1:3 expected ')' to close '(' at 1:1, found ']'");
   CHECK(located("[1)") == "1:3 expected ']' to close '[' at 1:1, found ')'");
-  CHECK(located("f(x y)") == "1:5 expected ')' to close '(' at 1:2, found name 'y'");
+  CHECK(located("f(x 2)") == "1:5 expected ')' to close '(' at 1:2, found number '2'");
   CHECK(located("x = [1,\n 2\n 3]") == "3:2 expected ']' to close '[' at 1:5, found number '3'");
 }
 
@@ -274,9 +274,10 @@ TEST_CASE("errors: trees are limited to 1000 levels of operations", "[errors][li
 }
 
 TEST_CASE("errors: a :command typed without its ':' gets a hint", "[errors]") {
-  CHECK(located("help rot") ==
-        "1:6 expected an operator or end of statement, found name 'rot'; commands start with ':' (:help, :quit)");
-  CHECK(located("x = 1; exit now") ==
-        "1:13 expected an operator or end of statement, found name 'now'; commands start with ':' (:help, :quit)");
-  CHECK(located("helpme rot") == "1:8 expected an operator or end of statement, found name 'rot'");
+  // help rot is the product help·rot, which the evaluator answers with the same hint
+  CHECK(located("help 2") ==
+        "1:6 expected an operator or end of statement, found number '2'; commands start with ':' (:help, :quit)");
+  CHECK(located("x = 1; exit 0") ==
+        "1:13 expected an operator or end of statement, found number '0'; commands start with ':' (:help, :quit)");
+  CHECK(located("helpme 3") == "1:8 expected an operator or end of statement, found number '3'");
 }

@@ -147,12 +147,14 @@ TEST_CASE("parser: the implicit flag tells juxtaposition from '*'", "[parser][im
   CHECK(binary(2).op == lang::BinaryOp::mul);
 }
 
-TEST_CASE("parser: implicit multiplication only after a number literal or a closing bracket", "[parser][implicit]") {
+TEST_CASE("parser: implicit multiplication after an operand, before a name or an opener", "[parser][implicit]") {
   CHECK(dump_all("2 3") == "(error \"expected an operator or end of statement, found number '3'\")");
-  CHECK(dump_all("x y") == "(error \"expected an operator or end of statement, found name 'y'\")");
-  CHECK(dump_all("θ α") == "(error \"expected an operator or end of statement, found name 'α'\")");
+  CHECK(dump_all("x y") == "(* x y)");  // the lecture's q x q⁻¹
+  CHECK(dump_all("θ α") == "(* θ α)");
+  CHECK(dump_all("x 2") == "(error \"expected an operator or end of statement, found number '2'\")");
   CHECK(dump_all("(1)2") == "(error \"expected an operator or end of statement, found number '2'\")");
-  CHECK(dump_all("x² y") == "(error \"expected an operator or end of statement, found name 'y'\")");
+  CHECK(dump_all("x² y") == "(* (^ x 2) y)");
+  CHECK(dump_all("x [1]") == "(error \"expected an operator or end of statement, found '['\")");  // left to indexing
   CHECK(dump_all("x (1)") == "(call x 1)");  // a name before '(' is a call, as ever
   // the lecture's juxtapositions
   CHECK(dump_all("(a, v)(b, u)") == "(* (tuple a v) (tuple b u))");
@@ -160,10 +162,10 @@ TEST_CASE("parser: implicit multiplication only after a number literal or a clos
   CHECK(dump_all("[1, 2, 3] [4, 5, 6]") == "(* (bracket 1 2 3) (bracket 4 5 6))");
   CHECK(dump_all("⟨v, u⟩ w") == "(* (call dot v u) w)");
   CHECK(dump_all("‖p‖‖q‖") == "(* (call norm p) (call norm q))");
-  CHECK(dump_all("‖(p)‖q‖‖") == "(error \"expected an operator or end of statement, found '‖'\")");
+  CHECK(dump_all("‖(p)‖q‖‖") == "(error \"expected an expression, found end of input\")");
   CHECK(dump_all("‖(‖p‖)‖") == "(call norm (call norm p))");
   CHECK(dump_all("(1)\n(2)") == "1 2");
-  CHECK(dump_all("2i j") == "(error \"expected an operator or end of statement, found name 'j'\")");
+  CHECK(dump_all("2i j") == "(* (* 2 i) j)");
   CHECK(dump_all("2°i") == "(error \"expected an operator or end of statement, found name 'i'\")");
   CHECK(dump_all("2 [1]") == "(error \"expected an operator or end of statement, found '['\")");
   CHECK(dump_all("π 2") == "(error \"expected an operator or end of statement, found number '2'\")");

@@ -188,6 +188,16 @@ Value det_fn(std::span<const Value> args, Session&) {
   }
 }
 
+Value fromvectors_fn(std::span<const Value> args, Session&) {
+  return algebra::from_vectors(vector(args, 0), vector(args, 1));
+}
+Value lmatrix_fn(std::span<const Value> args, Session&) {
+  return language_matrix(algebra::left_matrix(rotation(args, 0)));
+}
+Value rmatrix_fn(std::span<const Value> args, Session&) {
+  return language_matrix(algebra::right_matrix(rotation(args, 0)));
+}
+
 Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(rotation(args, 0)); }
 Value angle_fn(std::span<const Value> args, Session& s) {
   return angle_value(algebra::angle(rotation(args, 0)), s.settings.degrees);
@@ -300,6 +310,10 @@ const BuiltinRow k_rotations[] = {
     {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)", rotvec_fn},
     {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)", "fromrotvec([0, 0, π/2])",
      "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
+    {"fromvectors(u: vector, v: vector)",
+     "the shortest rotation taking the direction of u to that of v; against u, a half turn (see :help fromvectors)",
+     "q = unit((‖u‖ ‖v‖ + ⟨u, v⟩, u × v))", "fromvectors([1, 0, 0], [0, 1, 0])", "(1/√2, (0, 0, 1/√2))",
+     fromvectors_fn},
     {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
      "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
     {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)",
@@ -333,6 +347,12 @@ const BuiltinRow k_matrices[] = {
      "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
     {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
      "[[1, 3],\n [2, 4]]", transpose_fn},
+    {"lmatrix(p: rotation)", "the 4×4 left product matrix of p: p q = lmatrix(p) q, q as the column (a, b, c, d)",
+     "L(p) = [[a, −b, −c, −d], [b, a, −d, c], [c, d, a, −b], [d, −c, b, a]]", "lmatrix((1, (2, 3, 4)))",
+     "[[1, -2, -3, -4],\n [2, 1, -4, 3],\n [3, 4, 1, -2],\n [4, -3, 2, 1]]", lmatrix_fn},
+    {"rmatrix(q: rotation)", "the 4×4 right product matrix of q: p q = rmatrix(q) p, p as the column (a, b, c, d)",
+     "R(q) = [[a, −b, −c, −d], [b, a, d, −c], [c, −d, a, b], [d, c, −b, a]]", "rmatrix((1, (2, 3, 4)))",
+     "[[1, -2, -3, -4],\n [2, 1, 4, -3],\n [3, -4, 1, 2],\n [4, 3, -2, 1]]", rmatrix_fn},
     {"det(M: matrix)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
 };
 
@@ -341,7 +361,8 @@ const BuiltinRow k_interpolation[] = {
      "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
     {"log(q: algebraic)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
      "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
-    {"pow(x: algebraic, t: scalar)", "x to the power t, the function form of x^t (any kind ^ takes)", "xᵗ",
+    {"pow(x: algebraic, t: scalar|quaternion)",
+     "x to the power t, the function form of x^t; a quaternion t: exp(log(x) t)", "xᵗ",
      "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
     {"slerp(q0: rotation, q1: rotation, t: scalar)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
      "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},

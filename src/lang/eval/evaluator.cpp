@@ -332,7 +332,22 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   const Builtin* b = find_builtin(call.callee);
   if (b == nullptr) {
     if (session_.variables.count(call.callee) != 0 || find_constant(call.callee) != nullptr)
-      fail(call.callee_span, "'" + call.callee + "' is not a function");
+      fail(call.callee_span, "'" + call.callee + "' is not a function; a name before '(' is a call, so write " +
+                                 call.callee + "*(…) for a product");
+    // the lecture's subscripted names of a function: R_q(x) is R(q, x), F_q̌(x̌) is F(q̌, x̌)
+    const std::size_t bar = call.callee.find('_');
+    const Builtin* named = bar != std::string::npos && bar > 0 && bar + 1 < call.callee.size()
+                               ? find_builtin(call.callee.substr(0, bar))
+                               : nullptr;
+    if (named != nullptr && named->params.size() >= 2) {
+      std::string rest = "…";
+      if (call.args.size() == 1) {
+        const diag::Span at = call.args[0]->span;
+        rest = std::string(std::string_view(source_->text()).substr(at.begin, at.end - at.begin));
+      }
+      fail(call.callee_span, "unknown function '" + call.callee + "'; the subscript is the first argument: write " +
+                                 named->name + "(" + call.callee.substr(bar + 1) + ", " + rest + ")");
+    }
     if (is_command_word(call.callee))
       fail(call.callee_span, "unknown function '" + call.callee + "'" + k_command_hint);
     std::string hint = suggest(session_, call.callee, true);

@@ -103,12 +103,17 @@ class Runner {
     out_.value(v);
   }
 
-  // A name the language owns cannot be rebound: constants, ans, built-in functions.
-  void check_bindable(const std::string& name, diag::Span span, const char* what) {
+  // A name the language owns cannot be rebound: constants and ans. A built-in function's name may
+  // name a variable, a parameter or a symbol (the lecture's F = (1, 0, 0, T/2)(1, 0, 0, x)…): the
+  // name alone is the variable, the name before '(' still calls the built-in, F(q̌, x). It cannot
+  // name a function of the user's, which would hide the built-in.
+  void check_bindable(const std::string& name, diag::Span span, const char* what, bool function = false) {
     if (find_constant(name) != nullptr || name == "ans")
       throw EvalError{source_, span, "cannot use the constant '" + name + "' as " + what};
-    if (find_builtin(name) != nullptr)
-      throw EvalError{source_, span, "cannot use the built-in function '" + name + "' as " + what};
+    if (function && find_builtin(name) != nullptr)
+      throw EvalError{source_, span,
+                      "cannot define the built-in function '" + name + "' again; name the function otherwise (my" +
+                          name + ")"};
   }
 
   void run(Stmt&, Assign& s) {
@@ -121,7 +126,7 @@ class Runner {
   }
 
   void run(Stmt&, FunctionDef& s) {
-    check_bindable(s.name, s.name_span, "a function name");
+    check_bindable(s.name, s.name_span, "a function name", true);
     for (std::size_t i = 0; i < s.params.size(); ++i) {
       check_bindable(s.params[i], s.param_spans[i], "a parameter");
       for (std::size_t j = 0; j < i; ++j)

@@ -277,6 +277,17 @@ Value multiply(const Value& a, const Value& b) {
   Kind ka = kind_of(a), kb = kind_of(b);
   if (ka == Kind::scalar) return scale(std::get<Number>(a), b);
   if (kb == Kind::scalar) return scale(std::get<Number>(b), a);
+  if (ka == Kind::matrix && kb == Kind::quaternion) {
+    // a 4×4 matrix times the quaternion as the column (a, b, c, d): lmatrix(p) q = p q
+    const Matrix& m = std::get<Matrix>(a);
+    if (m.rows() != 4 || m.cols() != 4)
+      throw TypeError("a matrix times a quaternion needs a 4×4 matrix, not " + std::to_string(m.rows()) + "×" +
+                      std::to_string(m.cols()));
+    auto c = std::get<Quaternion>(b).components();
+    auto row = [&](int r) { return m(r, 0) * c[0] + m(r, 1) * c[1] + m(r, 2) * c[2] + m(r, 3) * c[3]; };
+    algebra::count(16, 12);
+    return Quaternion::from_components(row(0), row(1), row(2), row(3));
+  }
   if (ka == Kind::matrix && (kb == Kind::matrix || kb == Kind::vector)) {
     const Matrix& m = std::get<Matrix>(a);
     if (kb == Kind::vector) {
@@ -313,8 +324,14 @@ Value divide(const Value& a, const Value& b) {
 }
 
 Value power(const Value& a, const Value& b) {
+  // a quaternion exponent: q^p = exp(log(q) p), of a scalar or quaternion base
+  const bool quaternion_base = kind_of(a) == Kind::scalar || kind_of(a) == Kind::quaternion;
+  if (kind_of(b) == Kind::quaternion && quaternion_base)
+    return algebra::pow(to_quaternion(a), std::get<Quaternion>(b));
   if (kind_of(b) != Kind::scalar)
-    throw TypeError("the exponent of ^ must be a scalar, not " + a_kind(b));
+    throw TypeError(quaternion_base && kind_of(b) != Kind::quaternion
+                        ? "the exponent of ^ must be a scalar or a quaternion, not " + a_kind(b)
+                        : "the exponent of ^ must be a scalar, not " + a_kind(b));
   const Number& e = std::get<Number>(b);
   if (kind_of(a) == Kind::scalar) return pow(std::get<Number>(a), e);
   long n;
