@@ -7,22 +7,22 @@ compare("compose")           # expect: (quaternion: (mul: 16, add: 12), matrix: 
 # step:   1. ‖v‖ = √⟨v, v⟩ = 1
 # step:   2. v̂ = v / ‖v‖ = (0, 0, 1)
 # step:   3. θ/2 = π/4
-# step:   4. cos θ/2 = 1/√2
-# step:   5. sin θ/2 = 1/√2
-# step:   6. q = (cos θ/2, sin θ/2 v̂) = (1/√2, (0, 0, 1/√2))
+# step:   4. cos(θ/2) = 1/√2
+# step:   5. sin(θ/2) = 1/√2
+# step:   6. rot([0, 0, 1], π/2) = (cos(θ/2), sin(θ/2) v̂) = (1/√2, (0, 0, 1/√2))
 # step:   7. ‖v‖ = √⟨v, v⟩ = 1
 # step:   8. v̂ = v / ‖v‖ = (1, 0, 0)
 # step:   9. θ/2 = π/4
-# step:   10. cos θ/2 = 1/√2
-# step:   11. sin θ/2 = 1/√2
-# step:   12. q = (cos θ/2, sin θ/2 v̂) = (1/√2, (1/√2, 0, 0))
-# step:   13. (a, v) = (1/√2, (0, 0, 1/√2))
-# step:   14. (b, u) = (1/√2, (1/√2, 0, 0))
+# step:   10. cos(θ/2) = 1/√2
+# step:   11. sin(θ/2) = 1/√2
+# step:   12. rot([1, 0, 0], π/2) = (cos(θ/2), sin(θ/2) v̂) = (1/√2, (1/√2, 0, 0))
+# step:   13. rot([0, 0, 1], π/2) = (a, v) = (1/√2, (0, 0, 1/√2))
+# step:   14. rot([1, 0, 0], π/2) = (b, u) = (1/√2, (1/√2, 0, 0))
 # step:   15. ⟨v, u⟩ = 0
 # step:   16. v × u = (0, 1/2, 0)
-# step:   17. ab − ⟨v, u⟩ = 1/2
+# step:   17. a b - ⟨v, u⟩ = 1/2
 # step:   18. a u + b v + v × u = (1/2, 1/2, 1/2)
-# step:   19. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (1/2, (1/2, 1/2, 1/2))
+# step:   19. (a, v)(b, u) = (a b - ⟨v, u⟩, a u + b v + v × u) = (1/2, (1/2, 1/2, 1/2))
 cost(rot([0, 0, 1], π/2) * rot([1, 0, 0], π/2)) # expect: (mul: 28, add: 16, div: 8, sqrt: 2, trig: 4)
 # rotating a vector costs more with quaternions (the slide's disadvantage): q x q⁻¹ with its
 # inverse, the same expanded for a unit q, M x, and the cost of making M from q

@@ -214,7 +214,7 @@ std::string strip_marks(std::string_view f) {
 std::string to_ascii(std::string_view f) {
   static const std::pair<std::string_view, std::string_view> extra[] = {
       {"₀", "0"}, {"₁", "1"}, {"₂", "2"}, {"₃", "3"}, {"ᵢ", "i"}, {"ⱼ", "j"}, {"ₖ", "k"},
-      {"Σ", "sum "}, {"Ω", "Omega"}, {"ⁿ", "^n"}, {"√⟨v, v⟩", "sqrt(<v, v>)"}, {"\u030C", "~"},
+      {"Σ", "sum "}, {"Ω", "Omega"}, {"ⁿ", "^n"}, {"√⟨v, v⟩", "sqrt(<v, v>)"},
   };
   std::string s = strip_marks(f);
   for (const auto& [glyph, ascii] : extra)

@@ -346,7 +346,7 @@ TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character
   CHECK(qc::lang::help_text("rot", true) ==
         "rot(axis, theta) - the unit quaternion rotating by theta about axis (normalised)\n"
         "  arguments:  axis, a vector; theta, a scalar\n"
-        "  definition: q = (cos theta/2, sin theta/2 v^)\n"
+        "  definition: q = (cos(theta/2), sin(theta/2) vhat)\n"
         "  example:    rot([0, 0, 1], pi/2)\n"
         "              (1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
   // the columns of a table stay aligned after spelling: rot's summary starts where re's does

@@ -55,9 +55,11 @@ TEST_CASE("lessons: --lesson with stdin not a terminal runs straight through", "
   // under --steps the lesson shows its derivations too
   auto s = run_process(qc::test::quatcalc_path(), {"--lesson", "rotation", "--steps"}, "", {"NO_COLOR=1"});
   CHECK(s.status == 0);
-  CHECK(s.out.find("> q * x * inv(q)\n  1. (a, v) = (1/√2, (1/2, 0, 1/2))\n") != std::string::npos);
+  // the lesson has a v of its own, so the product's letters are a₁, v₁, a₂, v₂
+  CHECK(s.out.find("> q * x * inv(q)\n  1. q = (a₁, v₁) = (1/√2, (1/2, 0, 1/2))\n") != std::string::npos);
   CHECK(s.out.find(
-            "  17. (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u) = (0, (1/2, 1/√2, 1/2))\n(0, (1/2, 1/√2, 1/2))\n") !=
+            "  17. q * x * inv(q) = (a₁, v₁)(a₂, v₂) = (a₁ a₂ - ⟨v₁, v₂⟩, a₁ v₂ + a₂ v₁ + v₁ × v₂) = (0, (1/2, 1/√2, "
+            "1/2))\n(0, (1/2, 1/√2, 1/2))\n") !=
         std::string::npos);
   // an unknown lesson is a usage error that lists the lessons
   auto bad = run_process(qc::test::quatcalc_path(), {"--lesson", "nonsense"}, "", {"NO_COLOR=1"});
@@ -108,7 +110,7 @@ TEST_CASE("output: --steps and --cost in JSON: a steps array first, a cost objec
   // text: steps before the value, the cost after it
   auto t = run_process(qc::test::quatcalc_path(), {"--steps", "--cost", "-e", "cross([1, 0, 0], [0, 1, 0])"}, "",
                        {"NO_COLOR=1"});
-  CHECK(t.out == "  1. v × u = (v₂u₃ − v₃u₂, v₃u₁ − v₁u₃, v₁u₂ − v₂u₁) = (0, 0, 1)\n(0, 0, 1)\ncost: 6 mul, 3 add\n");
+  CHECK(t.out == "  1. v × u = (v₂u₃ - v₃u₂, v₃u₁ - v₁u₃, v₁u₂ - v₂u₁) = (0, 0, 1)\n(0, 0, 1)\ncost: 6 mul, 3 add\n");
 }
 
 TEST_CASE("output: --format ascii spells every step of every lesson in ASCII", "[teaching]") {

@@ -11,6 +11,7 @@
 
 #include "algebra/rotation.hpp"
 #include "lang/eval/session.hpp"
+#include "lang/eval/steps.hpp"
 
 namespace qc::lang {
 
@@ -275,34 +276,39 @@ const BuiltinRow k_parts[] = {
     {"dual(q̌: algebraic)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
      "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
     {"conj(x: algebraic)", "conjugate; for a dual quaternion the document's combined conjugate",
-     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
+     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn,
+     SpecialForm::none, steps::conj},
     {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion", "(q, qε) ↦ (q̄, q̄ε)",
-     "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
+     "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn, SpecialForm::none,
+     steps::qconj},
     {"dconj(x: algebraic)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
-     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
+     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn, SpecialForm::none,
+     steps::dconj},
 };
 
 const BuiltinRow k_products[] = {
     {"norm(x: algebraic)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖", "‖q‖ = √(a² + ⟨v, v⟩)",
-     "norm((1, (1, 1, 1)))", "2", norm_fn},
+     "norm((1, (1, 1, 1)))", "2", norm_fn, SpecialForm::none, steps::norm},
     {"norm2(x: scalar|vector|quaternion)", "squared norm ‖x‖² (stays rational for rational input)",
-     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
+     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn, SpecialForm::none, steps::norm2},
     {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)", "q / ‖q‖",
-     "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
+     "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn, SpecialForm::none, steps::unit},
     {"inv(x: algebraic)", "inverse; of a dual quaternion too (its real part must not be 0)",
-     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
+     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn,
+     SpecialForm::none, steps::inv},
     {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions",
-     "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
+     "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn, SpecialForm::none, steps::dot},
     {"cross(a: vector|quaternion, b: vector|quaternion)",
      "cross product of two vectors or pure quaternions (also written a × b)", "v × u", "cross([1, 0, 0], [0, 1, 0])",
-     "(0, 0, 1)", cross_fn},
+     "(0, 0, 1)", cross_fn, SpecialForm::none, steps::cross},
 };
 
 const BuiltinRow k_rotations[] = {
     {"rot(axis: vector, θ: scalar)", "the unit quaternion rotating by θ about axis (normalised)",
-     "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
+     "q = (cos(θ/2), sin(θ/2) v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn, SpecialForm::none,
+     steps::rot},
     {"R(q: rotation, x: vector|quaternion)", "rotation of x (a vector or a quaternion) by q; returns x's kind",
-     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn},
+     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn, SpecialForm::none, steps::rotate},
     {"axis(q: rotation)", "the unit rotation axis of q (the identity: (1, 0, 0))", "v̂ of q = (cos θ/2, sin θ/2 v̂)",
      "axis(rot([0, 0, 2], π/2))", "(0, 0, 1)", axis_fn},
     {"angle(q: rotation)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
@@ -312,10 +318,11 @@ const BuiltinRow k_rotations[] = {
      "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
     {"fromvectors(u: vector, v: vector)",
      "the shortest rotation taking the direction of u to that of v; against u, a half turn (see :help fromvectors)",
-     "q = unit((‖u‖ ‖v‖ + ⟨u, v⟩, u × v))", "fromvectors([1, 0, 0], [0, 1, 0])", "(1/√2, (0, 0, 1/√2))",
-     fromvectors_fn},
+     "q = unit((‖u‖ ‖v‖ + ⟨u, v⟩, u × v))", "fromvectors([1, 0, 0], [0, 1, 0])", "(1/√2, (0, 0, 1/√2))", fromvectors_fn,
+     SpecialForm::none, steps::fromvectors},
     {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
-     "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
+     "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn,
+     SpecialForm::none, steps::euler},
     {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)",
      "the quaternion of Euler angles a, b, c about a sequence of axes", "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)",
      "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))", fromeuler_fn},
@@ -323,49 +330,54 @@ const BuiltinRow k_rotations[] = {
 
 const BuiltinRow k_motions[] = {
     {"trans(T: vector)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)", "trans([0, 2, 4])",
-     "(1, 0, 0, (0, 1, 2))", trans_fn},
+     "(1, 0, 0, (0, 1, 2))", trans_fn, SpecialForm::none, steps::trans},
     {"point(x: vector)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
-     "(1, 0, 0, (3, 1, 0))", point_fn},
+     "(1, 0, 0, (3, 1, 0))", point_fn, SpecialForm::none, steps::point},
     {"F(q̌: transform, x: vector|dual)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
-     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
+     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn, SpecialForm::none,
+     steps::transform},
     {"screw(q̌: transform)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
      "q̌ = cos(θ̂/2) + sin(θ̂/2)(l̂ + ε m), θ̂ = θ + ε d", "screw(rot([0, 0, 1], π/2) * trans([0, 0, 2]))",
      "(axis: (0, 0, 1), angle: π/2, displacement: 2, moment: (0, 0, 0))", screw_fn},
     {"dh(θ: scalar, d: scalar, a: scalar, α: scalar)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
-     dh_fn},
+     dh_fn, SpecialForm::none, steps::dh},
     {"mdh(α: scalar, a: scalar, θ: scalar, d: scalar)",
      "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
      "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
-     mdh_fn},
+     mdh_fn, SpecialForm::none, steps::mdh},
 };
 
 const BuiltinRow k_matrices[] = {
     {"matrix(q: quaternion|dual)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
-     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
+     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn,
+     SpecialForm::none, steps::matrix},
     {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
      "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
-    {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
-     "[[1, 3],\n [2, 4]]", transpose_fn},
+    {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])", "[[1, 3],\n [2, 4]]",
+     transpose_fn},
     {"lmatrix(p: rotation)", "the 4×4 left product matrix of p: p q = lmatrix(p) q, q as the column (a, b, c, d)",
      "L(p) = [[a, −b, −c, −d], [b, a, −d, c], [c, d, a, −b], [d, −c, b, a]]", "lmatrix((1, (2, 3, 4)))",
-     "[[1, -2, -3, -4],\n [2, 1, -4, 3],\n [3, 4, 1, -2],\n [4, -3, 2, 1]]", lmatrix_fn},
+     "[[1, -2, -3, -4],\n [2, 1, -4, 3],\n [3, 4, 1, -2],\n [4, -3, 2, 1]]", lmatrix_fn, SpecialForm::none,
+     steps::lmatrix},
     {"rmatrix(q: rotation)", "the 4×4 right product matrix of q: p q = rmatrix(q) p, p as the column (a, b, c, d)",
      "R(q) = [[a, −b, −c, −d], [b, a, d, −c], [c, −d, a, b], [d, c, −b, a]]", "rmatrix((1, (2, 3, 4)))",
-     "[[1, -2, -3, -4],\n [2, 1, 4, -3],\n [3, -4, 1, 2],\n [4, 3, -2, 1]]", rmatrix_fn},
+     "[[1, -2, -3, -4],\n [2, 1, 4, -3],\n [3, -4, 1, 2],\n [4, 3, -2, 1]]", rmatrix_fn, SpecialForm::none,
+     steps::rmatrix},
     {"det(M: matrix)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
 };
 
 const BuiltinRow k_interpolation[] = {
     {"exp(q: algebraic)", "exponential; exact when the scalar part is 0; of a pure dual quaternion, a screw",
-     "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
+     "exp((a, v)) = exp(a) (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn, SpecialForm::none,
+     steps::exp},
     {"log(q: algebraic)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
-     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
+     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn, SpecialForm::none, steps::log},
     {"pow(x: algebraic, t: scalar|quaternion)",
-     "x to the power t, the function form of x^t; a quaternion t: exp(log(x) t)", "xᵗ",
-     "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
+     "x to the power t, the function form of x^t; a quaternion t: exp(log(x) t)", "xᵗ", "pow(rot([0, 0, 1], π/2), 1/2)",
+     "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
     {"slerp(q0: rotation, q1: rotation, t: scalar)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
-     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
+     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn, SpecialForm::none, steps::slerp},
     {"nlerp(q0: rotation, q1: rotation, t: scalar)", "normalised linear interpolation on the shorter arc",
      "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
     {"squad(q0: rotation, q1: rotation, s0: rotation, s1: rotation, t: scalar)",
@@ -376,18 +388,15 @@ const BuiltinRow k_interpolation[] = {
 };
 
 const BuiltinRow k_scalars[] = {
-    {"sqrt(x: scalar)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2",
-     QC_SCALAR(sqrt)},
+    {"sqrt(x: scalar)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2", QC_SCALAR(sqrt)},
     {"sin(x: scalar)", "sine; exact at rational multiples of π", "sin x", "sin(π/6)", "1/2", QC_SCALAR(sin)},
-    {"cos(x: scalar)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2",
-     QC_SCALAR(cos)},
-    {"tan(x: scalar)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3",
-     QC_SCALAR(tan)},
+    {"cos(x: scalar)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2", QC_SCALAR(cos)},
+    {"tan(x: scalar)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3", QC_SCALAR(tan)},
     {"asin(x: scalar)", "inverse sine, in [−π/2, π/2]", "asin x", "asin(1/2)", "π/6", QC_SCALAR(asin)},
     {"acos(x: scalar)", "inverse cosine, in [0, π]", "acos x", "acos(-1/2)", "2π/3", QC_SCALAR(acos)},
     {"atan(x: scalar)", "inverse tangent, in (−π/2, π/2)", "atan x", "atan(1)", "π/4", QC_SCALAR(atan)},
-    {"atan2(y: scalar, x: scalar)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)",
-     "3π/4", atan2_fn},
+    {"atan2(y: scalar, x: scalar)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)", "3π/4",
+     atan2_fn},
     {"approx(x: algebraic|matrix|record)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
      "≈0.333333333333333", approx_fn},
 };
@@ -416,16 +425,16 @@ const Constant k_constants[] = {
 };
 
 const BuiltinLibrary k_libraries[] = {
-    {"Parts and conjugates", k_parts},
-    {"Norms, inverse and products", k_products},
-    {"Rotations", k_rotations},
-    {"Rigid motions and robot links", k_motions},
-    {"Matrices", k_matrices},
-    {"Exponential and interpolation", k_interpolation},
-    {"Scalar functions", k_scalars},
-    {"Symbols", symbol_builtins()},
-    {"Teaching", teaching_builtins()},
-    {"Pictures", picture_builtins()},
+    {Library::parts, "Parts and conjugates", k_parts},
+    {Library::products, "Norms, inverse and products", k_products},
+    {Library::rotations, "Rotations", k_rotations},
+    {Library::motions, "Rigid motions and robot links", k_motions},
+    {Library::matrices, "Matrices", k_matrices},
+    {Library::interpolation, "Exponential and interpolation", k_interpolation},
+    {Library::scalars, "Scalar functions", k_scalars},
+    {Library::symbols, "Symbols", symbol_builtins()},
+    {Library::teaching, "Teaching", teaching_builtins()},
+    {Library::pictures, "Pictures", picture_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {
@@ -495,6 +504,7 @@ Builtin declare(const BuiltinRow& row, std::string_view library) {
   b.result = row.result;
   b.call = row.call;
   b.form = row.form;
+  b.steps = row.steps;
   std::string_view list = d.substr(open + 1, d.size() - open - 2);
   b.signature = b.name + "(";
   while (!trim(list).empty()) {
@@ -546,6 +556,7 @@ std::span<const Builtin> builtins() {
     for (const BuiltinLibrary& library : k_libraries)
       for (const BuiltinRow& row : library.rows) {
         Builtin b = declare(row, library.title);
+        b.topic = library.id;
         for (const Builtin& other : all)
           if (other.name == b.name) throw std::invalid_argument("built-in '" + b.name + "' is declared twice");
         all.push_back(std::move(b));

@@ -35,6 +35,26 @@ struct Parameter {
 // under a count scope of its own (cost(expr)).
 enum class SpecialForm { none, steps, cost };
 
+// The worked steps of a built-in's call (steps.hpp): written with the call's arguments and value,
+// the user's expressions for the arguments and the row's own definition at hand.
+class StepWriter;
+using StepsHook = void (*)(StepWriter& writer, std::span<const Value> args, const Value& result);
+
+// The libraries of :help functions, one a topic. Steps read it: the scalar functions and the
+// teaching forms record none of their own.
+enum class Library {
+  parts,
+  products,
+  rotations,
+  motions,
+  matrices,
+  interpolation,
+  scalars,
+  symbols,
+  teaching,
+  pictures
+};
+
 // What a library of built-ins writes, one row a function (as a Lua library writes its
 // luaL_Reg array). The declaration states the name and the parameters once, with the kinds each
 // accepts:
@@ -53,10 +73,12 @@ struct BuiltinRow {
   std::string_view result;      // … and the text it must print (unicode, pair notation)
   Value (*call)(std::span<const Value> args, Session& session);
   SpecialForm form = SpecialForm::none;
+  StepsHook steps = nullptr;  // none: one step, the signature and the value
 };
 
 // A library: a topic of :help functions and its rows.
 struct BuiltinLibrary {
+  Library id;
   std::string_view title;
   std::span<const BuiltinRow> rows;
 };
@@ -66,15 +88,17 @@ struct Builtin {
   std::string name;
   std::vector<Parameter> params;
   int min_args = 0;
-  int max_args = 0;             // k_unbounded with a variadic parameter
-  std::string signature;        // "rot(axis, θ)": the declaration without its kinds
-  std::string_view library;     // its library's title
+  int max_args = 0;          // k_unbounded with a variadic parameter
+  std::string signature;     // "rot(axis, θ)": the declaration without its kinds
+  std::string_view library;  // its library's title
+  Library topic = Library::parts;
   std::string_view summary;
   std::string_view definition;
   std::string_view example;
   std::string_view result;
   Value (*call)(std::span<const Value> args, Session& session);
   SpecialForm form = SpecialForm::none;
+  StepsHook steps = nullptr;
 
   static constexpr int k_unbounded = 1 << 20;
   // The parameter argument i is checked against (the variadic one for every i past it).

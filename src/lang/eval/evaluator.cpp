@@ -258,7 +258,9 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // one Value in this frame beside a and b: its depth is the depth of the expression
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
-    if (session_.recording_steps > 0) record_binary(session_, call_depth_, binary.op, a, b, result);
+    if (session_.recording_steps > 0)
+      record_binary(session_, call_depth_, binary.op, a, b, result,
+                    Written{{written(*binary.lhs), written(*binary.rhs)}, written(expr)});
     return result;
   } catch (const number::SymbolicError& e) {
     fail(expr.span, std::string(name(binary.op)) + " " + e.detail());
@@ -266,6 +268,19 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
   }
+}
+
+// An expression as written, on one line, to name its value in the steps (q, q x, T/2); empty when
+// it is longer than a name in a formula should be.
+std::string Evaluator::written(const Expr& expr) const {
+  std::string_view text = std::string_view(source_->text()).substr(expr.span.begin, expr.span.end - expr.span.begin);
+  std::string out;
+  for (char c : text) {
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank) out += c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  }
+  return diag::display_width(out) <= 24 ? out : std::string();
 }
 
 // The call as it is written, f(1, 0), on one line; a long one as f(…).
@@ -381,7 +396,11 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     fail(expr.span, b->name + " " + e.detail());  // "euler needs numbers: q₀ is a symbol"
   }
   for (const Value& a : args) carry_approximation(result, {&a});
-  if (session_.recording_steps > 0) record_call(session_, call_depth_, *b, args, result);
+  if (session_.recording_steps > 0) {
+    Written names{{}, written(expr)};
+    for (const ExprPtr& arg : call.args) names.operands.push_back(written(*arg));
+    record_call(session_, call_depth_, *b, args, result, names);
+  }
   return result;
 }
 

@@ -56,6 +56,7 @@ class Evaluator {
   Value eval_special(const Call& call, const Builtin& b);
   Value eval_member(const Expr& expr, const Member& member);
   Value eval_member_of(Value object, const Member& member);
+  std::string written(const Expr& expr) const;
   std::string call_text(const Expr& expr, const Call& call) const;
   Value eval_tuple(const Expr& expr, const Tuple& tuple);
   Value eval_bracket(const Expr& expr, const Bracket& bracket);

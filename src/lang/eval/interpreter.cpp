@@ -121,6 +121,8 @@ class Runner {
     Value v = Evaluator(session_, source_).evaluate_statement(*s.value);
     session_.functions.erase(s.name);
     forget_symbol(session_, s.name);
+    // the steps end with the assignment's own name: p = rot(…) ends "p = …", not "q = …"
+    if (!session_.trace.steps.empty()) session_.trace.add(Step{0, formula_name(s.name), v});
     session_.variables.insert_or_assign(s.name, std::move(v));
     if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
