@@ -611,7 +611,7 @@ void fromvectors(StepWriter& w, std::span<const Value> args, const Value& result
   w.add("⟨" + un + ", " + vn + "⟩", d);
   w.add(un + " × " + vn, c);
   if (algebra::is_zero(c) && (nu * nv + d).sign() <= 0) {
-    w.add("w = unit(" + un + " × e) " + formula_words("(v against u: a half turn about w ⟂ u)"),
+    w.add("w = unit(" + un + " × e) " + formula_words("(v against u: a half turn about w, at right angles to u)"),
           algebra::half_turn_axis(u));
     return w.add("(0, w)", result);
   }
