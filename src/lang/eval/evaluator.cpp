@@ -258,7 +258,9 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // one Value in this frame beside a and b: its depth is the depth of the expression
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
-    if (session_.recording_steps > 0) record_binary(session_, call_depth_, binary.op, a, b, result);
+    if (session_.recording_steps > 0)
+      record_binary(session_, call_depth_, binary.op, a, b, result,
+                    Written{{written(*binary.lhs), written(*binary.rhs)}, written(expr)});
     return result;
   } catch (const number::SymbolicError& e) {
     fail(expr.span, std::string(name(binary.op)) + " " + e.detail());
@@ -266,6 +268,19 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
   }
+}
+
+// An expression as written, on one line, to name its value in the steps (q, q x, T/2); empty when
+// it is longer than a name in a formula should be.
+std::string Evaluator::written(const Expr& expr) const {
+  std::string_view text = std::string_view(source_->text()).substr(expr.span.begin, expr.span.end - expr.span.begin);
+  std::string out;
+  for (char c : text) {
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank) out += c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  }
+  return diag::display_width(out) <= 24 ? out : std::string();
 }
 
 // The call as it is written, f(1, 0), on one line; a long one as f(…).
@@ -332,7 +347,22 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   const Builtin* b = find_builtin(call.callee);
   if (b == nullptr) {
     if (session_.variables.count(call.callee) != 0 || find_constant(call.callee) != nullptr)
-      fail(call.callee_span, "'" + call.callee + "' is not a function");
+      fail(call.callee_span, "'" + call.callee + "' is not a function; a name before '(' is a call, so write " +
+                                 call.callee + "*(…) for a product");
+    // the lecture's subscripted names of a function: R_q(x) is R(q, x), F_q̌(x̌) is F(q̌, x̌)
+    const std::size_t bar = call.callee.find('_');
+    const Builtin* named = bar != std::string::npos && bar > 0 && bar + 1 < call.callee.size()
+                               ? find_builtin(call.callee.substr(0, bar))
+                               : nullptr;
+    if (named != nullptr && named->params.size() >= 2) {
+      std::string rest = "…";
+      if (call.args.size() == 1) {
+        const diag::Span at = call.args[0]->span;
+        rest = std::string(std::string_view(source_->text()).substr(at.begin, at.end - at.begin));
+      }
+      fail(call.callee_span, "unknown function '" + call.callee + "'; the subscript is the first argument: write " +
+                                 named->name + "(" + call.callee.substr(bar + 1) + ", " + rest + ")");
+    }
     if (is_command_word(call.callee))
       fail(call.callee_span, "unknown function '" + call.callee + "'" + k_command_hint);
     std::string hint = suggest(session_, call.callee, true);
@@ -366,7 +396,11 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     fail(expr.span, b->name + " " + e.detail());  // "euler needs numbers: q₀ is a symbol"
   }
   for (const Value& a : args) carry_approximation(result, {&a});
-  if (session_.recording_steps > 0) record_call(session_, call_depth_, *b, args, result);
+  if (session_.recording_steps > 0) {
+    Written names{{}, written(expr)};
+    for (const ExprPtr& arg : call.args) names.operands.push_back(written(*arg));
+    record_call(session_, call_depth_, *b, args, result, names);
+  }
   return result;
 }
 
