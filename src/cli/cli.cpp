@@ -21,7 +21,9 @@
 #include "print/picture.hpp"
 #include "print/stream_output.hpp"
 #include "lang/dump.hpp"
+#include "lang/eval/commands.hpp"
 #include "lang/eval/interpreter.hpp"
+#include "lang/eval/picture.hpp"
 #include "lang/eval/lessons.hpp"
 #include "lang/parser.hpp"
 #include "repl/repl.hpp"
@@ -98,6 +100,25 @@ bool wait_for_enter(const lang::Session& session) {
     line += c;
   }
   return line.find('q') == std::string::npos;
+}
+
+// --export FILE.html: the page of the run, written as :export writes it (its title the first
+// heading); false, said on stderr, if it cannot be.
+bool export_run(lang::Session& session, const std::string& path) {
+  class Quiet : public lang::Output {  // no "wrote FILE" line among a script's values
+   public:
+    void value(const lang::Value&) override {}
+    void named_value(const std::string&, const lang::Value&) override {}
+    void text(std::string_view) override {}
+    void diagnostic(const diag::Source&, const diag::Diagnostic&) override {}
+  } quiet;
+  try {
+    lang::export_command(session, {path}, quiet);
+    return true;
+  } catch (const lang::CommandError& e) {
+    std::cerr << "quatcalc: --export: " << e.what() << "\n";
+    return false;
+  }
 }
 
 // --dump-ast: the parse tree of every statement, one S-expression a line.
@@ -221,6 +242,7 @@ int run(int argc, char** argv) {
     // the option table's choices are the lessons' names, so CLI11 has refused any other
     errors += lang::run_lesson(session, *lang::find_lesson(opt.lesson), out).errors;
     if (out.failed()) return k_exit_usage;
+    if (!opt.export_page.empty() && !export_run(session, opt.export_page)) return k_exit_usage;
     return written(errors > 0 ? 1 : 0);
   }
   if (opt.expressions.empty() && opt.files.empty()) {
@@ -251,6 +273,7 @@ int run(int argc, char** argv) {
     execute(f == "-" ? "<stdin>" : f, std::move(text));
   }
   if (out.failed()) return k_exit_usage;  // StreamOutput has said why
+  if (!opt.export_page.empty() && !export_run(session, opt.export_page)) return k_exit_usage;
   return written(errors > 0 ? 1 : 0);
 }
 

@@ -86,6 +86,9 @@ const std::vector<OptionSpec>& option_table() {
           row("--lesson", &Options::lesson, "run a lesson, waiting for Enter between statements on a terminal");
       for (std::string_view name : lang::lesson_names()) r.choices.emplace_back(name);
     }
+    row("--export", &Options::export_page,
+        "after the run, write its page (comments, inputs, steps, results, pictures) to FILE.html, as :export")
+        .value_name = "FILE.html";
     row("--no-history", &Options::no_history, "do not read or write the REPL's history file");
     row("--serve", &Options::serve,
         "answer JSON requests on stdin, one a line (the Jupyter kernel's protocol; see quatcalc(1))");

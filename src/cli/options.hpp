@@ -29,6 +29,7 @@ struct Options {
   bool steps = false;
   bool cost = false;
   std::string lesson;
+  std::string export_page;  // --export FILE.html: the run's page, as :export writes it
 };
 
 // What CLI11 itself does with a row instead of setting a field: print the help or the version.

@@ -45,9 +45,12 @@ Level level_of(const Form& f) {
   }
 }
 
+constexpr char k_break = '\x1f';
+constexpr const char* k_math = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\"";
+
 class Writer {
  public:
-  explicit Writer(const Style& style) : style_(style) {}
+  Writer(const Style& style, bool breaks) : style_(style), breaks_(breaks) {}
 
   std::string form(const Form& f) {
     switch (f.kind) {
@@ -64,14 +67,14 @@ class Writer {
       case Form::Kind::pi: return "<mi>π</mi>";
       case Form::Kind::symbol:  // θ, or v₁ with its subscript below
         if (f.args.empty()) return "<mi>" + escaped(f.text) + "</mi>";
-        return "<msub><mi>" + escaped(f.text) + "</mi>" + form(f.args[0]) + "</msub>";
+        return "<msub><mi>" + escaped(f.text) + "</mi>" + rigid(f.args[0]) + "</msub>";
       case Form::Kind::neg: return mrow(mo("−") + wrap(f.args[0], level_product));
       case Form::Kind::add: {
         std::string out = form(f.args[0]);
         for (std::size_t i = 1; i < f.args.size(); ++i) {
           const Form& t = f.args[i];
-          out += t.kind == Form::Kind::neg ? mo("−") + wrap(t.args[0], level_product)
-                                           : mo("+") + wrap(t, level_product);
+          out += t.kind == Form::Kind::neg ? brk() + mo("−") + wrap(t.args[0], level_product)
+                                           : brk() + mo("+") + wrap(t, level_product);
         }
         return mrow(out);
       }
@@ -83,10 +86,15 @@ class Writer {
         }
         return mrow(out);
       }
-      case Form::Kind::div: return "<mfrac>" + form(f.args[0]) + form(f.args[1]) + "</mfrac>";
-      case Form::Kind::sqrt: return "<msqrt>" + form(f.args[0]) + "</msqrt>";
-      case Form::Kind::root: return "<mroot>" + form(f.args[0]) + "<mn>" + f.text + "</mn></mroot>";
-      case Form::Kind::pow: return "<msup>" + wrap(f.args[0], level_atom) + form(f.args[1]) + "</msup>";
+      case Form::Kind::div: return "<mfrac>" + rigid(f.args[0]) + rigid(f.args[1]) + "</mfrac>";
+      case Form::Kind::sqrt: return "<msqrt>" + rigid(f.args[0]) + "</msqrt>";
+      case Form::Kind::root: return "<mroot>" + rigid(f.args[0]) + "<mn>" + f.text + "</mn></mroot>";
+      case Form::Kind::pow: {
+        ++rigid_;
+        std::string out = "<msup>" + wrap(f.args[0], level_atom) + form(f.args[1]) + "</msup>";
+        --rigid_;
+        return out;
+      }
       case Form::Kind::cos:
       case Form::Kind::sin:
         return mrow(std::string("<mi>") + (f.kind == Form::Kind::cos ? "cos" : "sin") + "</mi>" + mo("\u2061") +
@@ -107,11 +115,13 @@ class Writer {
       case Kind::matrix: {
         const lang::Matrix& m = std::get<lang::Matrix>(v);
         std::string rows;
+        ++rigid_;
         for (Eigen::Index r = 0; r < m.rows(); ++r) {
           rows += "<mtr>";
           for (Eigen::Index c = 0; c < m.cols(); ++c) rows += "<mtd>" + scalar(m(r, c)) + "</mtd>";
           rows += "</mtr>";
         }
+        --rigid_;
         return mrow(mo("[") + "<mtable>" + rows + "</mtable>" + mo("]"));
       }
       case Kind::text: return "<mtext>\"" + escaped(std::get<lang::Text>(v).text) + "\"</mtext>";
@@ -120,7 +130,7 @@ class Writer {
       case Kind::record: {
         std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          fields += (fields.empty() ? "" : mo(",")) + "<mtext>" + escaped(f.name) + "</mtext>" + mo(":") +
+          fields += (fields.empty() ? "" : mo(",") + brk()) + "<mtext>" + escaped(f.name) + "</mtext>" + mo(":") +
                     value(f.value);
         return fenced(fields);
       }
@@ -135,6 +145,15 @@ class Writer {
   }
 
  private:
+  // A place the line may break, where every box around it is a row (not inside a fraction, a
+  // root, a script or a table): the mark format_mathml_lines cuts at.
+  std::string brk() const { return breaks_ && rigid_ == 0 ? std::string(1, k_break) : std::string(); }
+  std::string rigid(const Form& f) {
+    ++rigid_;
+    std::string s = form(f);
+    --rigid_;
+    return s;
+  }
   std::string wrap(const Form& f, Level min) {
     std::string s = form(f);
     return level_of(f) < min ? fenced(s) : s;
@@ -145,7 +164,7 @@ class Writer {
   }
   std::string tuple(const std::vector<Form>& f, std::size_t from, std::size_t n) {
     std::string inner;
-    for (std::size_t i = from; i < from + n; ++i) inner += (i > from ? mo(",") : "") + form(f[i]);
+    for (std::size_t i = from; i < from + n; ++i) inner += (i > from ? mo(",") + brk() : "") + form(f[i]);
     return fenced(inner);
   }
   std::vector<Form> forms(const Quaternion& q) const {
@@ -157,7 +176,7 @@ class Writer {
   std::string quaternion(const Quaternion& q) {
     if (style_.notation == Notation::sum) return sum(q);
     auto f = forms(q);
-    return fenced(form(f[0]) + mo(",") + tuple(f, 1, 3));
+    return fenced(form(f[0]) + mo(",") + brk() + tuple(f, 1, 3));
   }
 
   // a + x i + y j + z k, zero terms left out and unit coefficients not written, as the text printer
@@ -179,7 +198,7 @@ class Writer {
       if (n == 0) term = form(t);
       else if (one) term = std::string("<mi>") + units[n] + "</mi>";
       else term = mrow(wrap(t, level_product) + mo("\u2062") + "<mi>" + units[n] + "</mi>");
-      out += out.empty() ? (negative ? mo("−") : "") + term : mo(negative ? "−" : "+") + term;
+      out += out.empty() ? (negative ? mo("−") : "") + term : brk() + mo(negative ? "−" : "+") + term;
     }
     return out.empty() ? "<mn>0</mn>" : mrow(out);
   }
@@ -191,7 +210,7 @@ class Writer {
       std::string eps = mrow("<mi>ε</mi>" + mo("\u2062") + fenced(sum(d.dual())));
       if (dual_zero) return sum(d.real());
       if (real_zero) return eps;
-      return mrow(sum(d.real()) + mo("+") + eps);
+      return mrow(sum(d.real()) + brk() + mo("+") + eps);
     }
     const Vector3 &v = d.real().vector(), &w = d.dual().vector();
     bool both = zero(v) && zero(w);
@@ -199,17 +218,63 @@ class Writer {
     auto slot = [&](const Vector3& x, const std::vector<Form>& f, bool first) {
       return zero(x) && !(both && first) ? std::string("<mn>0</mn>") : tuple(f, 1, 3);
     };
-    return fenced(form(fr[0]) + mo(",") + slot(v, fr, true) + mo(",") + form(fd[0]) + mo(",") + slot(w, fd, false));
+    return fenced(form(fr[0]) + mo(",") + brk() + slot(v, fr, true) + mo(",") + brk() + form(fd[0]) + mo(",") +
+                  brk() + slot(w, fd, false));
   }
 
   const Style& style_;
+  bool breaks_;
+  int rigid_ = 0;
 };
 
 }  // namespace
 
 std::string format_mathml(const lang::Value& value, const Style& style) {
-  return "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\">" + Writer(style).value(value) +
-         "</math>";
+  return std::string(k_math) + " display=\"block\">" + Writer(style, false).value(value) + "</math>";
+}
+
+std::vector<std::string> format_mathml_lines(const lang::Value& value, const Style& style) {
+  const std::string marked = Writer(style, true).value(value);
+  std::vector<std::string> pieces;
+  std::vector<std::string> open;  // the rows open where the piece ends, outermost first
+  std::string piece;
+  auto begin_piece = [&] {
+    piece = std::string(k_math) + " display=\"inline\">";
+    for (const std::string& tag : open) piece += tag;
+  };
+  auto end_piece = [&] {
+    for (auto tag = open.rbegin(); tag != open.rend(); ++tag)
+      piece += "</" + tag->substr(1, tag->find_first_of(" >") - 1) + ">";
+    pieces.push_back(piece + "</math>");
+  };
+  begin_piece();
+  for (std::size_t i = 0; i < marked.size();) {
+    if (marked[i] == k_break) {
+      end_piece();
+      begin_piece();
+      ++i;
+      continue;
+    }
+    if (marked[i] == '<') {
+      std::size_t end = marked.find('>', i);
+      std::string tag = marked.substr(i, end - i + 1);
+      // an operator at a piece's edge is still infix (as first or last of its row it would be
+      // taken as prefix or postfix, and lose its space)
+      if (tag == "<mo>") {
+        const std::size_t close = marked.find("</mo>", end);
+        if ((i > 0 && marked[i - 1] == k_break) || (close + 5 < marked.size() && marked[close + 5] == k_break))
+          tag = "<mo form=\"infix\">";
+      }
+      if (tag[1] == '/') open.pop_back();
+      else if (!tag.ends_with("/>")) open.push_back(tag);
+      piece += tag;
+      i = end + 1;
+      continue;
+    }
+    piece += marked[i++];
+  }
+  end_piece();
+  return pieces;
 }
 
 }  // namespace qc::print

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lang/eval/value.hpp"
 #include "print/value.hpp"
@@ -13,5 +14,11 @@ namespace qc::print {
 
 // <math display="block">…</math>, the value in `style`'s notation (its flavour is not used).
 std::string format_mathml(const lang::Value& value, const Style& style);
+
+// The same formula as inline <math> elements, one a piece, cut where a line may break between
+// them (before a + or − of a sum, after a comma of a tuple, but never inside a fraction, a root,
+// a script or a table); each piece repeats the rows open at its start. MathML Core has no line
+// breaking of its own, so a page sets the pieces side by side and the browser wraps between them.
+std::vector<std::string> format_mathml_lines(const lang::Value& value, const Style& style);
 
 }  // namespace qc::print

@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "algebra/rotation.hpp"
+#include "diag/source.hpp"
 #include "draw/figures.hpp"
 #include "draw/svg.hpp"
 #include "lang/eval/session.hpp"
 #include "print/mathml.hpp"
+#include "print/steps.hpp"
 #include "print/value.hpp"
 
 namespace qc::print {
@@ -225,11 +227,109 @@ std::string path(const Figure& f, const Labels& label) {
 
 std::string escaped(std::string_view text) { return draw::Svg::escape(text); }
 
-std::string page_of(const lang::Session& session) {
+// A value as the page shows it: one <math> when its text is short, else pieces the line may
+// break between (format_mathml_lines), inside a span that holds the unicode text as its label.
+std::string math_of(const Value& v, const lang::Settings& settings) {
+  Style style = style_for(settings);
+  style.flavour = Flavour::unicode;
+  style.wrap = false;
+  const std::string text = format_value(v, style);
+  constexpr std::size_t k_short = 40;  // code points that fit beside the margin at any page width
+  if (diag::display_width(text) <= k_short) {
+    std::string math = format_mathml(v, style);
+    // the unicode text as the formula's alternative text, for a reader that has no MathML
+    math.insert(math.find('>'), " alttext=\"" + escaped(text) + "\"");
+    return math;
+  }
+  std::string out = "<span class=\"lines\" role=\"math\" aria-label=\"" + escaped(text) + "\">";
+  std::vector<std::string> pieces = format_mathml_lines(v, style);
+  for (std::size_t i = 0; i < pieces.size(); ++i) out += (i > 0 ? "<wbr/>" : "") + pieces[i];
+  return out + "</span>";
+}
+
+// The worked steps, numbered as the terminal numbers them (the counts come after the value).
+std::string steps_of(const lang::StatementTrace& trace, const lang::Settings& settings) {
+  std::string out;
+  if (!trace.steps.empty()) {
+    out += "<ol class=\"steps\">\n";
+    int n = 0;
+    for (const lang::Step& s : trace.steps) {
+      out += "<li" + (s.depth > 0 ? " class=\"depth" + std::to_string(std::min(s.depth, 4)) + "\"" : std::string()) +
+             "><span class=\"number\">" + std::to_string(++n) + ".</span> <span class=\"formula\">" +
+             escaped(format_formula(s.formula, Flavour::unicode)) + "</span>";
+      if (s.value) out += " = " + math_of(*s.value, settings);
+      out += "</li>\n";
+    }
+    if (trace.omitted > 0) out += "<li>… " + escaped(omitted_text(trace.omitted)) + "</li>\n";
+    out += "</ol>\n";
+  }
+  return out;
+}
+
+// The comments before an entry: `## words` a heading, the rest paragraphs (lines that follow
+// each other one paragraph).
+// The first heading is left out when it is `title` (the page's own heading); `title` is then cleared.
+std::string prose_of(const std::vector<std::string>& lines, std::string_view& title) {
+  std::string out, paragraph;
+  auto flush = [&] {
+    if (!paragraph.empty()) out += "<p class=\"prose\">" + escaped(paragraph) + "</p>\n";
+    paragraph.clear();
+  };
+  for (const std::string& line : lines) {
+    std::string_view words = line;
+    if (words.starts_with("#")) {
+      flush();
+      words.remove_prefix(std::min(words.find_first_not_of("# "), words.size()));
+      if (words != title) out += "<h2>" + escaped(words) + "</h2>\n";
+      title = {};
+      continue;
+    }
+    words.remove_prefix(std::min(words.find_first_not_of(' '), words.size()));
+    if (words.empty()) flush();
+    else paragraph += (paragraph.empty() ? "" : " ") + std::string(words);
+  }
+  flush();
+  return out;
+}
+
+// The first heading of the transcript (a `## words` comment), or "".
+std::string first_heading(const lang::Session& session) {
+  for (const lang::TranscriptEntry& e : session.transcript)
+    for (const std::string& line : e.prose)
+      if (line.starts_with("#")) return line.substr(std::min(line.find_first_not_of("# "), line.size()));
+  return {};
+}
+
+// The comment the session opens with (a lesson's title line), or "".
+std::string opening_comment(const lang::Session& session) {
+  if (session.transcript.empty() || session.transcript.front().prose.empty()) return {};
+  const std::string& line = session.transcript.front().prose.front();
+  return line.substr(std::min(line.find_first_not_of(' '), line.size()));
+}
+
+// Math fonts by name, most complete first, then the generic family: without one of them a
+// browser sets MathML scripts in the text font, and w₁u₁ reads as w1u1.
+constexpr const char* k_math_fonts =
+    "\"STIX Two Math\", \"Latin Modern Math\", \"Cambria Math\", \"DejaVu Math TeX Gyre\", \"Noto Sans Math\", "
+    "\"TeX Gyre Termes Math\", math";
+
+std::string page_of(const lang::Session& session, const std::string& asked_title) {
+  // a title taken from the first heading is the page's heading, not shown again below it
+  const std::string heading = first_heading(session);
+  std::string title = !asked_title.empty() ? asked_title : !heading.empty() ? heading : opening_comment(session);
+  if (title.empty()) title = "quatcalc session";
+  std::string_view repeated = asked_title.empty() ? heading : std::string_view{};
   std::string body;
+  int number = 0;
   for (const lang::TranscriptEntry& e : session.transcript) {
-    body += "<section class=\"entry\">\n<pre class=\"input\">" + escaped(e.input) + "</pre>\n";
+    body += prose_of(e.prose, repeated);
+    if (e.input.empty()) continue;  // comments alone, after the last statement
+    const std::string n = std::to_string(++number);
+    body += "<section class=\"entry\" id=\"entry-" + n + "\">\n<pre class=\"input\"><span class=\"number\">[" + n +
+            "]</span> " + escaped(e.input) + "</pre>\n";
+    if (!e.remark.empty()) body += "<p class=\"remark\">" + escaped(e.remark) + "</p>\n";
     // a statement that drew shows the picture, with its file as the caption, not the file again
+    std::string cost;  // after the value, as the terminal shows it
     auto drawn = [&](const Value& v) {
       const lang::Text* t = std::get_if<lang::Text>(&v);
       return t != nullptr && std::any_of(e.items.begin(), e.items.end(), [&](const lang::TranscriptItem& i) {
@@ -238,16 +338,13 @@ std::string page_of(const lang::Session& session) {
     };
     for (const lang::TranscriptItem& item : e.items) {
       switch (item.kind) {
-        case lang::TranscriptItem::Kind::value: {
-          if (drawn(*item.value)) break;
-          Style style = style_for(item.settings);
-          style.flavour = Flavour::unicode;
-          std::string math = format_mathml(*item.value, style);
-          // the unicode text as the formula's alternative text, for a reader that has no MathML
-          math.insert(math.find('>'), " alttext=\"" + escaped(format_value(*item.value, style)) + "\"");
-          body += "<div class=\"result\">" + math + "</div>\n";
+        case lang::TranscriptItem::Kind::value:
+          if (!drawn(*item.value)) body += "<div class=\"result\">" + math_of(*item.value, item.settings) + "</div>\n";
           break;
-        }
+        case lang::TranscriptItem::Kind::trace:
+          body += steps_of(item.trace, item.settings);
+          if (item.trace.cost) cost = format_cost_text(*item.trace.cost, Flavour::unicode);
+          break;
         case lang::TranscriptItem::Kind::picture: {
           std::string svg = item.text;
           if (svg.starts_with("<?xml")) svg.erase(0, svg.find('\n') + 1);  // inline: no XML declaration
@@ -259,6 +356,7 @@ std::string page_of(const lang::Session& session) {
           break;
       }
     }
+    if (!cost.empty()) body += "<p class=\"cost\">" + escaped(cost) + "</p>\n";
     body += "</section>\n";
   }
   if (session.transcript.size() >= lang::max_transcript_entries)
@@ -266,19 +364,39 @@ std::string page_of(const lang::Session& session) {
             " statements are kept.)</p>\n";
   return "<!DOCTYPE html>\n"
          "<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n"
-         "<head>\n<meta charset=\"utf-8\"/>\n<title>quatcalc session</title>\n"
+         "<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width\"/>\n<title>" +
+         escaped(title) +
+         "</title>\n"
          "<style>\n"
-         "body { font-family: serif; max-width: 50em; margin: 2em auto; color: #000000; background: #ffffff; }\n"
-         "pre.input { font-family: monospace; font-size: 1.05em; margin: 1.2em 0 0.3em 0; }\n"
-         "pre.input::before { content: \"> \"; color: #808080; }\n"
-         "pre.error { font-family: monospace; color: #b00000; }\n"
+         "body { font-family: serif; max-width: 50em; margin: 2em auto; padding: 0 1em; color: #000000; "
+         "background: #ffffff; }\n"
+         "math, .formula { font-family: " +
+         std::string(k_math_fonts) +
+         "; }\n"
+         "section.entry { break-inside: avoid; page-break-inside: avoid; }\n"
+         "h1, h2 { break-after: avoid; page-break-after: avoid; }\n"
+         "p.prose { margin: 1em 0 0.4em 0; break-after: avoid; }\n"
+         "p.remark { margin: 0 0 0.2em 1.5em; font-style: italic; color: #404040; }\n"
+         "pre.input { font-family: monospace; font-size: 1.05em; margin: 1.2em 0 0.3em 0; white-space: pre-wrap; "
+         "break-after: avoid; }\n"
+         "pre.input span.number { color: #808080; }\n"
+         "pre.error { font-family: monospace; color: #b00000; white-space: pre-wrap; }\n"
+         "ol.steps { list-style: none; margin: 0.2em 0 0.2em 1.5em; padding: 0; }\n"
+         "ol.steps li { margin: 0.15em 0; padding-left: 2em; text-indent: -2em; }\n"
+         "ol.steps li.depth1 { margin-left: 1.5em; }\n"
+         "ol.steps li.depth2 { margin-left: 3em; }\n"
+         "ol.steps li.depth3, ol.steps li.depth4 { margin-left: 4.5em; }\n"
+         "ol.steps span.number { display: inline-block; min-width: 2em; text-indent: 0; color: #606060; }\n"
+         "p.cost { margin: 0.2em 0 0.2em 1.5em; font-family: monospace; color: #404040; }\n"
          "div.result { font-size: 1.3em; }\n"
-         "div.result { margin: 0.2em 0 0.2em 1.5em; }\n"
-         "div.result math { display: inline math; }\n"
+         "div.result { margin: 0.2em 0 0.2em 1.5em; overflow-wrap: anywhere; }\n"
+         "div.result math, ol.steps math { display: inline math; }\n"
+         "span.lines { text-indent: 0; }\n"
          "figure { margin: 0.5em 0 0.5em 1.5em; }\n"
+         "figure svg { max-width: 100%; height: auto; }\n"
          "figcaption { font-family: monospace; color: #606060; }\n"
-         "</style>\n</head>\n<body>\n<h1>quatcalc session</h1>\n" +
-         body + "</body>\n</html>\n";
+         "</style>\n</head>\n<body>\n<h1>" +
+         escaped(title) + "</h1>\n" + body + "</body>\n</html>\n";
 }
 
 class PrintPainter : public lang::Painter {
@@ -294,7 +412,9 @@ class PrintPainter : public lang::Painter {
     }
     return {};
   }
-  std::string page(const lang::Session& session) const override { return page_of(session); }
+  std::string page(const lang::Session& session, const std::string& title) const override {
+    return page_of(session, title);
+  }
 };
 
 }  // namespace

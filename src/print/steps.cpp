@@ -239,13 +239,12 @@ std::string value_text(const lang::Value& v, const Style& style) {
   return format_value(v, one_line);
 }
 
-// "12 more steps not shown", for a statement past StatementTrace::k_max_steps.
+}  // namespace
+
 std::string omitted_text(std::size_t omitted) {
   std::string text = std::to_string(omitted);
   return text.append(omitted == 1 ? " more step not shown" : " more steps not shown");
 }
-
-}  // namespace
 
 std::string format_formula(std::string_view formula, Flavour flavour) {
   switch (flavour) {

@@ -26,6 +26,9 @@ std::string format_steps_latex(const lang::StatementTrace& trace, const Style& s
 // [{"formula": …, "value": {…}}, …], followed by , "steps_omitted": N when steps were left out.
 std::string format_steps_json(const lang::StatementTrace& trace, const Style& style);
 
+// "12 more steps not shown", for a statement past StatementTrace::k_max_steps.
+std::string omitted_text(std::size_t omitted);
+
 // "cost: 16 mul, 12 add" (\text{…} in LaTeX), no newline.
 std::string format_cost_text(const algebra::OpCounts& counts, Flavour flavour);
 // {"mul": 16, "add": 12, "div": 0, "sqrt": 0, "trig": 0}

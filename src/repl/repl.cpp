@@ -67,6 +67,7 @@ int session_loop(lang::Session& session, const Options& options, SignalScope& si
     SignalScope::Evaluating running;
     if (entry.find_first_not_of(" \t\r\n") != std::string::npos) ++entry_number;
     lang::run(session, source, parsed.statements, out);
+    lang::record_trailing_comments(session, source);  // an entry of comments alone is prose on the page
     return true;
   };
 

@@ -184,17 +184,107 @@ TEST_CASE("the transcript: each statement's input, values in the notation of the
   CHECK(t[1].items[0].settings.notation == qc::lang::Notation::pair);
   CHECK(t[3].items[0].settings.notation == qc::lang::Notation::sum);
   CHECK(t[4].items[0].kind == qc::lang::TranscriptItem::Kind::error);
-  CHECK(t[4].items[0].text == "5:1: error: the zero quaternion has no inverse");
+  CHECK(t[4].items[0].text == "test:5:1: error: the zero quaternion has no inverse");
   CHECK(t[5].items[0].kind == qc::lang::TranscriptItem::Kind::picture);
   std::string html = read(page);
   CHECK(html.find("alttext=\"(1/√2, (0, 0, 1/√2))\"") != std::string::npos);
   CHECK(html.find("alttext=\"1/√2 + 1/√2 k\"") != std::string::npos);
-  CHECK(html.find("<pre class=\"error\">5:1: error: the zero quaternion has no inverse</pre>") != std::string::npos);
+  // each entry numbered; the error with its source, line and column, as the terminal shows it
+  CHECK(html.find("<section class=\"entry\" id=\"entry-5\">\n<pre class=\"input\"><span class=\"number\">[5]</span> "
+                  "inv(0*i)</pre>\n<pre class=\"error\">test:5:1: error: the zero quaternion has no inverse</pre>") !=
+        std::string::npos);
   CHECK(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
   CHECK(html.find("<?xml") == std::string::npos);  // the picture inline, without its declaration
   CHECK(html.find("<script") == std::string::npos);
   d.run(":export page.txt");
   CHECK(d.errors == std::vector<std::string>{"1:9: error: the page's file name must end in .html"});
+}
+
+TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps, counts, numbered entries",
+          "[draw][export]") {
+  Drawing d;
+  std::string page = work("lesson-page.html");
+  qc::test::Capture c(d.session);
+  qc::lang::run(d.session,
+                std::make_shared<const qc::diag::Source>(
+                    "lesson.qc", "## Rotating a point\n# The axis and the angle\n# of the rotation.\n"
+                                 "v = [1, 0, 0]   # the x axis\n:steps on\nnorm(3i + 4j)     # expect: 5\n"
+                                 "# step:   9. ‖q‖ = √(a² + ⟨v, v⟩) = 5\n:cost on\ni * j\ninv(0*i)\n# the end\n:export " +
+                                     page),
+                c);
+  CHECK(c.texts == "wrote " + page + " (6 statements)\n");
+  std::string html = read(page);
+  // the first heading is the title, and not repeated under it
+  CHECK(between(html, "<title>", "</title>") == "Rotating a point");
+  CHECK(between(html, "<h1>", "</h1>") == "Rotating a point");
+  CHECK(html.find("<h2>") == std::string::npos);
+  // the comment lines of a paragraph joined; the runner's notes (expect, step) left out
+  CHECK(html.find("<p class=\"prose\">The axis and the angle of the rotation.</p>\n<section class=\"entry\" "
+                  "id=\"entry-1\">\n<pre class=\"input\"><span class=\"number\">[1]</span> v = [1, 0, 0]</pre>\n"
+                  "<p class=\"remark\">the x axis</p>") != std::string::npos);
+  CHECK(html.find("expect") == std::string::npos);
+  CHECK(html.find("<p class=\"prose\">the end</p>\n</body>") != std::string::npos);
+  // ‖3i + 4j‖² = 9 + 16 = 25, ‖3i + 4j‖ = 5: the last two of its nine steps, numbered, then the value
+  CHECK(html.find("<li><span class=\"number\">8.</span> <span class=\"formula\">‖q‖² = a² + ⟨v, v⟩</span> = "
+                  "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"25\"><mn>25</mn>"
+                  "</math></li>\n<li><span class=\"number\">9.</span> <span class=\"formula\">‖q‖ = √(a² + ⟨v, v⟩)"
+                  "</span> = <math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"5\">"
+                  "<mn>5</mn></math></li>\n</ol>\n<div class=\"result\"><math xmlns=\"http://www.w3.org/1998/Math/"
+                  "MathML\" display=\"block\" alttext=\"5\"><mn>5</mn></math></div>") != std::string::npos);
+  // i j = k, then its count after the value: a product of quaternions is 16 mul, 12 add
+  CHECK(html.find("<span class=\"formula\">i j (multiplication table)</span>") != std::string::npos);
+  CHECK(html.find("alttext=\"(0, (0, 0, 1))\"><mrow><mo>(</mo><mn>0</mn><mo>,</mo><mrow><mo>(</mo><mn>0</mn><mo>,"
+                  "</mo><mn>0</mn><mo>,</mo><mn>1</mn><mo>)</mo></mrow><mo>)</mo></mrow></math></div>\n<p class=\"cost\">"
+                  "cost: 16 mul, 12 add</p>\n</section>") != std::string::npos);
+  CHECK(html.find("<pre class=\"error\">lesson.qc:10:1: error: the zero quaternion has no inverse</pre>") !=
+        std::string::npos);
+  // math fonts by name, then the generic family; an entry kept with its result in print
+  CHECK(html.find("math, .formula { font-family: \"STIX Two Math\", \"Latin Modern Math\"") != std::string::npos);
+  CHECK(html.find(", math; }") != std::string::npos);
+  CHECK(html.find("section.entry { break-inside: avoid;") != std::string::npos);
+}
+
+TEST_CASE(":export FILE \"TITLE\": the title asked for; one statement is \"1 statement\"", "[draw][export]") {
+  Drawing d;
+  std::string page = work("titled.html");
+  qc::test::Capture c(d.session);
+  qc::lang::run(d.session,
+                std::make_shared<const qc::diag::Source>("t", "# Opening words\n1 + 1\n:export " + page +
+                                                                  " \"Quaternions,  week 3\""),
+                c);
+  CHECK(c.texts == "wrote " + page + " (1 statement)\n");
+  std::string html = read(page);
+  CHECK(between(html, "<title>", "</title>") == "Quaternions, week 3");  // the words joined by one space
+  CHECK(html.find("<p class=\"prose\">Opening words</p>") != std::string::npos);
+  // without a title or a heading, the comment the session opens with
+  d.run(":export " + page);
+  CHECK(between(read(page), "<title>", "</title>") == "Opening words");
+  qc::lang::Session plain;
+  plain.painter = &qc::print::painter();
+  eval_in(plain, "1\n:export " + page);
+  CHECK(between(read(page), "<title>", "</title>") == "quatcalc session");
+}
+
+TEST_CASE("a long formula on the page: inline pieces the line breaks between, never inside a fraction",
+          "[draw][export][mathml]") {
+  qc::lang::Session s;
+  qc::test::Capture c(s);
+  qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "sym a b\n__v = (a + b, [a - b, 1/(a + b), a * b])"), c);
+  qc::print::Style style;
+  std::vector<std::string> pieces = qc::print::format_mathml_lines(s.variables.at("__v"), style);
+  const std::string open = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"inline\">";
+  // cut before the + of a + b, after each comma; the rows open at a cut are closed and opened again
+  REQUIRE(pieces.size() == 6);
+  CHECK(pieces[0] == open + "<mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></math>");
+  CHECK(pieces[1] == open + "<mrow><mrow><mo form=\"infix\">+</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo></mrow></math>");
+  CHECK(pieces[2] == open + "<mrow><mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></mrow></math>");
+  CHECK(pieces[3] == open + "<mrow><mrow><mrow><mo form=\"infix\">−</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo>"
+                            "</mrow></mrow></math>");
+  // 1/(a + b) whole: no cut inside the fraction
+  CHECK(pieces[4] == open + "<mrow><mrow><mfrac><mn>1</mn><mrow><mi>a</mi><mo>+</mo><mi>b</mi></mrow></mfrac>"
+                            "<mo form=\"infix\">,</mo></mrow></mrow></math>");
+  CHECK(pieces[5] == open + "<mrow><mrow><mrow><mi>a</mi><mo>\u2062</mo><mi>b</mi></mrow><mo>)</mo></mrow><mo>)</mo>"
+                            "</mrow></math>");
 }
 
 TEST_CASE("JSON output (--format json): a statement that draws carries its file and its SVG", "[draw][cli]") {

@@ -159,8 +159,9 @@ const CommandSpec k_commands[] = {
      cmd_lesson},
     {"draw", "FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {}, 2,
      1 << 20, draw_command},
-    {"export", "FILE.html", "write the session so far (inputs, results, pictures) as one HTML page", {}, 1, 1,
-     export_command},
+    {"export", "FILE.html [\"TITLE\"]",
+     "write the session so far (comments, inputs, steps, results, pictures) as one HTML page", {}, 1,
+     1 << 20, export_command},
 };
 
 const char* k_syntax =

@@ -55,12 +55,15 @@ class Runner {
     }
   }
 
-  // The statement's entry in the transcript (for :export), unless the transcript is full.
+  // The statement's entry in the transcript (for :export), with the comments before it, unless
+  // the transcript is full.
   void record_input(const Stmt& stmt) {
     recording_ = session_.transcript.size() < max_transcript_entries;
     if (!recording_) return;
+    std::vector<std::string> prose = take_comments(session_, source_, stmt.span.begin);
     std::string text = source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin);
-    session_.transcript.push_back(TranscriptEntry{std::move(text), {}});
+    session_.transcript.push_back(TranscriptEntry{std::move(text), {}, std::move(prose), {}});
+    session_.comments_from = std::max(session_.comments_from, std::size_t{stmt.span.end});
   }
   void record(TranscriptItem item) {
     if (recording_ && !session_.transcript.empty()) session_.transcript.back().items.push_back(std::move(item));
@@ -76,8 +79,9 @@ class Runner {
     if (d.severity == diag::Severity::error) {
       diag::Location at = source.locate(d.span.begin);
       record(TranscriptItem{TranscriptItem::Kind::error, std::nullopt,
-                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {},
-                            session_.settings});
+                            source.name() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                                ": error: " + d.message,
+                            {}, session_.settings, {}});
     }
     const int line = source.locate(d.span.begin).line;
     if (&source != line_source_ || line != line_) {
@@ -99,8 +103,15 @@ class Runner {
     Value v = Evaluator(session_, source_).evaluate_statement(*s.expr);
     session_.ans = v;
     report_warnings(stmt.span);
-    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings});
+    record_trace();
+    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings, {}});
     out_.value(v);
+  }
+
+  // The statement's worked steps and counts, if it has some, for the page.
+  void record_trace() {
+    if (!session_.trace.empty())
+      record(TranscriptItem{TranscriptItem::Kind::trace, std::nullopt, {}, {}, session_.settings, session_.trace});
   }
 
   // A name the language owns cannot be rebound: constants, ans, built-in functions.
@@ -117,6 +128,7 @@ class Runner {
     session_.functions.erase(s.name);
     forget_symbol(session_, s.name);
     session_.variables.insert_or_assign(s.name, std::move(v));
+    record_trace();
     if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
 
@@ -190,6 +202,47 @@ class Runner {
 
 }  // namespace
 
+std::vector<std::string> take_comments(Session& session, const std::shared_ptr<const diag::Source>& source,
+                                       std::size_t upto) {
+  if (session.comments_source != source) {
+    session.comments_source = source;
+    session.comments_from = 0;
+  }
+  std::string_view text = source->text();
+  upto = std::min(upto, text.size());
+  std::size_t from = std::min(session.comments_from, upto);
+  session.comments_from = std::max(session.comments_from, upto);
+  std::vector<std::string> prose;
+  bool first_line = from > 0;  // the rest of the last statement's line: its remark
+  while (from < upto) {
+    std::size_t end = std::min(text.find('\n', from), upto);
+    std::string_view line = text.substr(from, end - from);
+    from = end + 1;
+    const bool same_line = first_line;
+    first_line = false;
+    std::size_t hash = line.find('#');
+    if (hash == std::string_view::npos) continue;
+    std::string_view comment = line.substr(hash + 1);
+    while (!comment.empty() && (comment.back() == '\r' || comment.back() == ' ' || comment.back() == '\t'))
+      comment.remove_suffix(1);
+    // the example runner's notes, which repeat what the statement prints
+    std::string_view words = comment.substr(std::min(comment.find_first_not_of(' '), comment.size()));
+    if (words.starts_with("expect") || words.starts_with("step:")) continue;
+    if (same_line && !session.transcript.empty()) {
+      session.transcript.back().remark = std::string(words);
+      continue;
+    }
+    prose.emplace_back(comment);
+  }
+  return prose;
+}
+
+void record_trailing_comments(Session& session, const std::shared_ptr<const diag::Source>& source) {
+  if (session.transcript.size() >= max_transcript_entries) return;
+  std::vector<std::string> prose = take_comments(session, source, source->text().size());
+  if (!prose.empty()) session.transcript.push_back(TranscriptEntry{{}, {}, std::move(prose), {}});
+}
+
 namespace {
 
 // Runs one statement; false when the run is to stop (:quit, output that cannot be written, or
@@ -205,6 +258,7 @@ bool step(Session& session, Runner& runner, Stmt& stmt, const Output& out) {
 RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out) {
   Runner runner(session, source, out);
   parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt, out); });
+  record_trailing_comments(session, source);
   return RunResult{runner.errors};
 }
 

@@ -51,4 +51,12 @@ RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Outp
 RunResult run(Session& session, std::shared_ptr<const diag::Source> source, std::vector<Stmt>& statements,
               Output& out);
 
+// The transcript's comments (session.hpp): those of `source` from where its last recorded
+// statement ended up to `upto`, as prose lines; a comment on that statement's own line becomes
+// its remark. record_trailing_comments records the rest of the source as an entry of prose alone
+// (run does at the end of its source; the REPL, a lesson, after theirs).
+std::vector<std::string> take_comments(Session& session, const std::shared_ptr<const diag::Source>& source,
+                                       std::size_t upto);
+void record_trailing_comments(Session& session, const std::shared_ptr<const diag::Source>& source);
+
 }  // namespace qc::lang

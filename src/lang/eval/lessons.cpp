@@ -113,6 +113,7 @@ RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
     if (session.interrupt != nullptr && session.interrupt->load()) break;
     if (i + 1 < parsed.statements.size() && session.lesson_pause && !session.lesson_pause()) break;
   }
+  record_trailing_comments(session, source);
   return total;
 }
 

@@ -44,8 +44,9 @@ class Painter {
   // The SVG of a figure, its labels in the session's notation. Throws number::NumberError for a
   // value that cannot be drawn (the zero quaternion).
   virtual std::string svg(const Figure& figure, const Session& session) const = 0;
-  // The :export page of the session's transcript: one HTML document.
-  virtual std::string page(const Session& session) const = 0;
+  // The :export page of the session's transcript: one HTML document, titled `title` (empty: the
+  // transcript's first heading, or "quatcalc session").
+  virtual std::string page(const Session& session, const std::string& title) const = 0;
 };
 
 // The figure draw(args…) asks for: strings are the file (ending in .svg) or options
@@ -53,7 +54,7 @@ class Painter {
 // throws number::NumberError.
 Figure figure_of(std::span<const Value> args);
 class Output;
-// :draw FILE.svg EXPRESSION and :export FILE.html (the rows are in commands.cpp's table).
+// :draw FILE.svg EXPRESSION and :export FILE.html ["TITLE"] (the rows are in commands.cpp's table).
 void draw_command(Session& session, const std::vector<std::string>& args, Output& out);
 void export_command(Session& session, const std::vector<std::string>& args, Output& out);
 

@@ -1,5 +1,6 @@
 // The Pictures library (draw, drawpath) and the :draw and :export commands, with what
 // they share (figure_of, paint). The drawing itself is the session's Painter's (picture.hpp).
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -141,7 +142,7 @@ Value paint(Session& session, const Figure& figure) {
   }
   if (!session.transcript.empty())
     session.transcript.back().items.push_back(
-        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
+        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings, {}});
   session.pictures.push_back(Picture{figure.path, std::move(svg)});
   return Text{figure.path};
 }
@@ -175,10 +176,17 @@ void export_command(Session& session, const std::vector<std::string>& args, Outp
   if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
     throw CommandError("the page's file name must end in .html", 0);
   if (session.painter == nullptr) throw CommandError("pages cannot be written here", -1);
-  // the :export statement itself is no part of the page
-  if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export"))
-    session.transcript.pop_back();
-  std::string page = session.painter->page(session);
+  // the :export statement itself is no part of the page (the comments before it are)
+  if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export")) {
+    TranscriptEntry& e = session.transcript.back();
+    if (e.prose.empty()) session.transcript.pop_back();
+    else e = TranscriptEntry{{}, {}, std::move(e.prose), {}};
+  }
+  // the title is the rest of the line, its words joined again, without its quotes
+  std::string title;
+  for (std::size_t i = 1; i < args.size(); ++i) title += (i > 1 ? " " : "") + args[i];
+  if (title.size() >= 2 && title.front() == '"' && title.back() == '"') title = title.substr(1, title.size() - 2);
+  std::string page = session.painter->page(session, title);
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (file) file.write(page.data(), static_cast<std::streamsize>(page.size()));
   if (file) file.close();
@@ -186,7 +194,10 @@ void export_command(Session& session, const std::vector<std::string>& args, Outp
     const int error = errno;
     throw CommandError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"), 0);
   }
-  out.text("wrote " + path + " (" + std::to_string(session.transcript.size()) + " statements)\n");
+  const auto statements = static_cast<std::size_t>(std::count_if(
+      session.transcript.begin(), session.transcript.end(), [](const TranscriptEntry& e) { return !e.input.empty(); }));
+  out.text("wrote " + path + " (" + std::to_string(statements) + (statements == 1 ? " statement" : " statements") +
+           ")\n");
 }
 
 }  // namespace qc::lang

@@ -31,20 +31,26 @@ struct Settings {
 };
 
 // The transcript keeps what a session did, statement by statement (its input, its values, its
-// pictures, its errors), for :export. An item is one kind of thing shown; a later kind (worked
-// steps, say) is one more enumerator and the page writer's case for it.
+// pictures, its errors, its worked steps and counts) and the comments around it, for :export.
+// An item is one kind of thing shown; a later kind is one more enumerator and the page writer's
+// case for it.
 struct TranscriptItem {
-  enum class Kind { value, picture, error };
+  enum class Kind { value, picture, error, trace };
   Kind kind = Kind::value;
   std::optional<Value> value;  // a value
   std::string text;            // a picture's SVG, an error's "L:C: error: message"
   std::string path;            // a picture's file
   Settings settings;           // a value's: the settings it was printed with (:notation may change later)
+  StatementTrace trace;        // a trace's worked steps and counts, shown before the value
 };
 
+// The comment lines before a statement, as the page shows them: a line `## words` is a heading,
+// the others prose; the notes of the example runner (`# expect…`, `# step:`) are left out.
 struct TranscriptEntry {
-  std::string input;  // the statement as typed
+  std::string input;                // the statement as typed; empty for comments alone (at the end)
   std::vector<TranscriptItem> items;
+  std::vector<std::string> prose;   // the comments before it, each without its first '#'
+  std::string remark;               // a comment on the statement's own line, after it
 };
 
 // At most this many statements are kept; later ones are not recorded (the page says so).
@@ -97,8 +103,11 @@ class Session {
   const Painter* painter = nullptr;
   // The pictures drawn in the current statement (cleared at its start), for --format json.
   std::vector<Picture> pictures;
-  // The session so far, a statement an entry, for :export.
+  // The session so far, a statement an entry, for :export; the comments of `comments_source` up to
+  // `comments_from` are in it.
   std::vector<TranscriptEntry> transcript;
+  std::shared_ptr<const diag::Source> comments_source;
+  std::size_t comments_from = 0;
 };
 
 }  // namespace qc::lang
