@@ -2,11 +2,12 @@
 quatcalc_unit_test(test_draw SOURCES test_geometry.cpp LIBS quatcalc_draw)
 
 # Browser tests: headless Chromium renders what quatcalc draws, the test reads the PNG's pixels;
-# xmllint validates each SVG and the page. scripts/install-deps installs both (chromium,
-# libxml2-utils); without them the tests fail, saying so. Label "browser"; a few seconds each.
+# xmllint validates each SVG and the page; pdftotext reads the page's print. scripts/install-deps
+# installs them (chromium, libxml2-utils, poppler-utils); without them the tests fail, saying so. Label "browser"; a few seconds each.
 find_package(ZLIB REQUIRED)
 find_program(QUATCALC_CHROMIUM_PROGRAM chromium)
 find_program(QUATCALC_XMLLINT_PROGRAM xmllint)
+find_program(QUATCALC_PDFTOTEXT_PROGRAM pdftotext)
 set(chromium "${QUATCALC_CHROMIUM_PROGRAM}")
 set(xmllint "${QUATCALC_XMLLINT_PROGRAM}")
 if(NOT QUATCALC_CHROMIUM_PROGRAM)
@@ -15,9 +16,14 @@ endif()
 if(NOT QUATCALC_XMLLINT_PROGRAM)
   set(xmllint "/usr/bin/xmllint")
 endif()
+set(pdftotext "${QUATCALC_PDFTOTEXT_PROGRAM}")
+if(NOT QUATCALC_PDFTOTEXT_PROGRAM)
+  set(pdftotext "/usr/bin/pdftotext")  # poppler-utils; missing: the print test fails at it
+endif()
 add_executable(test_browser test_browser.cpp png.cpp)
 target_link_libraries(test_browser PRIVATE quatcalc_catch_main quatcalc_test_support ZLIB::ZLIB)
 target_compile_definitions(test_browser PRIVATE QUATCALC_CHROMIUM="${chromium}" QUATCALC_XMLLINT="${xmllint}"
+                           QUATCALC_PDFTOTEXT="${pdftotext}"
                            QUATCALC_BROWSER_DIR="${CMAKE_CURRENT_BINARY_DIR}/browser")
 add_dependencies(test_browser quatcalc)
 catch_discover_tests(test_browser TEST_PREFIX "browser: " PROPERTIES TIMEOUT 90 LABELS browser)

@@ -326,3 +326,78 @@ TEST_CASE("the :export page in Chromium: each result as MathML, the picture inli
   CHECK(blues > 100);
   CHECK(dark > 500);
 }
+
+TEST_CASE("the :export page in Chromium: a long symbolic product wraps within the page's width", "[browser]") {
+  std::string page = work("long.html");
+  // p q p of two symbolic quaternions: four components of about a hundred characters each
+  quatcalc("sym p q : quaternion\np*q*p\n:export " + page);
+  valid_xml(page);
+  const int width = 480;
+  Image img = screenshot(page, width, 900);
+  // the body's padding is 1em = 16 px each side: nothing dark right of x = 464 (one line of the
+  // product, set in one piece, runs on far past the window's right edge)
+  std::size_t right = 0;
+  std::vector<int> rows;  // the rows with dark pixels, under the input line
+  for (int y = 0; y < img.height; ++y) {
+    bool any = false;
+    for (int x = 0; x < img.width; ++x) {
+      Rgb c = img.at(x, y);
+      bool dark = c.r < 100 && c.g < 100 && c.b < 100;
+      if (dark && x >= width - 14) ++right;
+      any = any || dark;
+    }
+    if (any) rows.push_back(y);
+  }
+  CHECK(right == 0);
+  // and all of it is there, on many lines: dark rows spread over more than 6 lines of 20 px
+  REQUIRE(!rows.empty());
+  CHECK(rows.back() - rows.front() > 6 * 20);
+  CHECK(rows.back() < img.height - 20);  // it ends on the screen
+}
+
+TEST_CASE("the :export page in print: Example 1 under --steps, every worked step in the PDF", "[browser]") {
+  std::string page = work("example-1.html"), pdf = work("example-1.pdf");
+  const std::string example = qc::test::source_dir() + "/examples/document-example-1.qc";
+  qc::test::Completed run =
+      qc::test::run_process(qc::test::quatcalc_path(), {"--steps", "--export", page, example}, {}, {"NO_COLOR=1"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  valid_xml(page);
+  std::filesystem::remove(pdf);
+  auto args = chromium_flags(pdf);
+  args.push_back("--no-pdf-header-footer");
+  args.push_back("--print-to-pdf=" + pdf);
+  args.push_back("file://" + page);
+  qc::test::Completed print = qc::test::run_process(QUATCALC_CHROMIUM, args, {}, {}, 60);
+  INFO(print.err);
+  REQUIRE(std::filesystem::exists(pdf));
+  qc::test::Completed text = qc::test::run_process(QUATCALC_PDFTOTEXT, {"-enc", "UTF-8", pdf, "-"});
+  INFO(text.err);
+  REQUIRE(text.status == 0);
+  // pdftotext's lines as one run of words
+  auto words = [](std::string_view s) {
+    std::string out;
+    std::istringstream in{std::string(s)};
+    for (std::string w; in >> w;) out += (out.empty() ? "" : " ") + w;
+    return out;
+  };
+  const std::string printed = words(text.out);
+  // the steps the example's "# step:" notes write, by hand, as the lecture has them: each one's
+  // formula (the text before its value) is printed, and so is its number
+  std::ifstream in(example);
+  std::size_t steps = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("# step:");
+    if (at == std::string::npos) continue;
+    std::string step = words(line.substr(at + 7));  // "2. s v = (s v₁, s v₂, s v₃) = (1/2, 0, 1/2)"
+    const std::string number = step.substr(0, step.find(' '));
+    const std::string formula = step.substr(number.size() + 1, step.rfind(" = ") - number.size() - 1);
+    INFO(step);
+    CHECK(printed.find(formula) != std::string::npos);
+    CHECK(printed.find(number) != std::string::npos);
+    ++steps;
+  }
+  CHECK(steps > 30);
+  // the comments are prose, and a long line of the lecture's is all there
+  CHECK(printed.find("Every step prints as the document has it.") != std::string::npos);
+}
