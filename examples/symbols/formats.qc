@@ -18,9 +18,9 @@ inv(q)                          # expect: (q0, (-q1, -q2, -q3))
 F(trans(T), point(x))           # expect: (1, 0, 0, x + T)
 conj((a, v, ae, ve))            # expect: (a, -v, -ae, ve)
 :format latex
-(a, v)*(b, u)                   # expect: \left(a b - v_{1} u_{1} - v_{2} u_{2} - v_{3} u_{3}, \left(a u_{1} + b v_{1} + v_{2} u_{3} - v_{3} u_{2}, a u_{2} + b v_{2} - v_{1} u_{3} + v_{3} u_{1}, a u_{3} + b v_{3} + v_{1} u_{2} - v_{2} u_{1}\right)\right)
+(a, v)*(b, u)                   # expect: \begin{aligned}&\bigl(a b - v_{1} u_{1} - v_{2} u_{2} - v_{3} u_{3}, \\ &\kern0.5em \bigl(a u_{1} + b v_{1} + v_{2} u_{3} - v_{3} u_{2}, \\ &\kern1em a u_{2} + b v_{2} - v_{1} u_{3} + v_{3} u_{1}, \\ &\kern1em a u_{3} + b v_{3} + v_{1} u_{2} - v_{2} u_{1}\bigr)\bigr)\end{aligned}
 (a, v)*(b, u) - (b, u)*(a, v)   # expect: \left(0, \left(2 \left(v_{2} u_{3} - v_{3} u_{2}\right), 2 \left(v_{3} u_{1} - v_{1} u_{3}\right), 2 \left(v_{1} u_{2} - v_{2} u_{1}\right)\right)\right)
-matrix(q)                       # expect: \begin{pmatrix}1 - 2 \left(q_{2}^{2} + q_{3}^{2}\right) & 2 \left(q_{1} q_{2} - q_{0} q_{3}\right) & 2 \left(q_{0} q_{2} + q_{1} q_{3}\right) \\ 2 \left(q_{0} q_{3} + q_{1} q_{2}\right) & 1 - 2 \left(q_{1}^{2} + q_{3}^{2}\right) & 2 \left(q_{2} q_{3} - q_{0} q_{1}\right) \\ 2 \left(q_{1} q_{3} - q_{0} q_{2}\right) & 2 \left(q_{0} q_{1} + q_{2} q_{3}\right) & 1 - 2 \left(q_{1}^{2} + q_{2}^{2}\right)\end{pmatrix}
+matrix(q)                       # expect: \begin{pmatrix}1 - 2 \left(q_{2}^{2} + q_{3}^{2}\right) & 2 \left(q_{1} q_{2} - q_{0} q_{3}\right) & 2 \left(q_{0} q_{2} + q_{1} q_{3}\right) \\[3pt] 2 \left(q_{0} q_{3} + q_{1} q_{2}\right) & 1 - 2 \left(q_{1}^{2} + q_{3}^{2}\right) & 2 \left(q_{2} q_{3} - q_{0} q_{1}\right) \\[3pt] 2 \left(q_{1} q_{3} - q_{0} q_{2}\right) & 2 \left(q_{0} q_{1} + q_{2} q_{3}\right) & 1 - 2 \left(q_{1}^{2} + q_{2}^{2}\right)\end{pmatrix}
 F(trans(T), point(x))           # expect: \left(1, 0, 0, x + T\right)
 conj((a, v, ae, ve))            # expect: \left(a, -v, -\mathit{ae}, \mathit{ve}\right)
 :format json

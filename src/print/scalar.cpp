@@ -158,6 +158,11 @@ class Writer {
   std::string symbol(const Form& f) {
     std::string base, digits;
     split_name(f, base, digits);
+    // the dual part's aε, qε₁ as the lecture writes them: a_ε, q_{ε,1} (aε would read as a product)
+    if (latex() && base.size() > std::string_view("ε").size() && std::string_view(base).ends_with("ε")) {
+      base.erase(base.size() - std::string_view("ε").size());
+      return spelt(base, true) + "_{\\varepsilon" + (digits.empty() ? "" : "," + digits) + "}";
+    }
     if (latex()) return spelt(base, true) + (digits.empty() ? "" : "_{" + digits + "}");
     if (ascii()) return spelt(base, false) + digits;
     std::string out = base;

@@ -81,7 +81,7 @@ class ValueWriter {
         // (axis: (0, 0, 1), angle: π/2, …): each field written as a value of its own
         std::string fields;
         for (const lang::Field& f : std::get<lang::Record>(v).fields)
-          fields += (fields.empty() ? "" : ", ") + field_name(f.name) + ": " + value(f.value);
+          fields += (fields.empty() ? "" : ", ") + field_name(f.name) + value(f.value);
         return open() + fields + close();
       }
     }
@@ -105,9 +105,10 @@ class ValueWriter {
   }
   std::string scalar(const Number& x) const { return text(form(x)); }
 
-  // A record's field name: upright text in LaTeX, not a product of italic variables.
+  // A record's field name and its colon: upright text in LaTeX, not a product of italic variables
+  // and a relation (a colon in math is spaced as one).
   std::string field_name(const std::string& name) const {
-    return style_.flavour == Flavour::latex ? "\\text{" + latex_text(name) + "}" : name;
+    return style_.flavour == Flavour::latex ? "\\text{" + latex_text(name) + ": }" : name + ": ";
   }
 
   // Text inside \text{…}: LaTeX's special characters escaped.
@@ -158,8 +159,9 @@ class ValueWriter {
     if (!wraps(line)) return line;
     return tall_triple(f, 0, 1);
   }
+  // LaTeX is measured in its source, about twice the width it sets in (\left( is one glyph)
   bool wraps(const std::string& line) const {
-    return style_.wrap && width(line) > k_wrap_width && style_.flavour != Flavour::latex;
+    return style_.wrap && width(line) > (style_.flavour == Flavour::latex ? 2 * k_wrap_width : k_wrap_width);
   }
   // (x,\n y,\n z) with the components under each other, `indent` columns in
   std::string tall_triple(const std::vector<number::Form>& f, std::size_t i, std::size_t indent) const {
@@ -175,16 +177,22 @@ class ValueWriter {
     return forms({&q.scalar(), &v(0), &v(1), &v(2)});
   }
 
+  // A matrix's entry in LaTeX: its fractions at full size (\dfrac), not shrunk to a script's.
+  static std::string displayed_fractions(std::string cell) {
+    for (std::size_t p = 0; (p = cell.find("\\frac{", p)) != std::string::npos; p += 7) cell.replace(p, 5, "\\dfrac");
+    return cell;
+  }
+
   // By rows, one a line, as it is typed: [[a, b, c],\n [d, e, f],\n [g, h, i]]; LaTeX as a pmatrix.
   std::string matrix(const lang::Matrix& m) {
     bool latex = style_.flavour == Flavour::latex;
     std::string out = latex ? "\\begin{pmatrix}" : "[";
     for (Eigen::Index r = 0; r < m.rows(); ++r) {
-      if (r > 0) out += latex ? " \\\\ " : ",\n ";
+      if (r > 0) out += latex ? " \\\\[3pt] " : ",\n ";
       if (!latex) out += "[";
       for (Eigen::Index c = 0; c < m.cols(); ++c) {
         if (c > 0) out += latex ? " & " : ", ";
-        out += scalar(m(r, c));
+        out += latex ? displayed_fractions(scalar(m(r, c))) : scalar(m(r, c));
       }
       if (!latex) out += "]";
     }
@@ -339,7 +347,44 @@ Style style_for(const lang::Settings& settings) {
   return s;
 }
 
-std::string format_value(const lang::Value& value, const Style& style) { return ValueWriter(style).value(value); }
+namespace {
+
+// A LaTeX value the writer broke into lines (a long tuple, one component a line): one aligned
+// block, a row a line, its indent a kern. A bracket \left( … \right) cannot span rows, so one
+// whose partner is on another line is written \bigl( … \bigr).
+std::string latex_lines(const std::string& text) {
+  std::string out = "\\begin{aligned}";
+  std::size_t from = 0;
+  for (int row = 0; from <= text.size(); ++row) {
+    std::size_t end = std::min(text.find('\n', from), text.size());
+    std::string line = text.substr(from, end - from);
+    from = end + 1;
+    std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+    line.erase(0, indent);
+    std::vector<std::size_t> open;  // the \left( not closed on this line yet
+    for (std::size_t p = 0; p < line.size(); ++p) {
+      if (line.compare(p, 6, "\\left(") == 0) {
+        open.push_back(p);
+      } else if (line.compare(p, 7, "\\right)") == 0) {
+        if (!open.empty()) open.pop_back();
+        else line.replace(p, 7, "\\bigr)");
+      }
+    }
+    for (auto p = open.rbegin(); p != open.rend(); ++p) line.replace(*p, 6, "\\bigl(");
+    out += row > 0 ? " \\\\ &" : "&";
+    if (indent > 0) out += "\\kern" + std::to_string(indent / 2) + (indent % 2 ? ".5em " : "em ");
+    out += line;
+  }
+  return out + "\\end{aligned}";
+}
+
+}  // namespace
+
+std::string format_value(const lang::Value& value, const Style& style) {
+  std::string text = ValueWriter(style).value(value);
+  if (style.flavour == Flavour::latex && text.find('\n') != std::string::npos) return latex_lines(text);
+  return text;
+}
 
 std::string json_string(std::string_view text) {
   std::string out = "\"";

@@ -190,12 +190,33 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
 
 TEST_CASE("LaTeX: record fields and strings are upright text, and a rounded sum is marked once", "[cli]") {
   auto r = quatcalc({"--format", "latex", "-e", "screw(trans([0, 0, 1])); \"Z_Y\""});
+  // the colon inside the text: in math it would be spaced as a relation
   CHECK(r.out ==
-        "\\left(\\text{axis}: \\left(0, 0, 1\\right), \\text{angle}: 0, \\text{displacement}: 1, "
-        "\\text{moment}: \\left(0, 0, 0\\right)\\right)\n"
+        "\\left(\\text{axis: }\\left(0, 0, 1\\right), \\text{angle: }0, \\text{displacement: }1, "
+        "\\text{moment: }\\left(0, 0, 0\\right)\\right)\n"
         "\\text{Z\\_Y}\n");
   r = quatcalc({"--format", "latex", "--notation", "sum", "-e", "approx(1/4 + k/2); 1/3 + √2 i"});
   CHECK(r.out == "\\approx 0.25 + 0.5 k\n\\frac{1}{3} + \\sqrt{2} i\n");
+}
+
+TEST_CASE("LaTeX a class can read: a_ε, full-size fractions in a matrix, a long result in rows", "[cli]") {
+  // the dual part's components as the lecture writes them, a_ε: not the product a ε
+  auto r = quatcalc({"--format", "latex", "-e", "sym a : dual; dual(a)"});
+  CHECK(r.out == "\\left(a_{\\varepsilon,0}, \\left(a_{\\varepsilon,1}, a_{\\varepsilon,2}, a_{\\varepsilon,3}\\right)\\right)\n");
+  // the rotation by π/3 about x: cos π/3 = 1/2, sin π/3 = √3/2
+  r = quatcalc({"--format", "latex", "-e", "matrix(rot([1, 0, 0], π/3))"});
+  CHECK(r.out == "\\begin{pmatrix}1 & 0 & 0 \\\\[3pt] 0 & \\dfrac{1}{2} & -\\dfrac{\\sqrt{3}}{2} \\\\[3pt] 0 & "
+                 "\\dfrac{\\sqrt{3}}{2} & \\dfrac{1}{2}\\end{pmatrix}\n");
+  // (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u): one row a component, brackets that span rows
+  // as \bigl( \bigr) (a \left( cannot), the vector's rows indented under its bracket
+  r = quatcalc({"--format", "latex", "-e", "sym a b; sym v u : vector; (a, v)*(b, u)"});
+  CHECK(r.out == "\\begin{aligned}&\\bigl(a b - v_{1} u_{1} - v_{2} u_{2} - v_{3} u_{3}, \\\\ "
+                 "&\\kern0.5em \\bigl(a u_{1} + b v_{1} + v_{2} u_{3} - v_{3} u_{2}, \\\\ "
+                 "&\\kern1em a u_{2} + b v_{2} - v_{1} u_{3} + v_{3} u_{1}, \\\\ "
+                 "&\\kern1em a u_{3} + b v_{3} + v_{1} u_{2} - v_{2} u_{1}\\bigr)\\bigr)\\end{aligned}\n");
+  // a short one stays one line
+  CHECK(quatcalc({"--format", "latex", "-e", "(1, [2, 3, 4])"}).out ==
+        "\\left(1, \\left(2, 3, 4\\right)\\right)\n");
 }
 
 TEST_CASE("an unreadable FILE is named with the system's reason", "[cli]") {

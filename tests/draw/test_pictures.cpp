@@ -209,7 +209,8 @@ TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps,
                 std::make_shared<const qc::diag::Source>(
                     "lesson.qc", "## Rotating a point\n# The axis and the angle\n# of the rotation.\n"
                                  "v = [1, 0, 0]   # the x axis\n:steps on\nnorm(3i + 4j)     # expect: 5\n"
-                                 "# step:   9. ‖q‖ = √(a² + ⟨v, v⟩) = 5\n:cost on\ni * j\ninv(0*i)\n# the end\n:export " +
+                                 "# step:   9. ‖q‖ = √(a² + ⟨v, v⟩) = 5\n:cost on\ni * j\ninv(0*i)\n# the end\n"
+                                 ":export " +
                                      page),
                 c);
   CHECK(c.texts == "wrote " + page + " (6 statements)\n");
@@ -234,7 +235,8 @@ TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps,
   // i j = k, then its count after the value: a product of quaternions is 16 mul, 12 add
   CHECK(html.find("<span class=\"formula\">i j (multiplication table)</span>") != std::string::npos);
   CHECK(html.find("alttext=\"(0, (0, 0, 1))\"><mrow><mo>(</mo><mn>0</mn><mo>,</mo><mrow><mo>(</mo><mn>0</mn><mo>,"
-                  "</mo><mn>0</mn><mo>,</mo><mn>1</mn><mo>)</mo></mrow><mo>)</mo></mrow></math></div>\n<p class=\"cost\">"
+                  "</mo><mn>0</mn><mo>,</mo><mn>1</mn><mo>)</mo></mrow><mo>)</mo></mrow></math></div>\n"
+                  "<p class=\"cost\">"
                   "cost: 16 mul, 12 add</p>\n</section>") != std::string::npos);
   CHECK(html.find("<pre class=\"error\">lesson.qc:10:1: error: the zero quaternion has no inverse</pre>") !=
         std::string::npos);
@@ -269,14 +271,16 @@ TEST_CASE("a long formula on the page: inline pieces the line breaks between, ne
           "[draw][export][mathml]") {
   qc::lang::Session s;
   qc::test::Capture c(s);
-  qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "sym a b\n__v = (a + b, [a - b, 1/(a + b), a * b])"), c);
+  qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "sym a b\n__v = (a + b, [a - b, 1/(a + b), a * b])"),
+                c);
   qc::print::Style style;
   std::vector<std::string> pieces = qc::print::format_mathml_lines(s.variables.at("__v"), style);
   const std::string open = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"inline\">";
   // cut before the + of a + b, after each comma; the rows open at a cut are closed and opened again
   REQUIRE(pieces.size() == 6);
   CHECK(pieces[0] == open + "<mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></math>");
-  CHECK(pieces[1] == open + "<mrow><mrow><mo form=\"infix\">+</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo></mrow></math>");
+  CHECK(pieces[1] ==
+        open + "<mrow><mrow><mo form=\"infix\">+</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo></mrow></math>");
   CHECK(pieces[2] == open + "<mrow><mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></mrow></math>");
   CHECK(pieces[3] == open + "<mrow><mrow><mrow><mo form=\"infix\">−</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo>"
                             "</mrow></mrow></math>");

@@ -119,3 +119,11 @@ f8(i)
 q⁻¹
 ‖q‖
 ⟨x, x⟩
+# LaTeX a class reads: a long result in rows, a_ε, fractions in a matrix, record fields as text
+sym a b
+sym v u : vector
+(a, v)*(b, u)
+sym p : dual
+p
+matrix(rot([1, 0, 0], π/3))
+screw(trans([0, 0, 1]) * rot([0, 0, 1], π/2))
