@@ -203,7 +203,8 @@ TEST_CASE("LaTeX a class can read: a_ε, full-size fractions in a matrix, a long
   // the dual part's components as the lecture writes them, a_ε: not the product a ε
   auto r = quatcalc({"--format", "latex", "-e", "sym a : dual; dual(a)"});
   CHECK(r.out ==
-        "\\left(a_{\\varepsilon,0}, \\left(a_{\\varepsilon,1}, a_{\\varepsilon,2}, a_{\\varepsilon,3}\\right)\\right)\n");
+        "\\left(a_{\\varepsilon,0}, \\left(a_{\\varepsilon,1}, a_{\\varepsilon,2}, "
+        "a_{\\varepsilon,3}\\right)\\right)\n");
   // the rotation by π/3 about x: cos π/3 = 1/2, sin π/3 = √3/2
   r = quatcalc({"--format", "latex", "-e", "matrix(rot([1, 0, 0], π/3))"});
   CHECK(r.out == "\\begin{pmatrix}1 & 0 & 0 \\\\[3pt] 0 & \\dfrac{1}{2} & -\\dfrac{\\sqrt{3}}{2} \\\\[3pt] 0 & "
