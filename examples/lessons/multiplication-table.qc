@@ -1,27 +1,38 @@
 # The multiplication table of 1, i, j, k, and why the order of a product matters
-# Hamilton (1843): i² = j² = k² = i j k = −1. Row times column, as on the lecture's slide 2.
-# step:   1. i i (multiplication table) = (-1, (0, 0, 0))
-i * i                        # expect: (-1, (0, 0, 0))
-# step:   1. j j (multiplication table) = (-1, (0, 0, 0))
-j * j                        # expect: (-1, (0, 0, 0))
-# step:   1. k k (multiplication table) = (-1, (0, 0, 0))
-k * k                        # expect: (-1, (0, 0, 0))
-# step:   1. i j (multiplication table) = (0, (0, 0, 1))
-i * j                        # expect: (0, (0, 0, 1))
-# step:   1. j k (multiplication table) = (0, (1, 0, 0))
-j * k                        # expect: (0, (1, 0, 0))
-# step:   1. k i (multiplication table) = (0, (0, 1, 0))
-k * i                        # expect: (0, (0, 1, 0))
+# Hamilton (1843): i² = j² = k² = i j k = −1. Row times column, as on the lecture's slide 2:
+#
+#      ×  │  1    i    j    k
+#    ─────┼────────────────────
+#      1  │  1    i    j    k
+#      i  │  i   −1    k   −j
+#      j  │  j   −k   −1    i
+#      k  │  k    j   −i   −1
+#
+# in sum notation, as the table writes them
+:notation sum
+# step:   1. i i (multiplication table) = -1
+i * i                        # expect: -1
+# step:   1. j j (multiplication table) = -1
+j * j                        # expect: -1
+# step:   1. k k (multiplication table) = -1
+k * k                        # expect: -1
+# step:   1. i j (multiplication table) = k
+i * j                        # expect: k
+# step:   1. j k (multiplication table) = i
+j * k                        # expect: i
+# step:   1. k i (multiplication table) = j
+k * i                        # expect: j
 # the other order gives the opposite sign: quaternions do not commute
-# step:   1. j i (multiplication table) = (0, (0, 0, -1))
-j * i                        # expect: (0, (0, 0, -1))
-# step:   1. k j (multiplication table) = (0, (-1, 0, 0))
-k * j                        # expect: (0, (-1, 0, 0))
-# step:   1. i k (multiplication table) = (0, (0, -1, 0))
-i * k                        # expect: (0, (0, -1, 0))
-# step:   1. i j (multiplication table) = (0, (0, 0, 1))
-# step:   2. k k (multiplication table) = (-1, (0, 0, 0))
-i * j * k                    # expect: (-1, (0, 0, 0))
+# step:   1. j i (multiplication table) = -k
+j * i                        # expect: -k
+# step:   1. k j (multiplication table) = -i
+k * j                        # expect: -i
+# step:   1. i k (multiplication table) = -j
+i * k                        # expect: -j
+# step:   1. i j (multiplication table) = k
+# step:   2. k k (multiplication table) = -1
+i * j * k                    # expect: -1
+:notation pair
 # two general quaternions in pair form: (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u)
 p = (1, [2, 3, 4])
 q = (5, [6, 7, 8])

@@ -80,26 +80,32 @@ T chosen(const lang::Choice<T> (&choices)[N], const std::string& name) {
 // Between the statements of a lesson on a terminal: a prompt, then a line from stdin (read byte by
 // byte, so that nothing typed ahead is taken from readline's buffer). "q" or the end of input
 // stops the lesson; so does Ctrl-C in the REPL (the session's interrupt flag, looked at every 0.1 s).
-bool wait_for_enter(const lang::Session& session) {
+std::optional<std::string> wait_for_enter(const lang::Session& session) {
   std::FILE* terminal = isatty(STDOUT_FILENO) != 0 ? stdout : stderr;
-  std::fputs("-- Enter: next statement, q: stop --", terminal);
+  std::fputs("-- Enter: next statement, q: stop, or a statement to run --", terminal);
   std::fflush(terminal);
   std::string line;
   for (;;) {
     // the REPL's SIGINT handler restarts reads, so Ctrl-C is seen through the flag it sets
-    if (session.interrupt != nullptr && session.interrupt->load()) return false;
+    if (session.interrupt != nullptr && session.interrupt->load()) return std::nullopt;
     pollfd input{STDIN_FILENO, POLLIN, 0};
     const int ready = ::poll(&input, 1, 100);
-    if (ready < 0 && errno != EINTR) return false;
+    if (ready < 0 && errno != EINTR) return std::nullopt;
     if (ready <= 0) continue;
     char c;
     const ssize_t n = ::read(STDIN_FILENO, &c, 1);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
+    if (n <= 0) return std::nullopt;
     if (c == '\n') break;
     line += c;
   }
-  return line.find('q') == std::string::npos;
+  // the prompt (and what was typed after it) is erased: the line above, the terminal echoed Enter
+  std::fputs("\033[1A\r\033[K", terminal);
+  std::fflush(terminal);
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+  line.erase(0, std::min(line.find_first_not_of(" \t"), line.size()));
+  if (line == "q") return std::nullopt;
+  return line;
 }
 
 // --export FILE.html: the page of the run, written as :export writes it (its title the first
@@ -159,7 +165,7 @@ void set_up(CLI::App& app, Options& opt) {
               added = app.add_option(o.names, opt.*field, o.help);
           },
           o.field);
-      if (!o.choices.empty()) added->check(CLI::IsMember(o.choices));
+      if (!o.choices.empty() && !o.or_file) added->check(CLI::IsMember(o.choices));
       if (o.max > o.min) added->check(CLI::Range(o.min, o.max));
       if (!o.choices.empty() || o.max > o.min || o.positional())
         added->option_text(o.value_text());
@@ -239,8 +245,23 @@ int run(int argc, char** argv) {
   // a lesson waits for Enter only where someone can press it
   if (stdin_terminal && !opt.interactive) session.lesson_pause = [&session] { return wait_for_enter(session); };
   if (!opt.lesson.empty()) {
-    // the option table's choices are the lessons' names, so CLI11 has refused any other
-    errors += lang::run_lesson(session, *lang::find_lesson(opt.lesson), out).errors;
+    // a built-in lesson's name, or a teacher's own FILE.qc
+    const lang::Lesson* lesson = lang::find_lesson(opt.lesson);
+    std::string text;
+    lang::Lesson own{opt.lesson, {}};
+    if (lesson == nullptr) {
+      if (!opt.lesson.ends_with(".qc")) {
+        std::cerr << "quatcalc: --lesson: " << lang::unknown_lesson(opt.lesson) << ", or a FILE.qc of your own\n";
+        return k_exit_usage;
+      }
+      if (std::optional<std::string> why = read_file(opt.lesson, text)) {
+        std::cerr << "quatcalc: cannot read '" << opt.lesson << "': " << *why << "\n";
+        return k_exit_usage;
+      }
+      own.text = text;
+      lesson = &own;
+    }
+    errors += lang::run_lesson(session, *lesson, out).errors;
     if (out.failed()) return k_exit_usage;
     if (!opt.export_page.empty() && !export_run(session, opt.export_page)) return k_exit_usage;
     return written(errors > 0 ? 1 : 0);

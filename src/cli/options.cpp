@@ -35,7 +35,7 @@ std::string OptionSpec::value_text() const {
   if (!choices.empty()) {
     std::string out;
     for (const std::string& c : choices) out += (out.empty() ? "" : "|") + c;
-    return out;
+    return or_file ? out + "|FILE.qc" : out;
   }
   if (max > min) return value_name + " (" + std::to_string(min) + " to " + std::to_string(max) + ")";
   return value_name;
@@ -82,9 +82,10 @@ const std::vector<OptionSpec>& option_table() {
     row("--steps", &Options::steps, "show each statement's worked steps in the document's notation");
     row("--cost", &Options::cost, "show after each value the real operations its formulas used");
     {
-      OptionSpec& r =
-          row("--lesson", &Options::lesson, "run a lesson, waiting for Enter between statements on a terminal");
+      OptionSpec& r = row("--lesson", &Options::lesson,
+                          "run a lesson, or your own FILE.qc, waiting for Enter between statements on a terminal");
       for (std::string_view name : lang::lesson_names()) r.choices.emplace_back(name);
+      r.or_file = true;
     }
     row("--export", &Options::export_page,
         "after the run, write its page (comments, inputs, steps, results, pictures) to FILE.html, as :export")

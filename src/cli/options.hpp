@@ -53,6 +53,7 @@ struct OptionSpec {
   std::vector<std::string> choices;  // the words its value can be (checked, listed, completed)
   int min = 0, max = 0;              // an integer's range, when max > min
   bool hidden = false;               // parsed but left out of --help, the man page and completion
+  bool or_file = false;              // the choices are offered, and a FILE.qc is taken as well
   Completes completes = Completes::nothing;
 
   bool takes_value() const {

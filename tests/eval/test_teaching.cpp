@@ -210,12 +210,19 @@ TEST_CASE("lessons: built in, listed by :help lessons, each starting with its ti
   qc::lang::Session s;
   qc::test::Capture c(s);
   int pauses = 0;
-  s.lesson_pause = [&] { return ++pauses < 2; };  // Enter once, then stop
+  // Enter, then a statement typed (3 + 4), then stop
+  s.lesson_pause = [&]() -> std::optional<std::string> {
+    ++pauses;
+    if (pauses == 3) return std::nullopt;
+    return pauses == 2 ? "3 + 4" : "";
+  };
   qc::lang::RunResult r = qc::lang::run_lesson(s, *qc::lang::find_lesson("multiplication-table"), c);
   CHECK(r.errors == 0);
-  CHECK(pauses == 2);
-  CHECK(c.values == std::vector<std::string>{"(-1, (0, 0, 0))", "(-1, (0, 0, 0))"});
+  CHECK(pauses == 3);
+  // :notation sum, i i = -1, the typed 3 + 4, j j = -1
+  CHECK(c.values == std::vector<std::string>{"-1", "7", "-1"});
   CHECK(c.texts.find("> i * i\n") != std::string::npos);
+  CHECK(c.texts.find("> 3 + 4\n") != std::string::npos);
   CHECK(c.texts.find("# expect") == std::string::npos);
 }
 

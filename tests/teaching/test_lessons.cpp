@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "subprocess.hpp"
 #include "terminal.hpp"
@@ -15,7 +16,8 @@ using qc::test::Terminal;
 
 namespace {
 
-const std::string k_prompt = "-- Enter: next statement, q: stop --";
+const std::string k_prompt = "-- Enter: next statement, q: stop, or a statement to run --";
+const std::string k_erase = "\x1b[1A\r\x1b[K";  // the prompt's line, once answered
 
 }  // namespace
 
@@ -23,21 +25,36 @@ TEST_CASE("lessons: --lesson on a terminal waits for Enter between statements", 
   TempDir home;
   Terminal t(qc::test::quatcalc_path(), {"--lesson", "multiplication-table"}, home.path());
   t.expect("# The multiplication table of 1, i, j, k");
-  t.expect("> i * i\r\n(-1, (0, 0, 0))\r\n");
+  // the table, drawn
+  t.expect("#      i  │  i   −1    k   −j\r\n");
+  t.expect("> :notation sum\r\n");
+  t.expect(k_prompt);
+  t.send("\r");
+  t.expect(k_erase);
+  t.expect("> i * i\r\n-1\r\n");
   t.expect(k_prompt);
   // the program is blocked reading the Enter: the next statement has not been shown
   CHECK(t.unmatched().find("j * j") == std::string_view::npos);
   t.send("\r");
-  t.expect("> j * j\r\n(-1, (0, 0, 0))\r\n");
+  t.expect(k_erase);
+  t.expect("> j * j\r\n-1\r\n");
   t.expect(k_prompt);
   CHECK(t.unmatched().find("k * k") == std::string_view::npos);
+  // a statement typed at the pause runs (i j i = k i = j), shown as the lesson's are; then the
+  // lesson goes on
+  t.send("i * j * i\r");
+  t.expect(k_erase);
+  t.expect("> i * j * i\r\nj\r\n");
+  t.expect("> k * k\r\n-1\r\n");
+  t.expect(k_prompt);
   t.send("\r");
-  t.expect("> k * k\r\n(-1, (0, 0, 0))\r\n");
+  // in sum notation, i j = k as the table has it
+  t.expect("> i * j\r\nk\r\n");
   t.expect(k_prompt);
   // q stops the lesson, with status 0 (no statement failed)
   t.send("q\r");
   CHECK(t.wait_exit() == 0);
-  CHECK(t.screen().find("> i * j") == std::string::npos);
+  CHECK(t.screen().find("> j * k") == std::string::npos);
 }
 
 TEST_CASE("lessons: --lesson with stdin not a terminal runs straight through", "[teaching]") {
@@ -46,7 +63,8 @@ TEST_CASE("lessons: --lesson with stdin not a terminal runs straight through", "
   CHECK(r.err.empty());
   CHECK(r.out.find(k_prompt) == std::string::npos);
   CHECK(r.out.rfind("# The multiplication table", 0) == 0);
-  CHECK(r.out.find("> i * i\n(-1, (0, 0, 0))\n> j * j\n(-1, (0, 0, 0))\n") != std::string::npos);
+  CHECK(r.out.find("> i * i\n-1\n> j * j\n-1\n") != std::string::npos);
+  CHECK(r.out.find("> i * j\nk\n") != std::string::npos);
   // the last statement, 2 (v × u) with v × u = (2, 3, 4) × (6, 7, 8) = (−4, 8, −4)
   const std::string last = "> 2 * ([2, 3, 4] × [6, 7, 8])\n(-8, 16, -8)\n";
   REQUIRE(r.out.size() > last.size());
@@ -62,7 +80,8 @@ TEST_CASE("lessons: --lesson with stdin not a terminal runs straight through", "
   // an unknown lesson is a usage error that lists the lessons
   auto bad = run_process(qc::test::quatcalc_path(), {"--lesson", "nonsense"}, "", {"NO_COLOR=1"});
   CHECK(bad.status == 2);
-  CHECK(bad.err.find("quatcalc: --lesson: nonsense not in {advantages,double-cover,") == 0);
+  CHECK(bad.err.find("quatcalc: --lesson: no lesson 'nonsense'; the lessons are advantages, double-cover,") == 0);
+  CHECK(bad.err.find(", or a FILE.qc of your own\n") != std::string::npos);
 }
 
 TEST_CASE("lessons: :lesson in the REPL waits for Enter, and the session goes on after it", "[teaching][terminal]") {
@@ -126,4 +145,55 @@ TEST_CASE("output: --format ascii spells every step of every lesson in ASCII", "
     CHECK(r.out.find('?') == std::string::npos);  // no glyph without a spelling
   }
   CHECK(lessons >= 7);
+}
+
+TEST_CASE("lessons: a teacher's own FILE.qc by --lesson and :lesson, and :load FILE", "[teaching][terminal]") {
+  TempDir home;
+  const std::string lesson = home.path() + "/my-lecture.qc";
+  {
+    std::ofstream f(lesson);
+    f << "# My lecture\nq = rot([0, 0, 1], π/2)   # expect: nothing\nq * q\n";
+  }
+  // straight through with stdin not a terminal: q q = rot(z, π) = (0, (0, 0, 1))
+  auto r = run_process(qc::test::quatcalc_path(), {"--lesson", lesson}, "", {"NO_COLOR=1"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "# My lecture\n> q = rot([0, 0, 1], π/2)\n> q * q\n(0, (0, 0, 1))\n");
+  auto missing = run_process(qc::test::quatcalc_path(), {"--lesson", home.path() + "/none.qc"}, "", {"NO_COLOR=1"});
+  CHECK(missing.status == 2);
+  CHECK(missing.err == "quatcalc: cannot read '" + home.path() + "/none.qc': No such file or directory\n");
+  // in the REPL: :lesson FILE waits for Enter; :load FILE runs it as a script, its names stay
+  const std::string defs = home.path() + "/defs.qc";
+  {
+    std::ofstream f(defs);
+    f << "# definitions\nh = (1, [1, 1, 1]) / 2\nf(x) = x * x\n";
+  }
+  Terminal t(qc::test::quatcalc_path(), {}, home.path());
+  t.expect("> ");
+  t.send(":lesson " + lesson + "\r");
+  t.expect("> q = rot([0, 0, 1], π/2)\r\n");
+  t.expect(k_prompt);
+  t.send("\r");
+  t.expect("> q * q\r\n(0, (0, 0, 1))\r\n");
+  t.expect("> ");
+  t.send(":load " + defs + "\r");
+  t.expect("> ");
+  // h = (1 + i + j + k)/2: h² = (1/4)(1 − 3, 2(1, 1, 1)) = (−1/2, (1/2, 1/2, 1/2))
+  t.send("f(h)\r");
+  t.expect("(-1/2, (1/2, 1/2, 1/2))\r\n> ");
+  t.send(":load " + home.path() + "/none.qc\r");
+  t.expect("error: cannot read '" + home.path() + "/none.qc': No such file or directory");
+  t.send(":quit\r");
+  CHECK(t.wait_exit() == 0);
+}
+
+TEST_CASE("lessons: a file that loads itself stops at the nesting limit", "[teaching]") {
+  TempDir home;
+  const std::string self = home.path() + "/self.qc";
+  {
+    std::ofstream f(self);
+    f << ":load " << self << "\n";
+  }
+  auto r = run_process(qc::test::quatcalc_path(), {self}, "", {"NO_COLOR=1"});
+  CHECK(r.status == 1);
+  CHECK(r.err.find("error: files nest at most 16 deep (does '" + self + "' load itself?)") != std::string::npos);
 }

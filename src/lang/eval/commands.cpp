@@ -115,14 +115,46 @@ void cmd_cost(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.cost = chosen(k_switch, args[0]);
 }
 
+// The text of FILE for :load and :lesson FILE, within the nesting limit.
+std::string file_text(Session& s, const std::string& path) {
+  if (s.loading >= max_loading_depth)
+    throw CommandError("files nest at most " + std::to_string(max_loading_depth) + " deep (does '" + path +
+                           "' load itself?)",
+                       0);
+  std::string text;
+  if (std::optional<std::string> why = read_source_file(path, text))
+    throw CommandError("cannot read '" + path + "': " + *why, 0);
+  return text;
+}
+
+// A built-in lesson by name, or a teacher's own FILE.qc.
 void cmd_lesson(Session& s, const std::vector<std::string>& args, Output& out) {
   const Lesson* lesson = find_lesson(args[0]);
-  if (lesson == nullptr) throw CommandError(unknown_lesson(args[0]), 0);
+  std::string text;
+  Lesson own{args[0], {}};
+  if (lesson == nullptr) {
+    if (!args[0].ends_with(".qc")) throw CommandError(unknown_lesson(args[0]) + ", or a FILE.qc of your own", 0);
+    text = file_text(s, args[0]);
+    own.text = text;
+    lesson = &own;
+  }
+  ++s.loading;
   RunResult r = run_lesson(s, *lesson, out);
+  --s.loading;
   if (r.errors > 0)
     throw CommandError("the lesson '" + args[0] + "' had " + std::to_string(r.errors) + " error" +
                            (r.errors == 1 ? "" : "s"),
                        0);
+}
+
+// FILE run in the session as a script: its definitions stay.
+void cmd_load(Session& s, const std::vector<std::string>& args, Output& out) {
+  auto source = std::make_shared<const diag::Source>(args[0], file_text(s, args[0]));
+  ++s.loading;
+  RunResult r = run(s, source, out);
+  --s.loading;
+  if (r.errors > 0)
+    throw CommandError("'" + args[0] + "' had " + std::to_string(r.errors) + " error" + (r.errors == 1 ? "" : "s"), 0);
 }
 
 constexpr auto k_mode_values = names_of(k_modes);
@@ -155,8 +187,10 @@ const CommandSpec k_commands[] = {
      cmd_steps},
     {"cost", "", "show after each value the real operations its formulas used (mul, add, div, sqrt, trig)", k_on_off,
      1, 1, cmd_cost},
-    {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
-     cmd_lesson},
+    {"lesson", "NAME|FILE.qc",
+     "run a lesson (:help lessons) or your own FILE.qc statement by statement, Enter between them", lesson_names(), 1,
+     1, cmd_lesson},
+    {"load", "FILE", "run FILE in this session as a script: its variables and functions stay", {}, 1, 1, cmd_load},
     {"draw", "FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {}, 2,
      1 << 20, draw_command},
     {"export", "FILE.html [\"TITLE\"]",

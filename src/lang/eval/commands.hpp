@@ -37,6 +37,8 @@ struct CommandSpec {
   // A command of one argument with a name and values (:lesson NAME): the usage line names it, and
   // the values (too many to list there) are for Tab completion and the message of a wrong one.
   bool values_named() const { return !argument.empty() && max_args == 1 && !values.empty(); }
+  // An argument that may also be a FILE (:lesson NAME|FILE.qc): its values are offered, not required.
+  bool takes_file() const { return argument.find("FILE") != std::string_view::npos; }
 };
 
 std::span<const CommandSpec> commands();

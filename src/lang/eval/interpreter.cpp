@@ -159,7 +159,7 @@ class Runner {
       diag::Span at = n > c->max_args ? s.arg_spans[static_cast<std::size_t>(c->max_args)] : s.name_span;
       throw EvalError{source_, at, "usage: " + c->usage()};
     }
-    if (!c->values.empty() && n > 0 &&
+    if (!c->values.empty() && n > 0 && !c->takes_file() &&
         std::find(c->values.begin(), c->values.end(), s.args[0]) == c->values.end())
     {
       std::string choices;

@@ -2,6 +2,10 @@
 #include "lang/eval/lessons.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "lang/parser.hpp"
@@ -90,8 +94,21 @@ std::string shown_lines(std::string_view text) {
 
 }  // namespace
 
+std::optional<std::string> read_source_file(const std::string& path, std::string& text) {
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::string(errno != 0 ? std::strerror(errno) : "cannot be opened");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return std::string(errno != 0 ? std::strerror(errno) : "read error");
+  text = buffer.str();
+  return std::nullopt;
+}
+
 RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
-  auto source = std::make_shared<const diag::Source>(std::string(lesson.name) + ".qc", without_notes(lesson.text));
+  std::string name(lesson.name);
+  if (!name.ends_with(".qc")) name += ".qc";  // a built-in lesson's name, not a teacher's FILE.qc
+  auto source = std::make_shared<const diag::Source>(std::move(name), without_notes(lesson.text));
   ParseResult parsed = parse(*source);
   std::string_view text = source->text();
   RunResult total;
@@ -111,7 +128,17 @@ RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
     total.errors += run(session, source, one, out).errors;
     if (session.quit_requested || out.failed()) break;
     if (session.interrupt != nullptr && session.interrupt->load()) break;
-    if (i + 1 < parsed.statements.size() && session.lesson_pause && !session.lesson_pause()) break;
+    if (i + 1 < parsed.statements.size() && session.lesson_pause) {
+      std::optional<std::string> typed = session.lesson_pause();
+      if (!typed) break;
+      if (!typed->empty()) {
+        // a question from the class, run in the lesson's session; the lesson's own text is next
+        out.text("> " + *typed + "\n");
+        auto asked = std::make_shared<const diag::Source>("<pause>", *typed);
+        total.errors += run(session, asked, out).errors;
+        if (session.quit_requested || out.failed()) break;
+      }
+    }
   }
   record_trailing_comments(session, source);
   return total;

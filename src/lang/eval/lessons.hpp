@@ -3,6 +3,7 @@
 // files at run time and :help lessons lists exactly what the tests run.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -29,7 +30,14 @@ std::string lessons_text();
 
 // Runs a lesson statement by statement, as a class sees it: the comments and the statement
 // (prefixed "> ", without its # expect: notes), then what it prints; between statements it calls
-// Session::lesson_pause when that is set, and stops when that returns false.
+// Session::lesson_pause when that is set: a line typed there runs as a statement of its own (shown
+// after "> " as the lesson's are), then the lesson goes on; nullopt stops it.
 RunResult run_lesson(Session& session, const Lesson& lesson, Output& out);
+
+// A teacher's own lesson or script, FILE.qc: its text, or the reason it cannot be read (for
+// --lesson FILE, :lesson FILE and :load FILE).
+std::optional<std::string> read_source_file(const std::string& path, std::string& text);
+// Files nest at most this deep (:load inside a loaded file, …).
+inline constexpr int max_loading_depth = 16;
 
 }  // namespace qc::lang

@@ -96,9 +96,13 @@ class Session {
   // while recording_steps > 0 (:steps on, or inside steps(expr)).
   StatementTrace trace;
   int recording_steps = 0;
-  // Called between the statements of a lesson (:lesson, --lesson): waits for Enter on a terminal;
-  // false ends the lesson (end of input, Ctrl-C). Unset: a lesson runs straight through.
-  std::function<bool()> lesson_pause;
+  // Called between the statements of a lesson (:lesson, --lesson): waits for a line on a terminal
+  // and returns it (empty: Enter alone, go on; other text is run as a statement before the lesson
+  // goes on); nullopt ends the lesson (q, end of input, Ctrl-C). Unset: a lesson runs straight
+  // through.
+  std::function<std::optional<std::string>()> lesson_pause;
+  // How deep :load and :lesson FILE are in each other (a file that loads itself stops at the limit).
+  int loading = 0;
   // What makes pictures and the :export page (set by the CLI; without one, draw is an error).
   const Painter* painter = nullptr;
   // The pictures drawn in the current statement (cleared at its start), for --format json.
