@@ -23,9 +23,12 @@ def install(argv):
     from jupyter_client.kernelspec import KernelSpecManager
 
     binary = os.path.abspath(args.binary) if args.binary else None
+    # the folder this package was imported from, so that the kernel finds it when Jupyter starts
+    # it with nothing set (installed from a checkout's kernel/, say)
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     with tempfile.TemporaryDirectory() as directory:
         with open(os.path.join(directory, "kernel.json"), "w", encoding="utf-8") as f:
-            f.write(kernel_json(sys.executable, binary))
+            f.write(kernel_json(sys.executable, binary, here))
         prefix = sys.prefix if args.sys_prefix else args.prefix
         path = KernelSpecManager().install_kernel_spec(
             directory, KERNEL_NAME, user=prefix is None, prefix=prefix

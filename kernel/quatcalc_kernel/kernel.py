@@ -9,7 +9,7 @@ import subprocess
 
 from ipykernel.kernelbase import Kernel
 
-from .replies import classify, error_content, named_bundle, value_bundle
+from .replies import classify, error_content, named_bundle, trace_bundle, value_bundle
 from .spec import BINARY_VARIABLE
 
 
@@ -112,11 +112,25 @@ class QuatcalcKernel(Kernel):
     def _stream(self, name, text):
         self.send_response(self.iopub_socket, "stream", {"name": name, "text": text})
 
+    def _flush_value(self, last):
+        """Sends the value held back: the cell's last value is its execute_result (Out[n])."""
+        if self._held is None:
+            return
+        data, self._held = self._held, None
+        if last:
+            self.send_response(self.iopub_socket, "execute_result",
+                               {"data": data, "metadata": {}, "execution_count": self.execution_count})
+        else:
+            self.send_response(self.iopub_socket, "display_data", {"data": data, "metadata": {}})
+
     def _show(self, kind, reply):
         """Sends one reply of a code request to the front end; returns its error content if it is
-        an error."""
-        if kind in ("value", "named"):
-            data = value_bundle(reply) if kind == "value" else named_bundle(reply)
+        an error. A value is held back until the next reply, so that the last one is the result."""
+        self._flush_value(False)
+        if kind == "value":
+            self._held = value_bundle(reply)
+        elif kind in ("named", "trace"):
+            data = named_bundle(reply) if kind == "named" else trace_bundle(reply)
             self.send_response(self.iopub_socket, "display_data", {"data": data, "metadata": {}})
         elif kind == "text":
             self._stream("stdout", reply["text"])
@@ -128,8 +142,11 @@ class QuatcalcKernel(Kernel):
             self._stream("stderr", reply.get("rendered") or f"{kind}: {reply[kind]}\n")
         return None
 
+    _held = None  # a value not sent yet (_show)
+
     def do_execute(self, code, silent, store_history=True, user_expressions=None, allow_stdin=False):
         errors = []
+        self._held = None
         try:
             for kind, reply in self._requests(code=code):
                 if kind != "done" and not silent:
@@ -150,6 +167,17 @@ class QuatcalcKernel(Kernel):
             self.send_response(self.iopub_socket, "error", content)
             errors.append(content)
             self.engine.start()
+        if not silent:
+            self._flush_value(True)
+        # :quit ends quatcalc: said now, and the next cell starts a fresh session
+        if ":quit" in code and self.engine.process is not None:
+            try:
+                self.engine.process.wait(timeout=0.2)
+            except subprocess.TimeoutExpired:
+                pass
+        if not self.engine.alive() and not silent:
+            self._stream("stderr", "quatcalc: the session ended (:quit); the next cell starts a new one, "
+                                   "without this one's variables\n")
         errors = [e for e in errors if e is not None]
         if errors:
             return {"status": "error", "execution_count": self.execution_count, **errors[0]}

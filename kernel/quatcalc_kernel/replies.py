@@ -3,8 +3,8 @@ they are tested apart from any process (tests/kernel/test_replies.py).
 
 A value object ({"type", "text", "latex", …}) becomes a display bundle: text/plain is its unicode
 text, text/latex its LaTeX between $ signs, image/svg+xml its "svg" when it is a drawing. Steps
-({"formula", "value"} each) and a cost object, when the value carries them, follow the value in
-both text/plain and text/latex. An error becomes Jupyter's (ename, evalue, traceback), the
+({"formula", "value"} each, the value an object of its own) come before the value, numbered as the
+terminal numbers them, and a cost object after it, in both text/plain and text/latex. An error becomes Jupyter's (ename, evalue, traceback), the
 traceback being the diagnostic as quatcalc prints it: NAME:L:C, the line, the caret.
 """
 
@@ -32,22 +32,59 @@ def _latex_text(text):
     return "".join(out)
 
 
+def _step_value(step, key):
+    """A step's value as text ("text") or LaTeX ("latex"); None for a heading (a function's call)."""
+    value = step.get("value")
+    if isinstance(value, dict):
+        return value.get(key, value.get("text"))
+    return None if value is None else str(value)
+
+
+def _step_lines(steps):
+    """The steps as the terminal shows them, numbered in order, a function's body indented."""
+    lines = []
+    for n, step in enumerate(steps, 1):
+        line = "  " + "   " * int(step.get("depth", 0)) + f"{n}. {step.get('formula', '')}"
+        value = _step_value(step, "text")
+        lines.append(line if value is None else f"{line} = {value}")
+    return lines
+
+
+def _step_rows(steps):
+    """The steps as LaTeX rows: a value's own LaTeX where the reply has it, else its text."""
+    rows = []
+    for n, s in enumerate(steps, 1):
+        value = s.get("value")
+        text = f"{n}. {s.get('formula', '')}"
+        if isinstance(value, dict) and "latex" in value:
+            rows.append(f"\\text{{{_latex_text(text)}}} = {value['latex']}")
+        else:
+            shown = _step_value(s, "text")
+            rows.append(f"\\text{{{_latex_text(text if shown is None else text + ' = ' + shown)}}}")
+    return rows
+
+
+def trace_bundle(reply):
+    """An assignment's steps and cost ({"name", "steps", "cost"}), which shows no value."""
+    steps = reply.get("steps") or []
+    cost = reply.get("cost")
+    plain = _step_lines(steps) + ([_cost_text(cost)] if cost is not None else [])
+    rows = _step_rows(steps) + ([f"\\text{{{_latex_text(_cost_text(cost))}}}"] if cost is not None else [])
+    return {"text/plain": "\n".join(plain), "text/latex": "$\\begin{array}{l}" + " \\\\ ".join(rows) + "\\end{array}$"}
+
+
 def value_bundle(reply):
-    """The MIME bundle of a value reply."""
-    plain = [reply.get("text", "")]
+    """The MIME bundle of a value reply: its steps first, numbered, then the value, then the cost."""
     latex = reply.get("latex")
     steps = reply.get("steps") or []
     cost = reply.get("cost")
-    for step in steps:
-        plain.append(f"  {step.get('formula', '')} = {step.get('value', '')}")
+    plain = _step_lines(steps) + [reply.get("text", "")]
     if cost is not None:
-        plain.append("  " + _cost_text(cost))
+        plain.append(_cost_text(cost))
     data = {"text/plain": "\n".join(plain)}
     if latex is not None:
         if steps or cost is not None:
-            rows = [latex] + [
-                f"\\text{{{_latex_text(s.get('formula', ''))} = {_latex_text(s.get('value', ''))}}}" for s in steps
-            ]
+            rows = _step_rows(steps) + [latex]
             if cost is not None:
                 rows.append(f"\\text{{{_latex_text(_cost_text(cost))}}}")
             data["text/latex"] = "$\\begin{array}{l}" + " \\\\ ".join(rows) + "\\end{array}$"
@@ -79,7 +116,7 @@ def error_content(reply):
 
 
 def classify(reply):
-    """What a reply is: "done", "value", "named", "text", "error", "warning", "note", "complete",
+    """What a reply is: "done", "value", "named", "trace" (an assignment's steps), "text", "error", "warning", "note", "complete",
     "inspect" or "unknown"."""
     if reply.get("done"):
         return "done"
@@ -92,6 +129,8 @@ def classify(reply):
             return severity
     if "type" in reply:
         return "named" if "name" in reply else "value"
+    if "name" in reply and ("steps" in reply or "cost" in reply):
+        return "trace"
     if "text" in reply:
         return "text"
     return "unknown"

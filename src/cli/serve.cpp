@@ -340,6 +340,10 @@ class Server {
     void named_value(const std::string& name, const lang::Value& v) override {
       forward([&](print::StreamOutput& o) { o.named_value(name, v); }, "");
     }
+    // an assignment's steps and cost (under :steps on, :cost on): {"name", "steps", "cost"}
+    void assignment_trace(const std::string& name) override {
+      forward([&](print::StreamOutput& o) { o.assignment_trace(name); }, "");
+    }
     void text(std::string_view text) override {
       forward([&](print::StreamOutput& o) { o.text(text); }, "");
     }

@@ -65,12 +65,17 @@ def main():
         with open(spec_file, encoding="utf-8") as f:
             spec = json.load(f)
         check("the kernel spec's binary", spec.get("env", {}).get("QUATCALC_BINARY"), os.path.abspath(qc))
+        # the spec installed from a checkout names the folder of the package: Jupyter starts the
+        # kernel with nothing else set (no PYTHONPATH here)
+        check("the kernel spec's PYTHONPATH", spec.get("env", {}).get("PYTHONPATH"),
+              os.path.abspath(os.path.join(source_dir, "kernel")))
         os.environ["JUPYTER_PATH"] = os.path.join(tmp, "share", "jupyter")
-        os.environ["PYTHONPATH"] = env["PYTHONPATH"]
+        os.environ.pop("PYTHONPATH", None)
         os.environ["JUPYTER_RUNTIME_DIR"] = os.path.join(tmp, "runtime")
         os.environ["NO_COLOR"] = "1"
 
         made(tmp)
+        teaching(tmp)
         lecture(source_dir, tmp)
         complete_and_inspect(tmp)
     if failures:
@@ -114,6 +119,34 @@ def made(tmp):
     check(":help norm through the stream", help_text.split("\n")[0][:7], "norm(x)")
     statuses = [c.get("execution_count") for c in nb.cells]
     check("execution counts", statuses, [1, 2, 3, 4, 5])
+
+
+def teaching(tmp):
+    """Steps in order with their numbers, before the value; the last value of a cell its
+    execute_result (Out[n]); an assignment's steps under :steps on; :quit said, then a new session."""
+    cells = [
+        ":steps on\nx = 2 * i\nnorm(x)",
+        "y = 5\n:quit",
+        "y",
+    ]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.cells[2].metadata["tags"] = ["raises-exception"]
+    run(nb, tmp)
+    outs = nb.cells[0].outputs
+    # x = 2 i: s = 2, s (a, v) = (0, (2, 0, 0)); ‖x‖² = 0² + 2² = 4, ‖x‖ = 2
+    check("an assignment's steps", [o["output_type"] for o in outs], ["display_data", "execute_result"])
+    check("the assignment's steps, numbered", outs[0]["data"]["text/plain"],
+          "  1. s = 2\n  2. s (a, v) = (s a, s v) = (0, (2, 0, 0))")
+    check("steps before the value, numbered, then the value", outs[1]["data"]["text/plain"],
+          "  1. ‖q‖² = a² + ⟨v, v⟩ = 4\n  2. ‖q‖ = √(a² + ⟨v, v⟩) = 2\n2")
+    check("the value is Out[n]", outs[1].get("execution_count"), 1)
+    check("steps in LaTeX as text, not a dict", "{'type'" in outs[1]["data"]["text/latex"], False)
+    quit_out = [o for o in nb.cells[1].outputs if o["output_type"] == "stream"]
+    check(":quit is said", [o["text"] for o in quit_out],
+          ["quatcalc: the session ended (:quit); the next cell starts a new one, without this one's variables\n"])
+    errors = [o["evalue"] for o in nb.cells[2].outputs if o["output_type"] == "error"]
+    check("after :quit, a new session", len(errors) == 1 and "'y'" in errors[0], True)
 
 
 def lecture(source_dir, tmp):
@@ -196,7 +229,7 @@ def interrupt(km, kc):
     check("the interrupted statement", outputs[:1], [("interrupted", "[2]:23:1: error: interrupted")])
     values = []
     kc.execute_interactive("rotation_axis\nafter", timeout=30, output_hook=lambda m: values.append(
-        m["content"]["data"]["text/plain"]) if m["msg_type"] == "display_data" else None)
+        m["content"]["data"]["text/plain"]) if m["msg_type"] in ("display_data", "execute_result") else None)
     check("after the interrupt: the variables kept, the statement after it not run", values, ["(0, 0, 1)"])
 
 

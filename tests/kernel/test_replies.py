@@ -4,7 +4,7 @@ shown the way the kernel promises, whether or not this build's quatcalc writes t
 
 import unittest
 
-from quatcalc_kernel.replies import classify, error_content, named_bundle, value_bundle
+from quatcalc_kernel.replies import classify, error_content, named_bundle, trace_bundle, value_bundle
 
 
 class ValueBundle(unittest.TestCase):
@@ -30,25 +30,37 @@ class ValueBundle(unittest.TestCase):
     def test_no_svg_without_a_drawing(self):
         self.assertNotIn("image/svg+xml", value_bundle({"type": "scalar", "text": "1", "latex": "1"}))
 
-    def test_steps_and_cost_follow_the_value(self):
+    def test_steps_numbered_before_the_value_and_the_cost_after(self):
+        # as --serve sends them: each step's value an object of its own
         reply = {"type": "quaternion", "text": "(-1/2, (1/√2, 1/2, 0))", "latex": "L",
-                 "steps": [{"formula": "a₁a₂ − v₁·v₂", "value": "-1/2"},
-                           {"formula": "a₁v₂ + a₂v₁ + v₁ × v₂", "value": "(1/√2, 1/2, 0)"}],
-                 "cost": {"multiplications": 16, "additions": 12}}
+                 "steps": [{"formula": "a₁a₂ − v₁·v₂", "value": {"type": "scalar", "text": "-1/2"}},
+                           {"formula": "f(x)", "value": None},
+                           {"formula": "a₁v₂ + a₂v₁ + v₁ × v₂", "depth": 1,
+                            "value": {"type": "vector", "text": "(1/√2, 1/2, 0)"}}],
+                 "cost": {"mul": 16, "add": 12}}
         bundle = value_bundle(reply)
         self.assertEqual(bundle["text/plain"],
+                         "  1. a₁a₂ − v₁·v₂ = -1/2\n"
+                         "  2. f(x)\n"
+                         "     3. a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)\n"
                          "(-1/2, (1/√2, 1/2, 0))\n"
-                         "  a₁a₂ − v₁·v₂ = -1/2\n"
-                         "  a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)\n"
-                         "  cost: multiplications 16, additions 12")
+                         "cost: mul 16, add 12")
+        self.assertNotIn("{'type'", bundle["text/plain"])
         self.assertEqual(bundle["text/latex"],
-                         "$\\begin{array}{l}L \\\\ \\text{a₁a₂ − v₁·v₂ = -1/2} \\\\ "
-                         "\\text{a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)} \\\\ "
-                         "\\text{cost: multiplications 16, additions 12}\\end{array}$")
+                         "$\\begin{array}{l}\\text{1. a₁a₂ − v₁·v₂ = -1/2} \\\\ \\text{2. f(x)} \\\\ "
+                         "\\text{3. a₁v₂ + a₂v₁ + v₁ × v₂ = (1/√2, 1/2, 0)} \\\\ L \\\\ "
+                         "\\text{cost: mul 16, add 12}\\end{array}$")
+
+    def test_an_assignments_steps(self):
+        reply = {"name": "x", "steps": [{"formula": "s v", "value": {"type": "vector", "text": "(2, 0, 0)"}}]}
+        self.assertEqual(classify(reply), "trace")
+        self.assertEqual(trace_bundle(reply), {"text/plain": "  1. s v = (2, 0, 0)",
+                                               "text/latex": "$\\begin{array}{l}\\text{1. s v = (2, 0, 0)}\\end{array}$"})
 
     def test_latex_specials_in_steps_are_escaped(self):
-        bundle = value_bundle({"type": "scalar", "text": "1", "latex": "1", "steps": [{"formula": "a_1 & {b}", "value": "50%"}]})
-        self.assertIn("\\text{a\\_1 \\& \\{b\\} = 50\\%}", bundle["text/latex"])
+        bundle = value_bundle({"type": "scalar", "text": "1", "latex": "1",
+                               "steps": [{"formula": "a_1 & {b}", "value": {"text": "50%"}}]})
+        self.assertIn("\\text{1. a\\_1 \\& \\{b\\} = 50\\%}", bundle["text/latex"])
 
     def test_named_value(self):
         reply = {"name": "q", "type": "scalar", "text": "√2", "latex": "\\sqrt{2}"}
