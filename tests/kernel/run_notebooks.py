@@ -55,6 +55,14 @@ def run(nb, data_dir):
     return nb
 
 
+def executed(cells, failing, tmp):
+    """A notebook of these code cells, run; cell `failing` is expected to raise."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.cells[failing].metadata["tags"] = ["raises-exception"]
+    return run(nb, tmp)
+
+
 def main():
     qc, source_dir = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:
@@ -97,10 +105,7 @@ def made(tmp):
         "q\nr^2",
         ":help norm",
     ]
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.cells[2].metadata["tags"] = ["raises-exception"]
-    run(nb, tmp)
+    nb = executed(cells, 2, tmp)
     got = [outputs_of(c) for c in nb.cells]
     check("Example 1", got[0], [("value", "(0, (1/2, 1/√2, 1/2))",
                                  "$\\left(0, \\left(\\frac{1}{2}, \\frac{1}{\\sqrt{2}}, \\frac{1}{2}\\right)\\right)$")])
@@ -129,10 +134,7 @@ def teaching(tmp):
         "y = 5\n:quit",
         "y",
     ]
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.cells[2].metadata["tags"] = ["raises-exception"]
-    run(nb, tmp)
+    nb = executed(cells, 2, tmp)
     outs = nb.cells[0].outputs
     # x = 2 i: s = 2, s (a, v) = (0, (2, 0, 0)); ‖x‖² = 0² + 2² = 4, ‖x‖ = 2
     check("an assignment's steps", [o["output_type"] for o in outs], ["display_data", "execute_result"])
