@@ -9,7 +9,7 @@ import tempfile
 import unittest
 
 from quatcalc_kernel.kernel import Engine
-from quatcalc_kernel.replies import classify, error_content, named_bundle, value_bundle
+from quatcalc_kernel.replies import classify, error_content, named_bundle, trace_bundle, value_bundle
 
 
 class Serve(unittest.TestCase):
@@ -88,6 +88,23 @@ class Serve(unittest.TestCase):
         self.assertIn("definition: ‖q‖ = √(a² + ⟨v, v⟩)", out[0][1]["help"])
         out, _ = self.replies(inspect="nonsense", cursor=2)
         self.assertEqual(out, [("inspect", {"id": 3, "found": False, "help": ""})])
+
+    def test_steps_of_a_value_and_of_an_assignment(self):
+        # 2i · 3j = (0, (0, 0, 6)): the steps come numbered before the value, as text, and an
+        # assignment's steps come as a trace of their own (:steps on, through the real --serve)
+        out, done = self.replies(code=":steps on\nx = 2*[1, 0, 0]\n2i*3j")
+        self.assertEqual(done["errors"], 0)
+        kinds = [kind for kind, _ in out]
+        self.assertIn("trace", kinds)
+        self.assertEqual(kinds[-1], "value")
+        trace = trace_bundle(out[kinds.index("trace")][1])["text/plain"]
+        self.assertTrue(trace.startswith("  1. "), trace)
+        self.assertIn("(2, 0, 0)", trace)
+        plain = value_bundle(out[-1][1])["text/plain"]
+        self.assertTrue(plain.startswith("  1. "), plain)
+        self.assertTrue(plain.endswith("(0, (0, 0, 6))"), plain)
+        self.assertNotIn("{'type'", plain + trace)
+        self.assertIn("\\begin{array}{l}", value_bundle(out[-1][1])["text/latex"])
 
     def test_completion(self):
         out, _ = self.replies(complete="nor", cursor=3)
