@@ -42,23 +42,33 @@ void arrow(Svg& svg, P2 a, P2 b, const std::string& colour, double width, double
   svg.polygon(h.triangle, Pen{"none", 1, colour});
 }
 
-// A label just past the tip b of an arrow from a.
-P2 beyond(P2 a, P2 b, double by) {
+// The direction from a to b on the page, in page radians (for a label's preferred side).
+double direction(P2 a, P2 b) {
   P2 d = b - a;
-  double n = length(d);
-  P2 u = n < 1e-9 ? P2{1, 0} : scaled(1 / n, d);
-  return b + scaled(by, u) + P2{-4, 5};
+  return length(d) < 1e-9 ? -0.785398 : std::atan2(d.y, d.x);
 }
 
-// A label near `at`: to its right, or ending left of it where it would run off the page (its width
-// reckoned as 0.52 em a character); kept off the top and bottom edges.
-void label(Svg& svg, P2 at, double dy, std::string_view text, const std::string& colour, double width = 480,
-           double height = 480) {
-  double characters = 0;
-  for (char c : text) characters += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
-  const bool left = at.x + 9 + 0.52 * 14 * characters > width - 4;
-  P2 where{left ? at.x - 9 : at.x + 9, std::clamp(at.y + dy, 16.0, height - 8)};
-  svg.text(where, text, colour, 14, left ? "end" : "start");
+// A label past the tip b of an arrow from a.
+void tip_label(Svg& svg, P2 a, P2 b, std::string text, const std::string& colour, double size, int rank) {
+  svg.label({b, std::move(text), colour, direction(a, b), 3, size, rank});
+}
+
+// An arrow along a polyline (an arc): the head at its last point, the line stopping short of it
+// by `short_of` pixels (the radius of a dot it points at).
+void arc_arrow(Svg& svg, std::vector<P2> pts, const Pen& pen, double head, double short_of = 0) {
+  while (pts.size() > 2 && short_of > 0 &&
+         length(pts[pts.size() - 2] - pts.back()) < short_of)
+    pts.erase(pts.end() - 2);
+  if (pts.size() < 2) return;
+  P2 end = pts.back(), before = pts[pts.size() - 2];
+  if (short_of > 0) {
+    double n = length(end - before);
+    if (n > short_of) end = end - scaled(short_of / n, end - before);
+  }
+  Head h = head_of(before, end, head);
+  pts.back() = h.shaft_end;
+  svg.polyline(pts, pen);
+  svg.polygon(h.triangle, Pen{"none", 1, pen.stroke});
 }
 
 std::vector<P2> on_page(const Projection& p, const std::vector<P3>& points) {
@@ -71,7 +81,7 @@ void world_frame(Svg& svg, const Projection& p, P3 origin, double length, bool n
   for (int i = 0; i < 3; ++i) {
     P2 a = p.page(origin), b = p.page(origin + length * k_basis[i]);
     arrow(svg, a, b, k_world_colours[i], 1.5, 7);
-    if (names) svg.text(beyond(a, b, 8), k_axis_names[i], k_world_colours[i], 13);
+    if (names) tip_label(svg, a, b, k_axis_names[i], k_world_colours[i], 13, 3);
   }
 }
 
@@ -79,7 +89,7 @@ void moved_frame(Svg& svg, const Projection& p, const Frame& f, double length, c
   for (int i = 0; i < 3; ++i) {
     P2 a = p.page(f.origin), b = p.page(f.origin + length * rotate(f.rotation, k_basis[i]));
     arrow(svg, a, b, k_axis_colours[i], 3, 12);
-    if (!suffix.empty()) svg.text(beyond(a, b, 9), k_axis_names[i] + suffix, k_axis_colours[i], 13);
+    if (!suffix.empty()) tip_label(svg, a, b, k_axis_names[i] + suffix, k_axis_colours[i], 13, 2);
   }
 }
 
@@ -92,8 +102,12 @@ std::string rotation_svg(const RotationFigure& f) {
   Svg svg(480, 480, f.title, f.desc);
 
   // the unit sphere: its outline and its equator
-  svg.circle(p.page({}), p.scale, Pen{"#b0b0b0", 1});
-  svg.polyline(on_page(p, arc({0, 0, 1}, {1, 0, 0}, 2 * k_pi, 72)), Pen{"#c8c8c8", 1, "none", "3 3"});
+  Pen outline{"#b0b0b0", 1}, equator{"#c8c8c8", 1, "none", "3 3"};
+  outline.guide = equator.guide = true;
+  svg.begin_group("sphere");
+  svg.circle(p.page({}), p.scale, outline);
+  svg.polyline(on_page(p, arc({0, 0, 1}, {1, 0, 0}, 2 * k_pi, 72)), equator);
+  svg.end_group();
   svg.begin_group("world");
   world_frame(svg, p, {}, 1, true);
   svg.end_group();
@@ -103,7 +117,7 @@ std::string rotation_svg(const RotationFigure& f) {
   P3 a = normalized(f.axis);
   svg.line(p.page(-1.25 * a), p.page({}), Pen{k_rotation_axis_colour, 1.5, "none", "5 4"});
   arrow(svg, p.page({}), p.page(1.3 * a), k_rotation_axis_colour, 2, 12);
-  label(svg, p.page(1.3 * a), -6, f.axis_label, k_rotation_axis_colour);
+  tip_label(svg, p.page({}), p.page(1.3 * a), f.axis_label, k_rotation_axis_colour, 14, 1);
   svg.end_group();
 
   // the arc θ about the axis, at 0.75 along it, radius 0.3, from the side where x lies
@@ -113,12 +127,10 @@ std::string rotation_svg(const RotationFigure& f) {
     if (norm(side) < 1e-9) side = orthogonal(a);
     P3 centre = 0.75 * a;
     std::vector<P2> pts = on_page(p, arc(a, centre + 0.3 * side, f.angle, 48, centre));
-    svg.polyline(pts, Pen{k_point_colour, 2});
-    if (pts.size() >= 2) {
-      Head h = head_of(pts[pts.size() - 2], pts.back(), 9);
-      svg.polygon(h.triangle, Pen{"none", 1, k_point_colour});
-    }
-    svg.text(pts.front() + P2{-6, 5}, f.angle_label, k_point_colour, 14, "end");  // at the arc's start
+    arc_arrow(svg, pts, Pen{k_angle_colour, 2}, 9);
+    // at the arc's middle, away from the axis
+    P2 mid = pts[pts.size() / 2];
+    svg.label({mid, f.angle_label, k_angle_colour, direction(p.page(centre), mid), 4, 14, 1});
     svg.end_group();
   }
 
@@ -129,12 +141,12 @@ std::string rotation_svg(const RotationFigure& f) {
   if (f.has_point) {
     // x, R(x) and the arc between them: x turned about the axis by θ
     svg.begin_group("point");
-    svg.polyline(on_page(p, arc(a, f.point, f.angle, 48)), Pen{k_image_colour, 2, "none", "6 4"});
     P2 x = p.page(f.point), rx = p.page(f.image);
+    arc_arrow(svg, on_page(p, arc(a, f.point, f.angle, 48)), Pen{k_image_colour, 2, "none", "6 4"}, 10, 6);
     svg.circle(x, 5, Pen{"#ffffff", 1, k_point_colour});
     svg.circle(rx, 5, Pen{"#ffffff", 1, k_image_colour});
-    label(svg, x, 18, f.point_label, k_point_colour);
-    label(svg, rx, -9, f.image_label, k_image_colour);
+    svg.label({x, f.point_label, k_point_colour, 0.785398, 6, 14});
+    svg.label({rx, f.image_label, k_image_colour, -0.785398, 6, 14});
     svg.end_group();
   }
   return svg.str();
@@ -175,7 +187,7 @@ std::string frames_svg(const FramesFigure& f) {
     P3 foot = f.screw_point + dot(p.centre - f.screw_point, d) * d;
     double half = 240 / p.scale;
     svg.line(p.page(foot - half * d), p.page(foot + half * d), Pen{k_rotation_axis_colour, 1.5, "none", "8 5"});
-    label(svg, p.page(foot + 0.7 * half * d), -8, f.screw_label, k_rotation_axis_colour);
+    svg.label({p.page(foot + 0.7 * half * d), f.screw_label, k_rotation_axis_colour, -1.5708, 6, 14, 2});
     svg.end_group();
   }
   if (!f.chain.empty()) {
@@ -189,7 +201,7 @@ std::string frames_svg(const FramesFigure& f) {
     svg.begin_group("translation");
     P2 a = p.page({}), b = p.page(f.translation);
     arrow(svg, a, b, k_link_colour, 2, 12);
-    label(svg, scaled(0.5, a + b), 16, f.translation_label, k_link_colour);
+    svg.label({scaled(0.5, a + b), f.translation_label, k_link_colour, direction(a, b) + 1.5708, 6, 14, 1});
     svg.end_group();
   }
 
@@ -218,18 +230,18 @@ std::string frames_svg(const FramesFigure& f) {
     for (std::size_t k = 0; k < f.frames.size(); ++k) {
       moved_frame(svg, p, f.frames[k], length, "");
       if (k < f.frame_labels.size() && !f.frame_labels[k].empty())
-        svg.text(p.page(f.frames[k].origin) + P2{-14, 18}, f.frame_labels[k], "#000000", 14, "end");
+        svg.label({p.page(f.frames[k].origin), f.frame_labels[k], "#000000", 2.356194, 6, 14, 1});
     }
   }
   svg.end_group();
   if (f.has_point) {
     svg.begin_group("point");
     P2 x = p.page(f.point), fx = p.page(f.image);
-    svg.line(x, fx, Pen(k_image_colour, 2, "none", "6 4"));
+    arc_arrow(svg, {x, fx}, Pen(k_image_colour, 2, "none", "6 4"), 10, 6);
     svg.circle(x, 5, Pen("#ffffff", 1, k_point_colour));
     svg.circle(fx, 5, Pen("#ffffff", 1, k_image_colour));
-    label(svg, x, 18, f.point_label, k_point_colour);
-    label(svg, fx, -9, f.image_label, k_image_colour);
+    svg.label({x, f.point_label, k_point_colour, 0.785398, 6, 14});
+    svg.label({fx, f.image_label, k_image_colour, -0.785398, 6, 14});
     svg.end_group();
   }
   return svg.str();
@@ -247,7 +259,7 @@ std::string strip_svg(const StripFigure& f) {
     svg.begin_group(std::string("t").append(std::to_string(k)));
     world_frame(svg, p, {}, 1, false);
     moved_frame(svg, p, Frame{{}, f.frames[k]}, 1, "");
-    if (k < f.labels.size()) svg.text({p.cx, 185}, f.labels[k], "#000000", 14, "middle");
+    if (k < f.labels.size()) svg.label({{p.cx, 170}, f.labels[k], "#000000", 1.5708, 2, 14});
     svg.end_group();
   }
   return svg.str();

@@ -1,8 +1,16 @@
 // The pictures quatcalc draws, built from doubles and label texts (the printers format the labels
 // in the document's notation, src/print/picture.cpp), each written as one standalone SVG.
 //
-// Conventions: x red, y green, z blue (the world frame in pale tints, thin; a moved frame in full
-// colour, thick, with arrow heads); the rotation axis black; the point x orange, R(x) purple.
+// The palette: Okabe and Ito's colours for colour-blind readers ("Color Universal Design", 2008),
+// one colour a kind of thing, the same in every picture:
+//   axes x, y, z       vermillion #d55e00, bluish green #009e73, blue #0072b2 (the world frame in
+//                      the same hues half white, thin; a moved frame full, thick, with arrow heads)
+//   the rotation axis  black #000000 (a screw axis dashed black)
+//   angles (the θ arc) sky blue #56b4e9
+//   points             x orange #e69f00, its image R_q(x) or F(x) reddish purple #cc79a7
+//   links, T           grey #606060
+// Labels are the colour of their thing, a light one darkened for contrast (svg.hpp), and placed by
+// the writer's placement step so that none lies on another or on a stroke.
 //
 // Where things land, so that a test can compute it without this code (geometry.hpp has the
 // view's formula):
@@ -24,11 +32,12 @@
 
 namespace qc::draw {
 
-inline constexpr std::array<const char*, 3> k_axis_colours = {"#d00000", "#00a000", "#0000d0"};
-inline constexpr std::array<const char*, 3> k_world_colours = {"#f0a0a0", "#a0d8a0", "#a0a0f0"};
+inline constexpr std::array<const char*, 3> k_axis_colours = {"#d55e00", "#009e73", "#0072b2"};
+inline constexpr std::array<const char*, 3> k_world_colours = {"#eaaf80", "#80cfb9", "#80b9d9"};
 inline constexpr const char* k_rotation_axis_colour = "#000000";
-inline constexpr const char* k_point_colour = "#e07000";
-inline constexpr const char* k_image_colour = "#8000c0";
+inline constexpr const char* k_angle_colour = "#56b4e9";
+inline constexpr const char* k_point_colour = "#e69f00";
+inline constexpr const char* k_image_colour = "#cc79a7";
 inline constexpr const char* k_link_colour = "#606060";
 
 // A frame: its origin and the rotation that turns the world's axes into its own.

@@ -49,10 +49,26 @@ class Labels {
   explicit Labels(const lang::Session& s) : session_(s), style_(style_for(s.settings)) {
     style_.flavour = Flavour::unicode;  // pictures are unicode, whatever --format says
   }
+  // A value as the title and the description write it: in full.
   std::string operator()(const Value& v) const { return format_value(v, style_); }
   std::string angle(const Number& x) const { return (*this)(lang::angle_value(x, session_.settings.degrees)); }
+  // A value as a label on the picture writes it: a decimal to 3 digits, and an exact value past
+  // k_longest characters as such a decimal (a label is read from the back of a room).
+  std::string tag(const Value& v) const {
+    Style brief = style_;
+    brief.digits = 3;
+    std::string text = format_value(v, brief);
+    if (code_points(text) <= k_longest) return text;
+    return format_value(lang::to_approximate(v), brief);
+  }
+  std::string tag_angle(const Number& x) const { return tag(lang::angle_value(x, session_.settings.degrees)); }
 
  private:
+  static constexpr std::size_t k_longest = 30;
+  static std::size_t code_points(const std::string& s) {
+    return static_cast<std::size_t>(
+        std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  }
   const lang::Session& session_;
   Style style_;
 };
@@ -73,8 +89,8 @@ std::string rotation(const Figure& f, const Labels& label) {
   r.q = q4(q);
   r.axis = p3(axis);
   r.angle = finite(theta);
-  r.axis_label = "v̂ = " + label(axis);
-  r.angle_label = "θ = " + label.angle(theta);
+  r.axis_label = "v̂ = " + label.tag(axis);
+  r.angle_label = "θ = " + label.tag_angle(theta);
   r.title = "The rotation q = " + label(q);
   number::Context& ctx = lang::context_of(f.values[0]);
   Number one = Number::integer(ctx, 1), zero = Number::integer(ctx, 0);
@@ -94,9 +110,9 @@ std::string rotation(const Figure& f, const Labels& label) {
     r.has_point = true;
     r.point = p3(x);
     r.image = p3(rx);
-    r.point_label = "x = " + label(x);
-    r.image_label = "R(x) = " + label(rx);
-    r.desc += " The point x = " + label(x) + " (orange) goes to R(x) = q x q⁻¹ = " + label(rx) +
+    r.point_label = "x = " + label.tag(x);
+    r.image_label = "R_q(x) = " + label.tag(rx);
+    r.desc += " The point x = " + label(x) + " (orange) goes to R_q(x) = q x q⁻¹ = " + label(rx) +
               " (purple) along the dashed arc.";
   }
   return draw::rotation_svg(r);
@@ -118,16 +134,16 @@ std::string pose(const Figure& f, const Labels& label) {
   g.frame_labels = {"q̌"};
   g.title = "The pose q̌ = " + label(d);
   g.desc = "The pose q̌ = " + label(d) + " moves the world frame (thin) to the frame drawn thick (" +
-           std::string(k_colours) + "), whose origin is t = " + label(t) + " (grey arrow)";
+           std::string(k_colours) + "), whose origin is T = " + label(t) + " (grey arrow)";
   g.has_translation = !t(0).is_zero() || !t(1).is_zero() || !t(2).is_zero();
   g.translation = p3(t);
-  g.translation_label = "t = " + label(t);
-  if (!s.angle.is_zero() || !s.displacement.is_zero()) {
+  g.translation_label = "T = " + label.tag(t);
+  if (f.screw && (!s.angle.is_zero() || !s.displacement.is_zero())) {
     Vector3 point = algebra::cross(s.axis, s.moment);  // l̂ × m = p − ⟨p, l̂⟩ l̂, the foot of the axis
     g.has_screw = true;
     g.screw_direction = p3(s.axis);
     g.screw_point = p3(point);
-    g.screw_label = "screw: θ = " + label.angle(s.angle) + ", d = " + label(s.displacement);
+    g.screw_label = "screw: θ = " + label.tag_angle(s.angle) + ", d = " + label.tag(s.displacement);
     g.desc += ". Its screw (dashed): the axis l̂ = " + label(s.axis) + " through " + label(point) + ", the angle θ = " +
               label.angle(s.angle) + " about it and the displacement d = " + label(s.displacement) + " along it";
   }
@@ -139,9 +155,11 @@ std::string pose(const Figure& f, const Labels& label) {
     g.has_point = true;
     g.point = p3(x);
     g.image = p3(fx);
-    g.point_label = "x = " + label(x);
-    g.image_label = "F(x) = " + label(fx);
-    g.desc += " The point x = " + label(x) + " (orange) goes to F(x) = " + label(fx) + " (purple).";
+    g.point_label = "x = " + label.tag(x);
+    g.image_label = "F(x) = " + label.tag(fx);
+    g.desc += " The point x = " + label(x) + " (orange), as the dual quaternion x̌ = " +
+              label(DualQuaternion::point(x)) + ", goes to F(x̌) = q̌ x̌ q̌̄ = " +
+              label(algebra::transform(d, DualQuaternion::point(x))) + ", the point F(x) = " + label(fx) + " (purple).";
   }
   return draw::frames_svg(g);
 }
@@ -189,7 +207,7 @@ std::string path(const Figure& f, const Labels& label) {
   };
   std::vector<std::string> ts;
   for (int k = 0; k <= f.steps; ++k)
-    ts.push_back("t = " + label(Number::rational(lang::context_of(f.values[0]), k, f.steps)));
+    ts.push_back("t = " + label.tag(Number::rational(lang::context_of(f.values[0]), k, f.steps)));
   std::string times;
   for (std::size_t k = 0; k < ts.size(); ++k) times += (k ? ", " : "") + ts[k].substr(4);
 

@@ -4,7 +4,8 @@
 // states it and from rotations worked out here (Rodrigues' formula, the DH matrices), not by the
 // drawing code:
 //   page(p) = (cx + s ⟨p − c, r⟩, cy − s ⟨p − c, u⟩), r = (−sin a, cos a, 0),
-//   u = (−sin e cos a, −sin e sin a, cos e), azimuth a = 30°, elevation e = 20°.
+//   u = (−sin e cos a, −sin e sin a, cos e), azimuth a = 30° (unless a test says otherwise),
+//   elevation e = 20°.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "png.hpp"
@@ -38,9 +40,9 @@ struct Px {
 
 struct View {
   V centre;
-  double cx = 240, cy = 240, s = 160;
+  double cx = 240, cy = 240, s = 160, azimuth = 30;
   Px page(V p) const {
-    const double a = 30 * M_PI / 180, e = 20 * M_PI / 180;
+    const double a = azimuth * M_PI / 180, e = 20 * M_PI / 180;
     V r{-std::sin(a), std::cos(a), 0}, u{-std::sin(e) * std::cos(a), -std::sin(e) * std::sin(a), std::cos(e)};
     V d = p - centre;
     return {cx + s * dot(d, r), cy - s * dot(d, u)};
@@ -52,11 +54,14 @@ V rodrigues(V k, double theta, V v) {
   return std::cos(theta) * v + std::sin(theta) * cross(k, v) + (1 - std::cos(theta)) * dot(k, v) * k;
 }
 
-bool red(Rgb c) { return c.r > 150 && c.g < 90 && c.b < 90; }
-bool green(Rgb c) { return c.g > 110 && c.r < 90 && c.b < 90; }
-bool blue(Rgb c) { return c.b > 150 && c.r < 90 && c.g < 90; }
-bool purple(Rgb c) { return c.r > 80 && c.r < 180 && c.b > 140 && c.g < 70; }
-bool orange(Rgb c) { return c.r > 190 && c.g > 60 && c.g < 150 && c.b < 60; }
+// The palette of figures.hpp (Okabe and Ito's): x vermillion (213, 94, 0), y bluish green
+// (0, 158, 115), z blue (0, 114, 178), the point orange (230, 159, 0), its image reddish purple
+// (204, 121, 167); the world frame's tints (half white) pass none of these.
+bool red(Rgb c) { return c.r > 170 && c.g > 60 && c.g < 130 && c.b < 60; }
+bool green(Rgb c) { return c.r < 60 && c.g > 120 && c.b > 80 && c.b < 150; }
+bool blue(Rgb c) { return c.r < 60 && c.g > 80 && c.g < 140 && c.b > 150; }
+bool purple(Rgb c) { return c.r > 170 && c.g > 90 && c.g < 150 && c.b > 130 && c.b < 200; }
+bool orange(Rgb c) { return c.r > 200 && c.g > 130 && c.g < 185 && c.b < 60; }
 bool grey(Rgb c) { return c.r > 50 && c.r < 150 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }
 bool white(Rgb c) { return c.r > 245 && c.g > 245 && c.b > 245; }
 const std::array<bool (*)(Rgb), 3> k_axis = {red, green, blue};
@@ -151,12 +156,13 @@ TEST_CASE("Example 1's rotation in Chromium: each axis tip in its colour, x and 
 TEST_CASE("Example 2's translation in Chromium: the moved frame at T = (0, 2, 4), x and F(x) = (3, 3, 4)",
           "[browser]") {
   std::string svg = work("example-2.svg");
-  quatcalc("draw(trans([0, 2, 4]), [3, 1, 0], \"" + svg + "\")");
+  quatcalc("draw(trans([0, 2, 4]), [3, 1, 0], \"azimuth=-30\", \"" + svg + "\")");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
   // key points 0, T, x, F(x) = x + T: their box is [0, 3] × [0, 3] × [0, 4], centre (3/2, 3/2, 2),
   // ρ = √(9/4 + 9/4 + 4) = √(17/2); 160/ρ px a unit, the frames' axes 0.3ρ long
-  View view;
+  View view;  // as examples/pictures/example-2-translation.qc draws it, from azimuth -30°
+  view.azimuth = -30;
   view.centre = {1.5, 1.5, 2};
   const double rho = std::sqrt(8.5);
   view.s = 160 / rho;
@@ -170,7 +176,7 @@ TEST_CASE("Example 2's translation in Chromium: the moved frame at T = (0, 2, 4)
   }
   CHECK(seen(img, view.page(x), orange));
   CHECK(seen(img, view.page(fx), purple));
-  // a third of the way along the translation's arrow (the screw axis, dashed black, runs along it)
+  // a third of the way along the translation's arrow, grey
   Px along = view.page((1.0 / 3) * t);
   INFO("arrow " << describe(img.at(int(along.x), int(along.y))));
   CHECK(seen(img, along, [](Rgb c) { return c.r < 130 && std::abs(c.r - c.g) < 20 && std::abs(c.r - c.b) < 20; }));
@@ -316,13 +322,184 @@ TEST_CASE("the :export page in Chromium: each result as MathML, the picture inli
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       Rgb c = img.at(x, y);
-      reds += c.r == 0xd0 && c.g == 0 && c.b == 0;
-      greens += c.r == 0 && c.g == 0xa0 && c.b == 0;
-      blues += c.r == 0 && c.g == 0 && c.b == 0xd0;
+      reds += c.r == 0xd5 && c.g == 0x5e && c.b == 0;
+      greens += c.r == 0 && c.g == 0x9e && c.b == 0x73;
+      blues += c.r == 0 && c.g == 0x72 && c.b == 0xb2;
       dark += c.r < 60 && c.g < 60 && c.b < 60;
     }
   CHECK(reds > 100);
   CHECK(greens > 100);
   CHECK(blues > 100);
   CHECK(dark > 500);
+}
+
+namespace {
+
+// 200 pictures from a seeded generator (std::mt19937's numbers are the same everywhere; the
+// mapping to ranges is this file's): rotations with and without a point, poses (a translation
+// after a rotation, some with their screw), chains of 2 to 6 DH links, a quarter of them seen
+// from another direction, the first quarter with exact labels and the rest with decimals (:mode
+// approx: an exact degree's sines cost time). Returns the script that draws them into corpus-N.svg.
+std::string random_pictures(int count, const std::string& dir) {
+  std::mt19937 rng(22);
+  auto pick = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
+  auto vec = [&](int r) {
+    int a = pick(-r, r), b = pick(-r, r), c = pick(-r, r);
+    if (a == 0 && b == 0 && c == 0) c = 1;
+    std::ostringstream v;
+    v << '[' << a << ", " << b << ", " << c << ']';
+    return v.str();
+  };
+  auto degrees = [&] {
+    int d = pick(-179, 180);
+    return std::to_string(d == 0 ? 45 : d) + "°";
+  };
+  std::string script;
+  for (int n = 0; n < count; ++n) {
+    std::string args;
+    switch (n % 3) {
+      case 0: args = "rot(" + vec(3) + ", " + degrees() + ")" + (pick(0, 1) ? ", " + vec(2) : ""); break;
+      case 1:
+        args = "trans(" + vec(3) + ") * rot(" + vec(2) + ", " + degrees() + ")" + (pick(0, 1) ? ", " + vec(3) : "") +
+               (pick(0, 3) == 0 ? ", \"screw\"" : "");
+        break;
+      default: {
+        int links = pick(2, 6);
+        for (int k = 0; k < links; ++k) {
+          const char* alpha[] = {"0", "90°", "-90°"};
+          args += (k ? ", " : "") + std::string("dh(") + degrees() + ", " + std::to_string(pick(0, 5)) + "/10, " +
+                  std::to_string(pick(-5, 5)) + "/10, " + alpha[pick(0, 2)] + ")";
+        }
+      }
+    }
+    if (pick(0, 3) == 0)
+      args += ", \"azimuth=" + std::to_string(pick(-180, 180)) + "\", \"elevation=" + std::to_string(pick(-60, 60)) +
+              "\"";
+    // exact labels (1/√2, cos(37π/180) …) for the first quarter; then decimals, which are quicker
+    if (n == count / 4) script += ":mode approx\n";
+    script += "draw(" + args + ", \"" + dir + "/corpus-" + std::to_string(n) + ".svg\")\n";
+  }
+  return script;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The check run in the page, on each picture: every <text>'s getBBox() — as Chromium lays the
+// text out, not as quatcalc reckons it — against every other, against the page's edges, against
+// each stroke's centre line (lines, arcs, arrow heads; leader lines and the sphere's outline and
+// equator, guides a label may lie over, apart) and each dot. It writes what it found into
+// <pre id="result">.
+const char* const k_overlap_check = R"(
+function meets(a, b, box) {  // Liang–Barsky: does the segment ab meet the box?
+  let t0 = 0, t1 = 1; const dx = b[0] - a[0], dy = b[1] - a[1];
+  const p = [-dx, dx, -dy, dy], q = [a[0] - box.x, box.x + box.width - a[0], a[1] - box.y, box.y + box.height - a[1]];
+  for (let k = 0; k < 4; ++k) {
+    if (p[k] === 0) { if (q[k] < 0) return false; continue; }
+    const t = q[k] / p[k];
+    if (p[k] < 0) t0 = Math.max(t0, t); else t1 = Math.min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+function apart(a, b) {
+  return a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y;
+}
+const problems = []; let pictures = 0, labels = 0;
+for (const div of document.querySelectorAll('div[data-name]')) {
+  const name = div.dataset.name, svg = div.querySelector('svg');
+  ++pictures;
+  const W = svg.viewBox.baseVal.width, H = svg.viewBox.baseVal.height;
+  const texts = [...svg.querySelectorAll('text')].map(t => ({text: t.textContent, box: t.getBBox()}));
+  labels += texts.length;
+  const segments = [];
+  for (const e of svg.querySelectorAll('line, polyline, polygon')) {
+    if (e.classList.contains('leader') || e.closest('g.sphere')) continue;
+    let pts = e.tagName === 'line'
+        ? [[+e.getAttribute('x1'), +e.getAttribute('y1')], [+e.getAttribute('x2'), +e.getAttribute('y2')]]
+        : e.getAttribute('points').trim().split(/\s+/).map(p => p.split(',').map(Number));
+    if (e.tagName === 'polygon') pts.push(pts[0]);
+    for (let k = 1; k < pts.length; ++k) segments.push([pts[k - 1], pts[k]]);
+  }
+  const dots = [...svg.querySelectorAll('circle')].filter(c => !c.closest('g.sphere')).map(
+      c => ({x: +c.getAttribute('cx'), y: +c.getAttribute('cy'), r: +c.getAttribute('r'),
+             filled: c.getAttribute('fill') !== 'none'}));
+  texts.forEach((t, i) => {
+    const b = t.box;
+    if (b.x < 0 || b.y < 0 || b.x + b.width > W || b.y + b.height > H)
+      problems.push(name + ': "' + t.text + '" leaves the page');
+    for (let j = i + 1; j < texts.length; ++j)
+      if (!apart(b, texts[j].box)) problems.push(name + ': "' + t.text + '" lies on "' + texts[j].text + '"');
+    for (const s of segments)
+      if (meets(s[0], s[1], b)) {
+        problems.push(name + ': a stroke ' + JSON.stringify(s) + ' crosses "' + t.text + '"');
+        break;
+      }
+    for (const d of dots) {
+      const dx = Math.max(b.x - d.x, 0, d.x - b.x - b.width), dy = Math.max(b.y - d.y, 0, d.y - b.y - b.height);
+      const near = Math.hypot(dx, dy);
+      const x0 = b.x - d.x, x1 = b.x + b.width - d.x, y0 = b.y - d.y, y1 = b.y + b.height - d.y;
+      const far = Math.max(Math.hypot(x0, y0), Math.hypot(x1, y0), Math.hypot(x0, y1), Math.hypot(x1, y1));
+      if (near < d.r && (d.filled || far > d.r)) problems.push(name + ': a dot or circle meets "' + t.text + '"');
+    }
+  });
+}
+document.getElementById('result').textContent =
+    'pictures ' + pictures + ' labels ' + labels + '\n' + problems.join('\n') + '\nend';
+)";
+
+}  // namespace
+
+TEST_CASE("labels in Chromium: none on another, none crossed by a stroke or a dot, none off the page — every "
+          "committed picture and 200 random rotations, poses and chains",
+          "[browser]") {
+  std::string dir = work("corpus");
+  std::filesystem::create_directories(dir);
+  const int count = 200;
+  {
+    std::ofstream script(dir + "/corpus.qc");
+    script << random_pictures(count, dir);
+  }
+  qc::test::Completed run =
+      qc::test::run_process(qc::test::quatcalc_path(), {dir + "/corpus.qc"}, {}, {"NO_COLOR=1"}, 120);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  std::vector<std::pair<std::string, std::string>> pictures;  // name, file
+  for (const auto& entry : std::filesystem::directory_iterator(qc::test::source_dir() + "/examples/pictures"))
+    if (entry.path().extension() == ".svg")
+      pictures.emplace_back(entry.path().filename().string(), entry.path().string());
+  std::sort(pictures.begin(), pictures.end());
+  const std::size_t committed = pictures.size();
+  REQUIRE(committed >= 6);
+  for (int n = 0; n < count; ++n) {
+    std::string name = "corpus-" + std::to_string(n) + ".svg";
+    pictures.emplace_back(name, dir + "/" + name);
+  }
+  std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"/></head><body>\n";
+  for (const auto& [name, file] : pictures) {
+    std::string svg = read_text(file);
+    REQUIRE(svg.starts_with("<?xml"));
+    svg.erase(0, svg.find('\n') + 1);
+    page += "<div data-name=\"" + name + "\">\n" + svg + "</div>\n";
+  }
+  page += "<pre id=\"result\">not run</pre>\n<script>" + std::string(k_overlap_check) + "</script>\n</body></html>\n";
+  std::string html = dir + "/labels.html";
+  {
+    std::ofstream out(html, std::ios::binary);
+    out << page;
+  }
+  auto args = chromium_flags(html);
+  args.push_back("--dump-dom");
+  args.push_back("file://" + html);
+  qc::test::Completed dom = qc::test::run_process(QUATCALC_CHROMIUM, args, {}, {}, 60);
+  REQUIRE(dom.status == 0);
+  std::size_t at = dom.out.find("<pre id=\"result\">");
+  REQUIRE(at != std::string::npos);
+  std::string result = dom.out.substr(at + 17, dom.out.find("</pre>", at) - at - 17);
+  INFO(result);
+  REQUIRE(result.starts_with("pictures " + std::to_string(committed + count) + " labels "));
+  CHECK(std::stoi(result.substr(result.find(" labels ") + 8)) > 5 * count);  // the texts were there to check
+  CHECK(result.substr(result.find('\n')) == "\n\nend");                      // and no problem found
 }

@@ -108,10 +108,13 @@ TEST_CASE("the rotation's title and desc hold its values in the document's notat
   CHECK(between(svg, "<title>", "</title>") == "The rotation q = (1/√2, (1/2, 0, 1/2))");
   std::string desc = between(svg, "<desc>", "</desc>");
   CHECK(desc.find("turns by θ = π/2 about the axis v̂ = (1/√2, 0, 1/√2)") != std::string::npos);
-  CHECK(desc.find("R(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)") != std::string::npos);
+  CHECK(desc.find("R_q(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)") != std::string::npos);
   CHECK(desc.find("x red, y green, z blue") != std::string::npos);
   CHECK(svg.find(">θ = π/2</text>") != std::string::npos);
-  CHECK(svg.find(">R(x) = (1/2, 1/√2, 1/2)</text>") != std::string::npos);
+  // R_q(x), the q a subscript, as the lecture writes it; the labels are placed in one group, last
+  CHECK(svg.find(">R<tspan font-size=\"10.5\" dy=\"3.5\">q</tspan>"
+                 "<tspan dy=\"-3.5\">(x) = (1/2, 1/√2, 1/2)</tspan></text>") != std::string::npos);
+  CHECK(svg.find("<g class=\"labels\">") > svg.find("<g class=\"point\">"));
   // the same input gives the same bytes
   Drawing again;
   CHECK(again.run("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + work("e1.svg") + "\")") == svg);
@@ -130,9 +133,13 @@ TEST_CASE("poses, chains and paths say what they draw", "[draw][pictures]") {
   std::string pose = d.run("draw(trans([0, 2, 4]), [3, 1, 0], \"" + work("e2.svg") + "\")");
   REQUIRE(d.errors.empty());
   CHECK(between(pose, "<title>", "</title>") == "The pose q̌ = (1, 0, 0, (0, 1, 2))");
-  CHECK(pose.find(">t = (0, 2, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">T = (0, 2, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">q̌</text>") != std::string::npos);
   CHECK(pose.find(">F(x) = (3, 3, 4)</text>") != std::string::npos);
-  CHECK(pose.find(">screw: θ = 0, d = 2√5</text>") != std::string::npos);
+  CHECK(pose.find("x̌ = (1, 0, 0, (3, 1, 0)), goes to F(x̌) = q̌ x̌ q̌̄ = (1, 0, 0, (3, 3, 4))") != std::string::npos);
+  CHECK(pose.find("screw") == std::string::npos);  // only when asked
+  std::string screwed = d.run("draw(trans([0, 2, 4]), \"screw\", \"" + work("e2-screw.svg") + "\")");
+  CHECK(screwed.find(">screw: θ = 0, d = 2√5</text>") != std::string::npos);
   std::string chain = d.run("draw(dh(0, 1, 0, 0), dh(π/2, 0, 1, 0), \"" + work("two.svg") + "\")");
   CHECK(between(chain, "<title>", "</title>") == "A chain of 2 links, its end at (0, 1, 1)");
   std::string strip = d.run("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + work("strip.svg") + "\")");

@@ -29,6 +29,7 @@ struct Figure {
   std::vector<Value> values;
   int steps = 4;
   double azimuth = 30, elevation = 20;  // degrees
+  bool screw = false;                   // "screw": a pose's screw axis and parameters drawn too
   std::string path = "quatcalc.svg";
 };
 

@@ -51,9 +51,11 @@ std::vector<Value> read_strings(std::span<const Value> args, Figure& f) {
     const std::string& s = std::get<Text>(v).text;
     if (s.size() > 4 && (s.ends_with(".svg") || s.ends_with(".SVG"))) {
       f.path = s;
+    } else if (s == "screw") {
+      f.screw = true;
     } else if (!option(s, "azimuth", f.azimuth) && !option(s, "elevation", f.elevation)) {
       throw NumberError("draw: \"" + s +
-                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20)");
+                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, screw)");
     }
   }
   return rest;
@@ -87,7 +89,7 @@ const BuiltinRow k_pictures[] = {
     {"draw(x: any, more...: any)",
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
      "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
-     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view",
+     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view, \"screw\" a pose's screw axis",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
      "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
