@@ -1,5 +1,5 @@
 # The command line and the quatcalc executable.
-add_library(quatcalc_cli STATIC cli.cpp options.cpp completion_scripts.cpp serve.cpp)
+add_library(quatcalc_cli STATIC cli.cpp options.cpp completion_scripts.cpp serve.cpp viewer.cpp)
 target_include_directories(quatcalc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quatcalc_cli PUBLIC quatcalc_print quatcalc_repl PRIVATE CLI11::CLI11)
 # the one version: project(VERSION) in the top CMakeLists.txt (the man page's .TH is checked against it)

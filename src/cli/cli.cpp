@@ -18,6 +18,7 @@
 
 #include "cli/options.hpp"
 #include "cli/serve.hpp"
+#include "cli/viewer.hpp"
 #include "print/picture.hpp"
 #include "print/stream_output.hpp"
 #include "lang/dump.hpp"
@@ -183,6 +184,8 @@ int run(int argc, char** argv) {
 
   lang::Session session;
   session.painter = &print::painter();
+  session.open_file = open_in_viewer;
+  session.open_pictures = opt.open;
   session.settings.approximate = opt.approx;
   session.settings.digits = opt.digits;
   session.context.set_digits(opt.digits);

@@ -81,6 +81,7 @@ const std::vector<OptionSpec>& option_table() {
     row("--rationalize", &Options::rationalize, "print √2/2 rather than the document's 1/√2");
     row("--steps", &Options::steps, "show each statement's worked steps in the document's notation");
     row("--cost", &Options::cost, "show after each value the real operations its formulas used");
+    row("--open", &Options::open, "hand each picture drawn to the desktop's viewer (xdg-open), as :show does");
     {
       OptionSpec& r =
           row("--lesson", &Options::lesson, "run a lesson, waiting for Enter between statements on a terminal");

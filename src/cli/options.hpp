@@ -28,6 +28,7 @@ struct Options {
   bool interactive = false;
   bool steps = false;
   bool cost = false;
+  bool open = false;
   std::string lesson;
 };
 

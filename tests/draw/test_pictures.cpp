@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 #include "../eval/capture.hpp"
 #include "lang/eval/picture.hpp"
 #include "print/mathml.hpp"
@@ -75,7 +77,7 @@ TEST_CASE("draw: the value decides the figure; strings are the file and the view
   CHECK(chain.path == "arm.svg");
   CHECK(chain.azimuth == 45);
   CHECK(chain.elevation == -10);
-  CHECK(of({"i"}).path == "quatcalc.svg");
+  CHECK(of({"i"}).path.empty());  // paint names it draw-N.svg
   CHECK_THROWS_WITH(of({"[1, 2, 3]"}), Catch::Contains("draw takes a quaternion or a dual quaternion"));
   CHECK_THROWS_WITH(of({"i", "\"picture.png\""}), Catch::Contains("neither a file name ending in .svg"));
   CHECK_THROWS_WITH(of({"i", "\"azimuth=east\""}), Catch::Contains("azimuth takes an angle in degrees"));
@@ -226,6 +228,87 @@ TEST_CASE(":draw FILE EXPR in the REPL: the expression's picture, its path print
   // (q, 0)(1, ε(0, u)) = (q, ε q(0, u)), q(0, u) = (−⟨v, u⟩, a u + v × u) = (0, (1/(2√2), 1/(2√2), 0))
   CHECK(read(file).find("<title>The pose q̌ = (1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))</title>") !=
         std::string::npos);
-  CHECK(run.err.find("error: usage: :draw FILE.svg EXPR") != std::string::npos);
-  CHECK(run.err.find("error: :draw wants one expression after the file") != std::string::npos);
+  CHECK(run.err.find("error: usage: :draw [FILE.svg] EXPR, ...") != std::string::npos);
+  CHECK(run.err.find("error: :draw wants expressions separated by commas: '1 +': expected an expression after '+'") !=
+        std::string::npos);
+}
+
+namespace {
+
+// quatcalc run in its own folder (where a picture without a file name goes), with PATH as given.
+qc::test::Completed in_folder(const std::string& dir, const std::vector<std::string>& args, const std::string& input,
+                              const std::string& path) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string command = "cd '" + dir + "' && exec '" + qc::test::quatcalc_path() + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  return qc::test::run_process("/bin/sh", {"-c", command}, input, {"NO_COLOR=1", "PATH=" + path});
+}
+
+// Waits (10 s at most) for the fake viewer to have written its argument.
+std::string opened(const std::string& log) {
+  for (int k = 0; k < 200 && !std::filesystem::exists(log); ++k) usleep(50000);
+  return read(log);
+}
+
+// A folder holding a fake xdg-open that appends its argument to `log`.
+std::string fake_viewer(const std::string& dir, const std::string& log) {
+  std::filesystem::create_directories(dir);
+  std::string program = dir + "/xdg-open";
+  {
+    std::ofstream out(program);
+    out << "#!/bin/sh\necho \"$1\" >> '" << log << "'\n";
+  }
+  std::filesystem::permissions(program, std::filesystem::perms::owner_all);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE(":draw takes what draw takes; without a file, draw-N.svg of the statement's number, replaced with a "
+          "warning",
+          "[draw][repl]") {
+  std::string dir = work("default-names");
+  auto run = in_folder(dir, {"--interactive", "--no-history"},
+                       "q = rot([1/√2, 0, 1/√2], π/2)\n:draw e1.svg q, [1, 0, 0], \"azimuth=60\"\n:draw q, [1, 0, 0]\n"
+                       "draw(trans([0, 2, 4]))\n",
+                       "/nonexistent");
+  INFO(run.err);
+  CHECK(run.status == 0);
+  // Example 1 drawn by :draw with its point: R_q(x) is labelled
+  CHECK(read(dir + "/e1.svg").find(">(x) = (1/2, 1/√2, 1/2)</tspan></text>") != std::string::npos);
+  CHECK(run.out.find("\"draw-3.svg\"") != std::string::npos);  // the third statement
+  CHECK(read(dir + "/draw-3.svg").find("<title>The rotation q = (1/√2, (1/2, 0, 1/2))</title>") != std::string::npos);
+  CHECK(read(dir + "/draw-4.svg").find("<title>The pose q̌") != std::string::npos);
+  CHECK(run.err.find("replacing") == std::string::npos);
+  // a second session in the same folder: its statement 1 would replace draw-1.svg, and says so; a
+  // second picture of one statement is draw-N-2.svg
+  {
+    std::ofstream(dir + "/draw-1.svg") << "an older picture";
+  }
+  std::string command = "cd '" + dir + "' && exec '" + qc::test::quatcalc_path() + "' -e 'draw(i); draw(j) == draw(k)'";
+  auto again = qc::test::run_process("/bin/sh", {"-c", command}, {}, {"NO_COLOR=1"});
+  CHECK(again.out == "\"draw-1.svg\"\nfalse\n");  // the statement draws draw-2.svg and draw-2-2.svg
+  CHECK(again.err.find("-e:1:1: warning: draw: replacing the file draw-1.svg that was there before") !=
+        std::string::npos);
+  CHECK(read(dir + "/draw-1.svg").find("<svg") != std::string::npos);
+  CHECK(read(dir + "/draw-2-2.svg").find("<title>The rotation q = (0, (0, 0, 1))</title>") != std::string::npos);
+}
+
+TEST_CASE(":show and --open hand the picture to xdg-open where it is on PATH, else :show prints its file",
+          "[draw][repl]") {
+  std::string dir = work("viewer"), log = work("viewer.log");
+  std::filesystem::remove(log);
+  std::string bin = fake_viewer(work("viewer-bin"), log);
+  auto none = in_folder(dir, {"--interactive", "--no-history"}, ":show\ndraw(i, \"a.svg\")\n:show\n", "/nonexistent");
+  CHECK(none.err.find("error: no picture drawn yet") != std::string::npos);
+  CHECK(none.out.find("a.svg (no viewer here: xdg-open is not installed)") != std::string::npos);
+  auto shown = in_folder(dir, {"--interactive", "--no-history"}, "draw(i, \"b.svg\")\n:show\n", bin);
+  CHECK(shown.out.find("opened b.svg") != std::string::npos);
+  CHECK(opened(log) == "b.svg\n");
+  std::filesystem::remove(log);
+  auto open = in_folder(dir, {"--open", "-e", "draw(j, \"c.svg\")"}, {}, bin);
+  CHECK(open.status == 0);
+  CHECK(open.out == "\"c.svg\"\n");
+  CHECK(opened(log) == "c.svg\n");
 }

@@ -157,8 +157,10 @@ const CommandSpec k_commands[] = {
      1, 1, cmd_cost},
     {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
      cmd_lesson},
-    {"draw", "FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {}, 2,
-     1 << 20, draw_command},
+    {"draw", "[FILE.svg] EXPR, ...", "write the picture of the values to FILE.svg, as draw(EXPR, ..., \"FILE.svg\")",
+     {}, 1, 1 << 20, draw_command},
+    {"show", "", "hand the last picture to the desktop's viewer (xdg-open), or print its file", {}, 0, 0,
+     show_command},
     {"export", "FILE.html", "write the session so far (inputs, results, pictures) as one HTML page", {}, 1, 1,
      export_command},
 };

@@ -26,6 +26,7 @@ class Runner {
   void statement(Stmt& stmt) {
     session_.trace = StatementTrace{};
     session_.pictures.clear();
+    ++session_.statement_number;
     record_input(stmt);
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);

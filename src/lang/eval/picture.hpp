@@ -30,7 +30,7 @@ struct Figure {
   int steps = 4;
   double azimuth = 30, elevation = 20;  // degrees
   bool screw = false;                   // "screw": a pose's screw axis and parameters drawn too
-  std::string path = "quatcalc.svg";
+  std::string path;  // empty: draw-N.svg, N the statement's number (paint)
 };
 
 // A picture drawn in the current statement: the file it went to and its SVG.
@@ -54,12 +54,15 @@ class Painter {
 // throws number::NumberError.
 Figure figure_of(std::span<const Value> args);
 class Output;
-// :draw FILE.svg EXPRESSION and :export FILE.html (the rows are in commands.cpp's table).
+// :draw [FILE.svg] EXPR, …, :show and :export FILE.html (the rows are in commands.cpp's table).
 void draw_command(Session& session, const std::vector<std::string>& args, Output& out);
+void show_command(Session& session, const std::vector<std::string>& args, Output& out);
 void export_command(Session& session, const std::vector<std::string>& args, Output& out);
 
 // Draws the figure with the session's painter, writes it to its file, records it (for the JSON
-// "svg" field and the transcript) and returns the path as a string value.
+// "svg" field and the transcript) and returns the path as a string value. A figure without a file
+// goes to draw-N.svg (draw-N-2.svg for the second of the statement, …), with a warning when that
+// replaces a file already there; with --open the picture is handed to the viewer too.
 Value paint(Session& session, const Figure& figure);
 
 }  // namespace qc::lang

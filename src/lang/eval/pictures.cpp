@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "lang/eval/builtins.hpp"
@@ -89,7 +90,8 @@ const BuiltinRow k_pictures[] = {
     {"draw(x: any, more...: any)",
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
      "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
-     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view, \"screw\" a pose's screw axis",
+     "(draw-N.svg if none, N the statement's number), \"azimuth=N\" and \"elevation=N\" (degrees) the view, "
+     "\"screw\" a pose's screw axis",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
      "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
@@ -134,42 +136,97 @@ Figure figure_of(std::span<const Value> args) {
 Value paint(Session& session, const Figure& figure) {
   if (session.painter == nullptr) throw NumberError("pictures cannot be drawn here");
   std::string svg = session.painter->svg(figure, session);
-  std::ofstream file(figure.path, std::ios::binary | std::ios::trunc);
+  std::string path = figure.path;
+  if (path.empty()) {
+    path = "draw-";
+    path.append(std::to_string(session.statement_number));
+    if (!session.pictures.empty()) path.append("-").append(std::to_string(session.pictures.size() + 1));
+    path.append(".svg");
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec))
+      session.context.events.warn("draw: replacing the file " + path +
+                                  " that was there before (a file name ending in .svg chooses another)");
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (file) file.write(svg.data(), static_cast<std::streamsize>(svg.size()));
   if (file) file.close();
   if (!file) {
     const int error = errno;
-    throw NumberError("cannot write '" + figure.path + "': " + (error != 0 ? std::strerror(error) : "write error"));
+    throw NumberError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"));
   }
   if (!session.transcript.empty())
     session.transcript.back().items.push_back(
-        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
-  session.pictures.push_back(Picture{figure.path, std::move(svg)});
-  return Text{figure.path};
+        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, path, session.settings});
+  session.pictures.push_back(Picture{path, std::move(svg)});
+  session.last_picture = path;
+  if (session.open_pictures && session.open_file) session.open_file(path);
+  return Text{path};
 }
 
-// The interpreter has checked the arity its row declares (commands.cpp).
-void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  // the expression is the rest of the line, its words joined again
-  std::string text;
-  for (std::size_t i = 1; i < args.size(); ++i) text += (i > 1 ? " " : "") + args[i];
-  auto source = std::make_shared<const diag::Source>(":draw", text);
-  ParseResult parsed = parse(*source);
-  if (parsed.statements.size() != 1 || !std::holds_alternative<ExprStmt>(parsed.statements[0].node)) {
-    std::string why = "an expression to draw";
-    if (parsed.statements.size() == 1)
-      if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
-    throw CommandError(":draw wants one expression after the file: " + why, 1);
+namespace {
+
+// The expressions of a :draw line, split at its top-level commas (outside brackets and strings).
+std::vector<std::string> split_arguments(const std::string& text) {
+  std::vector<std::string> out;
+  int depth = 0;
+  bool quoted = false;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ',';
+    if (quoted) {
+      if (c == '\\' && i + 1 < text.size()) ++i;
+      else if (c == '"') quoted = false;
+      continue;
+    }
+    if (c == '"') quoted = true;
+    else if (c == '(' || c == '[') ++depth;
+    else if ((c == ')' || c == ']') && depth > 0) --depth;
+    else if (c == ',' && (depth == 0 || i == text.size())) {
+      out.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
   }
+  return out;
+}
+
+}  // namespace
+
+// The interpreter has checked the arity its row declares (commands.cpp). The first word is the
+// file when it ends in .svg; the rest of the line, its words joined again, is what draw(…) takes.
+void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
+  const bool named = args[0].size() > 4 && (args[0].ends_with(".svg") || args[0].ends_with(".SVG"));
+  std::string text;
+  for (std::size_t i = named ? 1 : 0; i < args.size(); ++i) text += (text.empty() ? "" : " ") + args[i];
+  if (text.empty()) throw CommandError("usage: :draw [FILE.svg] EXPR, ... (what draw(...) takes)", 0);
   try {
-    Value v = Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr);
-    Value figure_args[] = {std::move(v), Text{args[0]}};
-    out.value(paint(session, figure_of(figure_args)));
+    std::vector<Value> values;
+    for (const std::string& piece : split_arguments(text)) {
+      auto source = std::make_shared<const diag::Source>(":draw", piece);
+      ParseResult parsed = parse(*source);
+      if (parsed.statements.size() != 1 || !std::holds_alternative<ExprStmt>(parsed.statements[0].node)) {
+        std::string why = "an expression to draw";
+        if (parsed.statements.size() == 1)
+          if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
+        throw CommandError(":draw wants expressions separated by commas: '" + piece + "': " + why, 1);
+      }
+      values.push_back(Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr));
+    }
+    if (named) values.push_back(Text{args[0]});
+    out.value(paint(session, figure_of(values)));
   } catch (const EvalError& e) {
     throw CommandError(e.message, 1);
   } catch (const number::NumberError& e) {
     throw CommandError(e.what(), 1);
   }
+}
+
+void show_command(Session& session, const std::vector<std::string>&, Output& out) {
+  if (session.last_picture.empty()) throw CommandError("no picture drawn yet: draw(…) or :draw first", 0);
+  if (session.open_file && session.open_file(session.last_picture)) {
+    out.text("opened " + session.last_picture + "\n");
+    return;
+  }
+  out.text(session.last_picture + " (no viewer here: xdg-open is not installed)\n");
 }
 
 void export_command(Session& session, const std::vector<std::string>& args, Output& out) {

@@ -97,6 +97,15 @@ class Session {
   const Painter* painter = nullptr;
   // The pictures drawn in the current statement (cleared at its start), for --format json.
   std::vector<Picture> pictures;
+  // The number of the statement running, counted from 1 over the session: a picture drawn without
+  // a file name goes to draw-N.svg.
+  long statement_number = 0;
+  // The file of the last picture drawn, for :show.
+  std::string last_picture;
+  // Hands a file to the desktop's viewer (the CLI's: xdg-open, where it is on PATH); false when
+  // there is none. Unset: none. With open_pictures (--open), every picture drawn goes to it.
+  std::function<bool(const std::string&)> open_file;
+  bool open_pictures = false;
   // The session so far, a statement an entry, for :export.
   std::vector<TranscriptEntry> transcript;
 };
