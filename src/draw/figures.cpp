@@ -85,11 +85,12 @@ void world_frame(Svg& svg, const Projection& p, P3 origin, double length, bool n
   }
 }
 
-void moved_frame(Svg& svg, const Projection& p, const Frame& f, double length, const std::string& suffix) {
+void moved_frame(Svg& svg, const Projection& p, const Frame& f, double length, const std::string& suffix,
+                 double size = 13) {
   for (int i = 0; i < 3; ++i) {
     P2 a = p.page(f.origin), b = p.page(f.origin + length * rotate(f.rotation, k_basis[i]));
     arrow(svg, a, b, k_axis_colours[i], 3, 12);
-    if (!suffix.empty()) tip_label(svg, a, b, k_axis_names[i] + suffix, k_axis_colours[i], 13, 2);
+    if (!suffix.empty()) tip_label(svg, a, b, k_axis_names[i] + suffix, k_axis_colours[i], size, 2);
   }
 }
 
@@ -249,7 +250,7 @@ std::string frames_svg(const FramesFigure& f) {
 
 std::string strip_svg(const StripFigure& f) {
   const double panel = 150;
-  Svg svg(panel * static_cast<double>(std::max<std::size_t>(1, f.frames.size())), 200, f.title, f.desc);
+  Svg svg(panel * static_cast<double>(std::max<std::size_t>(1, f.frames.size())), 230, f.title, f.desc);
   for (std::size_t k = 0; k < f.frames.size(); ++k) {
     Projection p;
     p.view = f.view;
@@ -258,8 +259,16 @@ std::string strip_svg(const StripFigure& f) {
     p.scale = 55;
     svg.begin_group(std::string("t").append(std::to_string(k)));
     world_frame(svg, p, {}, 1, false);
-    moved_frame(svg, p, Frame{{}, f.frames[k]}, 1, "");
-    if (k < f.labels.size()) svg.label({{p.cx, 170}, f.labels[k], "#000000", 1.5708, 2, 14});
+    if (f.has_axis) {
+      P3 a = normalized(f.axis);
+      svg.line(p.page(-1.1 * a), p.page({}), Pen{k_rotation_axis_colour, 1.2, "none", "4 3"});
+      arrow(svg, p.page({}), p.page(1.3 * a), k_rotation_axis_colour, 1.5, 8);
+      if (k == 0 && !f.axis_label.empty())
+        tip_label(svg, p.page({}), p.page(1.3 * a), f.axis_label, k_rotation_axis_colour, 12, 1);
+    }
+    moved_frame(svg, p, Frame{{}, f.frames[k]}, 1, "′", 11);
+    if (k < f.labels.size()) svg.label({{p.cx, 172}, f.labels[k], "#000000", 1.5708, 2, 14});
+    if (k < f.angle_labels.size()) svg.label({{p.cx, 190}, f.angle_labels[k], k_angle_colour, 1.5708, 2, 14});
     svg.end_group();
   }
   return svg.str();

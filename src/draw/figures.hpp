@@ -20,8 +20,9 @@
 //   and a pose's x and F(x); their bounding box's centre c goes to (240, 240); with ρ the largest distance of a key
 //   point from c, the scale is 160/ρ pixels a unit and each frame's axes are 0.3ρ long (ρ = 0: 160
 //   pixels a unit, axes 0.8 long).
-// - strip_svg: panels of 150×200 side by side, frame k's origin at (75 + 150k, 95), 55 pixels a
-//   unit, unit axes; its label centred under it at y = 185.
+// - strip_svg: panels of 150×230 side by side, frame k's origin at (75 + 150k, 95), 55 pixels a
+//   unit, unit axes named x′ y′ z′; the rotation axis (black) 1.3 long; under each frame its t and
+//   its angle θ from the first.
 #pragma once
 
 #include <array>
@@ -87,7 +88,11 @@ struct StripFigure {
   View view;
   std::string title, desc;
   std::vector<Q4> frames;
-  std::vector<std::string> labels;  // under each frame ("t = 1/4")
+  std::vector<std::string> labels;        // under each frame ("t = 1/4")
+  std::vector<std::string> angle_labels;  // and its angle from the first ("θ = π/8")
+  bool has_axis = false;                  // the axis the frames turn about, in the world
+  P3 axis{0, 0, 1};
+  std::string axis_label;  // beside the first panel's axis
 };
 std::string strip_svg(const StripFigure& f);
 

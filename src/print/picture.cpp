@@ -216,6 +216,20 @@ std::string path(const Figure& f, const Labels& label) {
     s.view = {f.azimuth, f.elevation};
     for (int k = 0; k <= f.steps; ++k) s.frames.push_back(at(k, f.steps).rotation);
     s.labels = ts;
+    // each frame's angle from the first, t θ, θ the angle of q0̄ q1 (slerp's shorter way), about
+    // the world axis of q1 q0̄
+    Quaternion q0 = lang::to_quaternion(f.values[0]), q1 = lang::to_quaternion(f.values[1]);
+    Number theta = algebra::angle(q0.conj() * q1);
+    number::Context& exact = lang::context_of(f.values[0]);
+    for (int k = 0; k <= f.steps; ++k)
+      s.angle_labels.push_back("θ = " + label.tag_angle(Number::rational(exact, k, f.steps) * theta));
+    s.has_axis = !theta.is_zero();
+    if (s.has_axis) {
+      Vector3 axis = algebra::axis(q1 * q0.conj());
+      s.axis = p3(axis);
+      s.axis_label = "v̂ = " + label.tag(axis);
+      what += ", turning by θ = " + label.angle(theta) + " about v̂ = " + label(axis);
+    }
     s.title = "The frames of " + what;
     s.desc = "The frames of " + what + " at t = " + times + ", left to right: the world frame thin, the turned frame " +
              "thick (" + k_colours + ").";

@@ -3,7 +3,8 @@ quatcalc_unit_test(test_draw SOURCES test_geometry.cpp LIBS quatcalc_draw)
 
 # Browser tests: headless Chromium renders what quatcalc draws, the test reads the PNG's pixels;
 # xmllint validates each SVG and the page. scripts/install-deps installs both (chromium,
-# libxml2-utils); without them the tests fail, saying so. Label "browser"; a few seconds each.
+# libxml2-utils); without them the tests fail, saying so. Label "browser"; a few seconds each of
+# CPU, but Chromium on a loaded machine can take a minute for the label check of 207 pictures.
 find_package(ZLIB REQUIRED)
 find_program(QUATCALC_CHROMIUM_PROGRAM chromium)
 find_program(QUATCALC_XMLLINT_PROGRAM xmllint)
@@ -20,7 +21,7 @@ target_link_libraries(test_browser PRIVATE quatcalc_catch_main quatcalc_test_sup
 target_compile_definitions(test_browser PRIVATE QUATCALC_CHROMIUM="${chromium}" QUATCALC_XMLLINT="${xmllint}"
                            QUATCALC_BROWSER_DIR="${CMAKE_CURRENT_BINARY_DIR}/browser")
 add_dependencies(test_browser quatcalc)
-catch_discover_tests(test_browser TEST_PREFIX "browser: " PROPERTIES TIMEOUT 90 LABELS browser)
+catch_discover_tests(test_browser TEST_PREFIX "browser: " PROPERTIES TIMEOUT 300 LABELS browser)
 
 # examples/pictures: each lesson's expectations, and its SVGs byte for byte as committed.
 file(GLOB pictures CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/pictures/*.qc)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -96,6 +97,19 @@ void quatcalc(const std::string& program) {
   REQUIRE(run.status == 0);
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The picture committed in examples/pictures is the one this test checks: the same bytes as
+// quatcalc drew here (the pictures' golden tests compare them again, but only this test looks at
+// where things are).
+void same_as_committed(const std::string& drawn, const std::string& name) {
+  INFO("examples/pictures/" << name);
+  CHECK(file_text(drawn) == file_text(qc::test::source_dir() + "/examples/pictures/" + name));
+}
+
 void valid_xml(const std::string& path) {
   qc::test::Completed run = qc::test::run_process(QUATCALC_XMLLINT, {"--noout", path});
   INFO(path << ": " << run.err);
@@ -133,6 +147,7 @@ TEST_CASE("Example 1's rotation in Chromium: each axis tip in its colour, x and 
           "[browser]") {
   std::string svg = work("example-1.svg");
   quatcalc("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + svg + "\")");
+  same_as_committed(svg, "example-1-rotation.svg");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
   View view;  // the rotation figure: the origin at (240, 240), 160 px a unit (‖x‖ = 1)
@@ -157,6 +172,7 @@ TEST_CASE("Example 2's translation in Chromium: the moved frame at T = (0, 2, 4)
           "[browser]") {
   std::string svg = work("example-2.svg");
   quatcalc("draw(trans([0, 2, 4]), [3, 1, 0], \"azimuth=-30\", \"" + svg + "\")");
+  same_as_committed(svg, "example-2-translation.svg");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
   // key points 0, T, x, F(x) = x + T: their box is [0, 3] × [0, 3] × [0, 4], centre (3/2, 3/2, 2),
@@ -187,6 +203,7 @@ TEST_CASE("the UR5 at its pose in Chromium: the links between the joints, the to
   std::string svg = work("ur5.svg");
   quatcalc("draw(dh(0, 0.089159, 0, π/2), dh(-π/2, 0, -0.425, 0), dh(0, 0, -0.39225, 0), "
            "dh(-π/2, 0.10915, 0, π/2), dh(0, 0.09465, 0, -π/2), dh(0, 0.0823, 0, 0), \"" + svg + "\")");
+  same_as_committed(svg, "ur5.svg");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
   // standard DH: A = Rz(θ) Tz(d) Tx(a) Rx(α); the frames T_k = A_1 … A_k
@@ -238,30 +255,53 @@ TEST_CASE("the UR5 at its pose in Chromium: the links between the joints, the to
   }
 }
 
-TEST_CASE("a slerp strip in Chromium: frame k of three turned by k·π/4 about z", "[browser]") {
-  std::string svg = work("strip.svg");
-  quatcalc("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + svg + "\")");
-  valid_xml(svg);
-  Image img = screenshot(svg, 450, 200);
-  for (int k = 0; k < 3; ++k) {
-    View view;  // panel k: the origin at (75 + 150k, 95), 55 px a unit
+// Frame k of a strip: panel k's origin at (75 + 150k, 95), 55 px a unit; each axis tip R e_i in
+// its colour.
+void check_strip(const Image& img, int frames, const std::function<V(int, V)>& turn) {
+  const V e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int k = 0; k < frames; ++k) {
+    View view;
     view.cx = 75 + 150 * k;
     view.cy = 95;
     view.s = 55;
-    for (int i = 0; i < 2; ++i) {
-      V e = i == 0 ? V{1, 0, 0} : V{0, 1, 0};
-      Px at = inside_head(view.page({}), view.page(rodrigues({0, 0, 1}, k * M_PI / 4, e)));
+    for (int i = 0; i < 3; ++i) {
+      Px at = inside_head(view.page({}), view.page(turn(k, e[i])));
       INFO("frame " << k << " axis " << i << ": " << describe(img.at(int(at.x), int(at.y))));
       CHECK(seen(img, at, k_axis[static_cast<std::size_t>(i)]));
     }
-    Px z = inside_head(view.page({}), view.page({0, 0, 1}));
-    CHECK(seen(img, z, blue));
+  }
+}
+
+TEST_CASE("a slerp strip in Chromium: frame k of five turned by k·π/8 about z", "[browser]") {
+  std::string svg = work("strip.svg");
+  quatcalc("drawpath(1, rot([0, 0, 1], π/2), 4, \"" + svg + "\")");
+  same_as_committed(svg, "slerp-strip.svg");
+  valid_xml(svg);
+  Image img = screenshot(svg, 750, 230);
+  check_strip(img, 5, [](int k, V v) { return rodrigues({0, 0, 1}, k * M_PI / 8, v); });
+}
+
+TEST_CASE("gimbal lock's two strips in Chromium: both the frames Rz(20°k) Ry(90°), k = 0 … 3", "[browser]") {
+  // fromeuler("ZYX", 60°, 90°, 0) = Rz(60°) Ry(90°) and fromeuler("ZYX", 0, 90°, -60°) = Ry(90°) Rx(-60°)
+  // are the same rotation; from Ry(90°) either is Rz(60°) in the world, so slerp's frame k is
+  // Rz(20°k) Ry(90°)
+  auto turn = [](int k, V v) { return rodrigues({0, 0, 1}, k * M_PI / 9, rodrigues({0, 1, 0}, M_PI / 2, v)); };
+  for (const char* name : {"gimbal-lock-yaw.svg", "gimbal-lock-roll.svg"}) {
+    // a copy in the test's folder: Chromium's screenshot and profile go beside it
+    std::string svg = work(name);
+    std::filesystem::copy_file(qc::test::source_dir() + "/examples/pictures/" + name, svg,
+                               std::filesystem::copy_options::overwrite_existing);
+    valid_xml(svg);
+    Image img = screenshot(svg, 600, 230);
+    INFO(name);
+    check_strip(img, 4, turn);
   }
 }
 
 TEST_CASE("the slerp animation in Chromium: z stays put, x is somewhere on its quarter circle", "[browser]") {
   std::string svg = work("animation.svg");
   quatcalc("drawpath(1, rot([0, 0, 1], π/2), \"animate\", \"" + svg + "\")");
+  same_as_committed(svg, "slerp-animation.svg");
   valid_xml(svg);
   Image img = screenshot(svg, 480, 480);
   View view;  // every origin at 0: 160 px a unit, the axes 0.8 long
@@ -382,11 +422,6 @@ std::string random_pictures(int count, const std::string& dir) {
   return script;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The check run in the page, on each picture: every <text>'s getBBox() — as Chromium lays the
 // text out, not as quatcalc reckons it — against every other, against the page's edges, against
 // each stroke's centre line (lines, arcs, arrow heads; leader lines and the sphere's outline and
@@ -479,7 +514,7 @@ TEST_CASE("labels in Chromium: none on another, none crossed by a stroke or a do
   }
   std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"/></head><body>\n";
   for (const auto& [name, file] : pictures) {
-    std::string svg = read_text(file);
+    std::string svg = file_text(file);
     REQUIRE(svg.starts_with("<?xml"));
     svg.erase(0, svg.find('\n') + 1);
     page += "<div data-name=\"" + name + "\">\n" + svg + "</div>\n";

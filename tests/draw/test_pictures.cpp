@@ -145,8 +145,12 @@ TEST_CASE("poses, chains and paths say what they draw", "[draw][pictures]") {
   std::string chain = d.run("draw(dh(0, 1, 0, 0), dh(π/2, 0, 1, 0), \"" + work("two.svg") + "\")");
   CHECK(between(chain, "<title>", "</title>") == "A chain of 2 links, its end at (0, 1, 1)");
   std::string strip = d.run("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + work("strip.svg") + "\")");
-  CHECK(strip.find("width=\"450\" height=\"200\"") != std::string::npos);
+  CHECK(strip.find("width=\"450\" height=\"230\"") != std::string::npos);
   CHECK(strip.find(">t = 1/2</text>") != std::string::npos);
+  CHECK(strip.find(">θ = π/4</text>") != std::string::npos);  // half of π/2
+  CHECK(strip.find(">v̂ = (0, 0, 1)</text>") != std::string::npos);
+  CHECK(strip.find(">y′</text>") != std::string::npos);
+  CHECK(between(strip, "<title>", "</title>").ends_with("turning by θ = π/2 about v̂ = (0, 0, 1)"));
   std::string anim = d.run("drawpath(1, rot([0, 0, 1], π/2), 3, \"animate\", \"" + work("anim.svg") + "\")");
   CHECK(anim.find("<animate attributeName=\"x2\"") != std::string::npos);
   CHECK(anim.find("<script") == std::string::npos);
