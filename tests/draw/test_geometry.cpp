@@ -120,3 +120,47 @@ TEST_CASE("the same figure gives the same bytes; frames_svg fits its key points"
   frames_projection(still, &length);
   CHECK(length == Approx(0.8));
 }
+
+TEST_CASE("the placement step: widths from DejaVu Sans, the preferred side first, around a stroke, a leader line "
+          "out of a box",
+          "[draw][svg]") {
+  // x 0.64, space 0.34, = 0.84, space 0.34, 1 0.64 em; the hat of v̂ takes none; a subscript 3/4
+  CHECK(text_width("x = 1", 14) == Approx(2.8 * 14));
+  CHECK(text_width("v̂", 10) == Approx(6.4));
+  CHECK(text_width("R_q", 20) == Approx(0.8 * 20 + 0.64 * 15));
+  // nothing in the way: to the right of (100, 100), 6 pixels off, centred on it; the box 0.93 em
+  // above the baseline and 0.24 em below
+  Svg free(300, 200, "t", "d");
+  free.label({{100, 100}, "ab", "#000000", 0, 6, 14});
+  Box b = free.placed().at(0);
+  CHECK(b.x0 == Approx(106));
+  CHECK(b.x1 == Approx(106 + 2 * 0.64 * 14));
+  CHECK(b.y0 == Approx(100 - 1.17 * 14 / 2));
+  CHECK(b.y1 == Approx(100 + 1.17 * 14 / 2));
+  // a line just right of the anchor: the label goes to the left of it, still near (no leader)
+  Svg beside(300, 200, "t", "d");
+  beside.line({110, 0}, {110, 200}, Pen("#000000", 2));
+  beside.label({{100, 100}, "ab", "#000000", 0, 6, 14});
+  b = beside.placed().at(0);
+  CHECK(b.x1 < 110 - 1);
+  CHECK(beside.str().find("class=\"leader\"") == std::string::npos);
+  // the anchor boxed in by four lines 15 pixels off: the label outside, joined by a leader line;
+  // a second label not on the first
+  Svg boxed(300, 200, "t", "d");
+  const P2 corners[] = {{85, 85}, {115, 85}, {115, 115}, {85, 115}};
+  for (int k = 0; k < 4; ++k) boxed.line(corners[k], corners[(k + 1) % 4], Pen("#000000", 1));
+  boxed.label({{100, 100}, "inside", "#000000", 0, 6, 14});
+  boxed.label({{100, 100}, "again", "#000000", 0, 6, 14});
+  auto both = boxed.placed();
+  REQUIRE(both.size() == 2);
+  CHECK((both[0].x0 > 115 || both[0].x1 < 85 || both[0].y0 > 115 || both[0].y1 < 85));
+  CHECK((both[0].x1 <= both[1].x0 || both[1].x1 <= both[0].x0 || both[0].y1 <= both[1].y0 ||
+         both[1].y1 <= both[0].y0));
+  CHECK(boxed.str().find("class=\"leader\"") != std::string::npos);
+  // never off the page, even asked for past its edge
+  Svg edge(100, 100, "t", "d");
+  edge.label({{98, 50}, "a long label", "#000000", 0, 6, 14});
+  b = edge.placed().at(0);
+  CHECK(b.x0 >= 1);
+  CHECK(b.x1 <= 99);
+}
