@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "algebra/rotation.hpp"
+#include "diag/source.hpp"
 #include "draw/figures.hpp"
 #include "draw/svg.hpp"
 #include "lang/eval/session.hpp"
@@ -53,22 +54,18 @@ class Labels {
   std::string operator()(const Value& v) const { return format_value(v, style_); }
   std::string angle(const Number& x) const { return (*this)(lang::angle_value(x, session_.settings.degrees)); }
   // A value as a label on the picture writes it: a decimal to 3 digits, and an exact value past
-  // k_longest characters as such a decimal (a label is read from the back of a room).
+  // k_longest columns as such a decimal (a label is read from the back of a room).
   std::string tag(const Value& v) const {
     Style brief = style_;
     brief.digits = 3;
     std::string text = format_value(v, brief);
-    if (code_points(text) <= k_longest) return text;
+    if (diag::display_width(text) <= k_longest) return text;
     return format_value(lang::to_approximate(v), brief);
   }
   std::string tag_angle(const Number& x) const { return tag(lang::angle_value(x, session_.settings.degrees)); }
 
  private:
   static constexpr std::size_t k_longest = 30;
-  static std::size_t code_points(const std::string& s) {
-    return static_cast<std::size_t>(
-        std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
-  }
   const lang::Session& session_;
   Style style_;
 };
