@@ -17,6 +17,6 @@ function(quatcalc_unit_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 120)
 endfunction()
 
-foreach(part number algebra syntax eval cli repl golden man fuzz style completion package kernel teaching draw)
+foreach(part number algebra syntax eval cli repl golden man fuzz style completion package kernel teaching draw rows)
   add_subdirectory(${part})
 endforeach()

@@ -24,6 +24,6 @@ matrix(q)                       # expect: \begin{pmatrix}1 - 2 \left(q_{2}^{2} +
 F(trans(T), point(x))           # expect: \left(1, 0, 0, x + T\right)
 conj((a, v, ae, ve))            # expect: \left(a, -v, -\mathit{ae}, \mathit{ve}\right)
 :format json
-(a, v)*(b, u) - (b, u)*(a, v)   # expect: {"type": "quaternion", "text": "(0, (2(v₂u₃ - v₃u₂), 2(v₃u₁ - v₁u₃), 2(v₁u₂ - v₂u₁)))", "exact": true, "symbolic": true, "value": null}
-matrix(q)                       # expect: {"type": "matrix", "text": "[[1 - 2(q₂² + q₃²), 2(q₁q₂ - q₀q₃), 2(q₀q₂ + q₁q₃)],\n [2(q₀q₃ + q₁q₂), 1 - 2(q₁² + q₃²), 2(q₂q₃ - q₀q₁)],\n [2(q₁q₃ - q₀q₂), 2(q₀q₁ + q₂q₃), 1 - 2(q₁² + q₂²)]]", "exact": true, "symbolic": true, "value": null}
-F(trans(T), point(x))           # expect: {"type": "dualquat", "text": "(1, 0, 0, x + T)", "exact": true, "symbolic": true, "value": null}
+(a, v)*(b, u) - (b, u)*(a, v)   # expect: {"type": "quaternion", "text": "(0, (2(v₂u₃ - v₃u₂), 2(v₃u₁ - v₁u₃), 2(v₁u₂ - v₂u₁)))", "exact": true, "symbolic": true, "value": null, "index": 19}
+matrix(q)                       # expect: {"type": "matrix", "text": "[[1 - 2(q₂² + q₃²), 2(q₁q₂ - q₀q₃), 2(q₀q₂ + q₁q₃)],\n [2(q₀q₃ + q₁q₂), 1 - 2(q₁² + q₃²), 2(q₂q₃ - q₀q₁)],\n [2(q₁q₃ - q₀q₂), 2(q₀q₁ + q₂q₃), 1 - 2(q₁² + q₂²)]]", "exact": true, "symbolic": true, "value": null, "index": 20}
+F(trans(T), point(x))           # expect: {"type": "dualquat", "text": "(1, 0, 0, x + T)", "exact": true, "symbolic": true, "value": null, "index": 21}

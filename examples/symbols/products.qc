@@ -32,4 +32,4 @@ a^2*b/3                         # expect: \frac{a^{2} b}{3}
 expand(v)                       # expect: \left(v_{1}, v_{2}, v_{3}\right)
 v                               # expect: v
 :format json
-a*b - dot(v, u)                 # expect: {"type": "scalar", "text": "a b - v₁u₁ - v₂u₂ - v₃u₃", "exact": true, "symbolic": true, "value": null}
+a*b - dot(v, u)                 # expect: {"type": "scalar", "text": "a b - v₁u₁ - v₂u₂ - v₃u₃", "exact": true, "symbolic": true, "value": null, "index": 20}

@@ -10,10 +10,10 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <functional>
 #include <optional>
 
 #include "cli/options.hpp"
@@ -23,9 +23,9 @@
 #include "lang/dump.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/lessons.hpp"
+#include "lang/eval/rows.hpp"
 #include "lang/parser.hpp"
 #include "repl/repl.hpp"
-#include "print/stream_output.hpp"
 
 namespace qc::cli {
 
@@ -58,6 +58,89 @@ std::optional<std::string> read_file(const std::string& path, std::string& text)
   if (fd != STDIN_FILENO) ::close(fd);
   if (error != 0) return std::strerror(error);
   return std::nullopt;
+}
+
+// Reads `f` a line at a time (without the newline), each passed on as soon as it has arrived,
+// so that a producer on a pipe that waits for each answer gets it; false on a read error.
+bool each_line(std::FILE* f, const std::function<bool(std::string)>& each) {
+  char* buffer = nullptr;
+  std::size_t size = 0;
+  for (;;) {
+    errno = 0;
+    const ssize_t n = ::getline(&buffer, &size, f);
+    if (n < 0 && errno == EINTR && std::ferror(f) != 0) {
+      std::clearerr(f);
+      continue;
+    }
+    if (n < 0) break;
+    std::string line(buffer, static_cast<std::size_t>(n));
+    if (!line.empty() && line.back() == '\n') line.pop_back();
+    if (!each(std::move(line))) break;
+  }
+  std::free(buffer);
+  return std::ferror(f) == 0;
+}
+
+// --rows FILE: the program (the -e strings, then FILEs) for every row; -1 for a usage error.
+int run_rows(const Options& opt, lang::Session& session, lang::Output& out) {
+  std::vector<std::shared_ptr<const diag::Source>> program;
+  for (const auto& e : opt.expressions) program.push_back(std::make_shared<const diag::Source>("-e", e));
+  for (const auto& f : opt.files) {
+    std::string text;
+    if (std::optional<std::string> why = read_file(f, text)) {
+      std::cerr << "quatcalc: cannot read '" << f << "': " << *why << "\n";
+      return -1;
+    }
+    program.push_back(std::make_shared<const diag::Source>(f == "-" ? "<stdin>" : f, std::move(text)));
+  }
+  if (program.empty()) {
+    std::cerr << "quatcalc: --rows needs the statements to run for each row: -e 'STATEMENTS' or a FILE\n"
+                 "Try 'quatcalc --help'.\n";
+    return -1;
+  }
+  std::FILE* data = opt.rows == "-" ? stdin : std::fopen(opt.rows.c_str(), "re");
+  if (data == nullptr) {
+    std::cerr << "quatcalc: cannot read '" << opt.rows << "': " << std::strerror(errno) << "\n";
+    return -1;
+  }
+  const std::string name = opt.rows == "-" ? "<stdin>" : opt.rows;
+  std::optional<lang::RowRunner> runner;
+  const bool read = each_line(data, [&](std::string line) {
+    if (!runner) runner.emplace(session, name, lang::row_format(opt.rows, line), program, out);
+    runner->line(std::move(line));
+    return !runner->stopped() && !out.failed() && !session.quit_requested;
+  });
+  const int read_error = errno;
+  if (data != stdin) std::fclose(data);
+  if (!read) {
+    std::cerr << "quatcalc: cannot read '" << opt.rows << "': " << std::strerror(read_error) << "\n";
+    return -1;
+  }
+  return runner ? runner->errors() : 0;
+}
+
+// A script on standard input, run a statement at a time as its lines arrive: a line is held
+// while the statement it begins is incomplete (an open bracket, a trailing operator).
+int run_stdin(lang::Session& session, lang::Output& out, bool& read_failed) {
+  int errors = 0;
+  std::string pending;
+  int first_line = 1, line_number = 0;
+  auto run_pending = [&] {
+    auto source = std::make_shared<const diag::Source>("<stdin>", std::move(pending), first_line);
+    pending.clear();
+    errors += lang::run(session, source, out).errors;
+    first_line = line_number + 1;
+  };
+  read_failed = !each_line(stdin, [&](std::string line) {
+    ++line_number;
+    pending += line;
+    pending += '\n';
+    if (lang::parse(diag::Source("<stdin>", pending)).incomplete) return true;
+    run_pending();
+    return !session.quit_requested && !out.failed();
+  });
+  if (!pending.empty() && !session.quit_requested && !out.failed()) run_pending();
+  return errors;
 }
 
 // `status`, unless what went to stdout outside a StreamOutput (--help, --version, --dump-ast)
@@ -193,6 +276,8 @@ int run(int argc, char** argv) {
   session.settings.cost = opt.cost;
   session.settings.notation = chosen(lang::k_notations, opt.notation);
   session.settings.format = chosen(lang::k_formats, opt.format);
+  session.settings.order = chosen(lang::k_orders, opt.order);
+  session.settings.wrap = !opt.no_wrap;
   if (opt.serve) {
     if (!opt.expressions.empty() || !opt.files.empty() || opt.dump_ast || opt.interactive) {
       std::cerr << "quatcalc: --serve reads its requests from standard input and takes no -e, FILE or other mode\n"
@@ -223,6 +308,12 @@ int run(int argc, char** argv) {
     if (out.failed()) return k_exit_usage;
     return written(errors > 0 ? 1 : 0);
   }
+  if (!opt.rows.empty()) {
+    const int row_errors = run_rows(opt, session, out);
+    if (row_errors < 0) return k_exit_usage;
+    if (out.failed()) return k_exit_usage;
+    return written(row_errors > 0 ? 1 : 0);
+  }
   if (opt.expressions.empty() && opt.files.empty()) {
     if (stdin_terminal || opt.interactive) {
       repl::Options ro;
@@ -243,6 +334,15 @@ int run(int argc, char** argv) {
   }
   for (auto& f : opt.files) {
     if (session.quit_requested || out.failed()) break;
+    if (f == "-" && !opt.dump_ast) {
+      bool read_failed = false;
+      errors += run_stdin(session, out, read_failed);
+      if (read_failed) {
+        std::cerr << "quatcalc: cannot read '-': " << std::strerror(errno) << "\n";
+        return k_exit_usage;
+      }
+      continue;
+    }
     std::string text;
     if (std::optional<std::string> why = read_file(f, text)) {
       std::cerr << "quatcalc: cannot read '" << f << "': " << *why << "\n";

@@ -65,6 +65,15 @@ const std::vector<OptionSpec>& option_table() {
       r.completes = Completes::scripts;
     }
     row("--format", &Options::format, "output format").choices = words(lang::k_formats);
+    {
+      OptionSpec& r = row("--rows", &Options::rows,
+                          "run the -e statements once for each row of FILE (CSV with a header, or JSON Lines; - is "
+                          "stdin), its columns bound as variables, and show each row's last value");
+      r.value_name = "FILE";
+    }
+    row("--order", &Options::order, "quaternions in tuples, CSV and JSON as (w, x, y, z) or scalar-last (x, y, z, w)")
+        .choices = words(lang::k_orders);
+    row("--no-wrap", &Options::no_wrap, "write each value on one line (the default when stdout is not a terminal)");
     row("--approx", &Options::approx, "compute in balls (proven decimals) instead of exactly");
     row("--exact", &Options::exact, "exact work within the budget, or exact however long it takes").choices =
         words(lang::k_exactness);

@@ -29,6 +29,9 @@ struct Options {
   bool steps = false;
   bool cost = false;
   std::string lesson;
+  std::string rows;  // --rows FILE: the data file the program runs over, a row at a time
+  std::string order = "wxyz";
+  bool no_wrap = false;
 };
 
 // What CLI11 itself does with a row instead of setting a field: print the help or the version.

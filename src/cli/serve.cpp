@@ -389,6 +389,7 @@ class Server {
           ~JsonFor() { settings.format = saved; }
         } json(server_.session_.settings);
         print::StreamOutput out(server_.session_, memory, memory, false);
+        out.set_index(false);
         write(out);
       }
       std::size_t from = 0;

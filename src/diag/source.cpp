@@ -32,12 +32,16 @@ Source::Source(std::string name, std::string text) : name_(std::move(name)), tex
   }
 }
 
+Source::Source(std::string name, std::string text, int first_line) : Source(std::move(name), std::move(text)) {
+  line_offset_ = first_line - 1;
+}
+
 Location Source::locate(std::uint32_t byte) const {
   byte = std::min(byte, static_cast<std::uint32_t>(text_.size()));
   const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), byte);
-  if (after == line_starts_.begin()) return {1, 1};  // inside the byte order mark
+  if (after == line_starts_.begin()) return {1 + line_offset_, 1};  // inside the byte order mark
   const int line = static_cast<int>(after - line_starts_.begin());
-  const std::string_view content = line_text(line);
+  const std::string_view content = own_line(line);
   const std::uint32_t start = line_starts_[line - 1];
   const std::uint32_t stop = std::min(byte, start + static_cast<std::uint32_t>(content.size()));
   const std::string_view text(text_);
@@ -51,10 +55,12 @@ Location Source::locate(std::uint32_t byte) const {
     column = memo_.column - count_code_points(text.substr(stop, memo_.byte - stop));
   }
   memo_ = {stop, line, column};
-  return {line, column};
+  return {line + line_offset_, column};
 }
 
-std::string_view Source::line_text(int line) const {
+std::string_view Source::line_text(int line) const { return own_line(line - line_offset_); }
+
+std::string_view Source::own_line(int line) const {
   if (line < 1 || line > line_count()) return {};
   const std::size_t begin = line_starts_[line - 1];
   const std::size_t end = line < line_count() ? line_starts_[line] : text_.size();

@@ -28,6 +28,9 @@ class Source {
  public:
   // Throws std::length_error for a text a 32-bit Span cannot address.
   Source(std::string name, std::string text);
+  // A text that is a piece of a larger one starting at line `first_line` (a row of a data file,
+  // a statement read from a pipe as it arrived): its locations count lines from there.
+  Source(std::string name, std::string text, int first_line);
 
   const std::string& name() const { return name_; }
   const std::string& text() const { return text_; }
@@ -41,12 +44,15 @@ class Source {
   // Without the newline and without a trailing '\r'; empty for a line that does not exist.
   std::string_view line_text(int line) const;
   int line_count() const { return static_cast<int>(line_starts_.size()); }
+  int first_line() const { return line_offset_ + 1; }
 
  private:
   std::string name_;
   std::string text_;
   // Byte offset where each line begins; a final newline does not begin another line.
   std::vector<std::uint32_t> line_starts_;
+  int line_offset_ = 0;  // first_line - 1
+  std::string_view own_line(int line) const;  // line_text of a line counted from 1 in text_
   // The last location computed by locate(): a byte (at most its line's end), its line and column.
   struct Memo {
     std::uint32_t byte = 0;

@@ -30,8 +30,22 @@ void StreamOutput::value(const lang::Value& v) {
   Style style = style_for(session_.settings);
   const lang::StatementTrace& trace = session_.trace;
   if (json()) {
-    std::string obj = format_json(v, style);
+    std::string obj = index_ ? format_json(v, style, session_.index) : format_json(v, style);
     write(out_, with_trace(obj) + "\n");
+    return;
+  }
+  if (session_.settings.format == lang::OutputFormat::csv) {
+    // the header once, and again where the columns change (a vector after quaternions)
+    CsvRow row = format_csv(v, style);
+    std::string line;
+    if (row.names != csv_names_) {
+      for (const std::string& n : row.names) line += (line.empty() ? "" : ",") + n;
+      write(out_, line + "\n");
+      csv_names_ = row.names;
+      line.clear();
+    }
+    for (const std::string& c : row.cells) line += (line.empty() ? "" : ",") + c;
+    write(out_, line + "\n");
     return;
   }
   write_steps(style);

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "lang/eval/interpreter.hpp"
 #include "print/value.hpp"
@@ -25,6 +27,9 @@ class StreamOutput : public lang::Output {
   void text(std::string_view text) override;
   void diagnostic(const diag::Source& source, const diag::Diagnostic& d) override;
   bool failed() const override { return failed_; }
+  // JSON values carry "index", the statement's (or row's) number; --serve's replies, which carry
+  // their request's id, do not.
+  void set_index(bool on) { index_ = on; }
 
  protected:
   const lang::Session& session() const { return session_; }
@@ -41,6 +46,8 @@ class StreamOutput : public lang::Output {
   std::FILE* err_;
   bool color_;
   bool failed_ = false;
+  bool index_ = true;
+  std::vector<std::string> csv_names_;  // the columns of the last CSV header written
 };
 
 }  // namespace qc::print

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "algebra/rotation.hpp"
+
 namespace qc::print {
 
 namespace {
@@ -194,6 +196,10 @@ class ValueWriter {
   std::string quaternion(const Quaternion& q) {
     if (style_.notation == Notation::sum) return sum(q);
     auto f = forms(q);
+    if (style_.order == lang::Order::xyzw) {
+      // scalar-last, flat as ROS and SciPy write it: (x, y, z, w)
+      return open() + text(f[1]) + ", " + text(f[2]) + ", " + text(f[3]) + ", " + text(f[0]) + close();
+    }
     if (auto n = named(q.vector())) return open() + text(f[0]) + ", " + *n + close();
     std::string line = open() + text(f[0]) + ", " + triple(f, 1) + close();
     if (!wraps(line)) return line;
@@ -312,6 +318,42 @@ std::string json_number(const Number& x) {
   return buf;
 }
 
+// A quaternion's components (of a dual quaternion, its two parts') in the order asked for.
+std::vector<const Number*> ordered_components(const Quaternion& q, lang::Order order) {
+  const Vector3& v = q.vector();
+  if (order == lang::Order::xyzw) return {&v(0), &v(1), &v(2), &q.scalar()};
+  return {&q.scalar(), &v(0), &v(1), &v(2)};
+}
+std::vector<const Number*> ordered_components(const DualQuaternion& d, lang::Order order) {
+  std::vector<const Number*> out = ordered_components(d.real(), order), dual = ordered_components(d.dual(), order);
+  out.insert(out.end(), dual.begin(), dual.end());
+  return out;
+}
+
+// Every number of a value, in the order of its JSON "value" (a record's fields in turn).
+void numbers_of(const Value& value, lang::Order order, std::vector<const Number*>& out) {
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Number>) {
+          out.push_back(&x);
+        } else if constexpr (std::is_same_v<T, Vector3> || std::is_same_v<T, lang::Matrix>) {
+          // a matrix by rows
+          if constexpr (std::is_same_v<T, lang::Matrix>) {
+            for (Eigen::Index r = 0; r < x.rows(); ++r)
+              for (Eigen::Index c = 0; c < x.cols(); ++c) out.push_back(&x(r, c));
+          } else {
+            for (int i = 0; i < 3; ++i) out.push_back(&x(i));
+          }
+        } else if constexpr (std::is_same_v<T, Quaternion> || std::is_same_v<T, DualQuaternion>) {
+          for (const Number* n : ordered_components(x, order)) out.push_back(n);
+        } else if constexpr (std::is_same_v<T, lang::Record>) {
+          for (const lang::Field& f : x.fields) numbers_of(f.value, order, out);
+        }
+      },
+      value);
+}
+
 const char* json_type(Kind k) {
   switch (k) {
     case Kind::scalar: return "scalar";
@@ -331,11 +373,14 @@ const char* json_type(Kind k) {
 
 Style style_for(const lang::Settings& settings) {
   Style s;
-  s.flavour = settings.format == lang::OutputFormat::json ? Flavour::unicode : settings.format;
+  const bool machine = settings.format == lang::OutputFormat::json || settings.format == lang::OutputFormat::csv;
+  s.flavour = machine ? Flavour::unicode : settings.format;
   s.notation = settings.notation;
   s.digits = settings.digits;
   s.rationalize = settings.rationalize;
   s.mark_approximate = !settings.approximate;
+  s.order = settings.order;
+  s.wrap = settings.wrap;
   return s;
 }
 
@@ -402,7 +447,7 @@ std::string format_json(const lang::Value& value, const Style& style) {
               items += (items.empty() ? "" : ", ") + json_string(f.name) + ": " + format_json(f.value, style);
             numbers = "{" + items + "}";
           } else {
-            for (const auto& n : x.components()) add(n);
+            for (const auto& n : ordered_components(x, style.order)) add(*n);
             numbers = "[" + items + "]";
           }
         }
@@ -416,6 +461,95 @@ std::string format_json(const lang::Value& value, const Style& style) {
   return std::string("{\"type\": \"") + json_type(lang::kind_of(lang::decay(value))) + "\", \"text\": " +
          json_string(text) + ", \"exact\": " + (exact ? "true" : "false") +
          (symbolic ? ", \"symbolic\": true" : "") + ", \"value\": " + numbers + "}";
+}
+
+std::string format_json(const lang::Value& value, const Style& style, long index) {
+  std::string obj = format_json(value, style);
+  obj.pop_back();
+  if (!lang::is_exact(value) && !has_symbol(value)) {
+    // every digit each ball guarantees: its working precision's digits, cut to the correct ones
+    const Value plain = lang::decay(value);
+    std::vector<const Number*> numbers;
+    numbers_of(plain, style.order, numbers);
+    std::string digits;
+    for (const Number* n : numbers) {
+      const int all = static_cast<int>(static_cast<double>(n->context().precision()) * 0.30103) + 1;
+      digits += (digits.empty() ? "" : ", ") + json_string(n->decimal(all));
+    }
+    obj += ", \"digits\": " + (numbers.size() == 1 ? digits : "[" + digits + "]");
+  }
+  return obj + ", \"index\": " + std::to_string(index) + "}";
+}
+
+namespace {
+
+std::vector<std::string> component_names(const Value& value, lang::Order order, const std::string& prefix) {
+  const bool last = order == lang::Order::xyzw;
+  const std::vector<std::string> quaternion = last ? std::vector<std::string>{"x", "y", "z", "w"}
+                                                   : std::vector<std::string>{"w", "x", "y", "z"};
+  std::vector<std::string> names;
+  switch (lang::kind_of(value)) {
+    case Kind::vector: names = {"x", "y", "z"}; break;
+    case Kind::quaternion: names = quaternion; break;
+    case Kind::dual_quaternion:
+      names = quaternion;
+      for (const std::string& n : quaternion) names.push_back("e" + n);  // the dual part, ε's
+      break;
+    case Kind::matrix: {
+      const auto& m = std::get<lang::Matrix>(value);
+      for (Eigen::Index r = 0; r < m.rows(); ++r)
+        for (Eigen::Index c = 0; c < m.cols(); ++c) names.push_back("m" + std::to_string(r) + std::to_string(c));
+      break;
+    }
+    case Kind::record:
+      for (const lang::Field& f : std::get<lang::Record>(value).fields) {
+        std::vector<std::string> inner = component_names(f.value, order, f.name);
+        names.insert(names.end(), inner.begin(), inner.end());
+      }
+      return names;
+    default: return {prefix.empty() ? "value" : prefix};
+  }
+  if (!prefix.empty())
+    for (std::string& n : names) n = prefix + "." + n;
+  return names;
+}
+
+}  // namespace
+
+CsvRow format_csv(const lang::Value& value_in, const Style& style) {
+  Value value = lang::decay(value_in);
+  CsvRow row;
+  if (lang::kind_of(value) == Kind::dual_quaternion && style.order == lang::Order::xyzw) {
+    // a pose as ROS holds one: the translation, then the unit rotation scalar-last
+    const DualQuaternion& d = std::get<DualQuaternion>(value);
+    const algebra::Matrix4 m = algebra::homogeneous_matrix(d);
+    Quaternion q = d.real().normalized();
+    const Vector3& v = q.vector();
+    row.names = {"x", "y", "z", "qx", "qy", "qz", "qw"};
+    for (const Number* n :
+         std::initializer_list<const Number*>{&m(0, 3), &m(1, 3), &m(2, 3), &v(0), &v(1), &v(2), &q.scalar()})
+      row.cells.push_back(json_number(*n));
+    return row;
+  }
+  row.names = component_names(value, style.order, "");
+  switch (lang::kind_of(value)) {
+    case Kind::text: row.cells.push_back(std::get<lang::Text>(value).text); break;
+    case Kind::boolean: row.cells.push_back(std::get<lang::Boolean>(value).value ? "true" : "false"); break;
+    default: {
+      std::vector<const Number*> numbers;
+      numbers_of(value, style.order, numbers);
+      for (const Number* n : numbers)
+        row.cells.push_back(n->is_symbolic() ? format_value(*n, style) : json_number(*n));
+    }
+  }
+  // a cell with a comma or a quote is quoted, as RFC 4180 says
+  for (std::string& c : row.cells)
+    if (c.find_first_of(",\"\n") != std::string::npos) {
+      std::string quoted = "\"";
+      for (char ch : c) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      c = quoted + "\"";
+    }
+  return row;
 }
 
 std::string format_json_diagnostic(std::string_view severity, std::string_view message, std::string_view source,

@@ -102,16 +102,19 @@ TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {
   auto r = quatcalc({"--format", "json", "-e", "1/2; [1, 2, 3]; i; point([3, 1, 0]); cos(1); 1/0"});
   CHECK(r.status == 1);
   CHECK(r.out ==
-        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
-        "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3]}\n"
-        "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0]}\n"
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5, \"index\": 1}\n"
+        "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3], \"index\": 2}\n"
+        "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0], \"index\": "
+        "3}\n"
         "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, "
-        "1, 0]}\n"
-        "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977}\n"
+        "1, 0], \"index\": 4}\n"
+        "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977, "
+        "\"digits\": \"0.540302305868139717400936\", \"index\": 5}\n"
         "{\"error\": \"division by zero\", \"source\": \"-e\", \"line\": 1, \"column\": 48}\n");
   CHECK(r.err.empty());
   r = quatcalc({"--format", "json", "-e", "cos(π/4)"});
-  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757}\n");
+  CHECK(r.out ==
+        "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757, \"index\": 1}\n");
 }
 
 TEST_CASE("output options", "[cli]") {
@@ -181,7 +184,8 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
   r = quatcalc({"--angles", "deg", "--format", "latex", "-e", "angle(rot([0, 0, 1], π/8))"});
   CHECK(r.out == "\\left(\\frac{45}{2}\\right)^\\circ\n");
   r = quatcalc({"--angles", "deg", "--format", "json", "-e", "angle(rot([0, 0, 1], π/2))"});
-  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"90°\", \"exact\": true, \"value\": 1.5707963267948966}\n");
+  CHECK(r.out ==
+        "{\"type\": \"scalar\", \"text\": \"90°\", \"exact\": true, \"value\": 1.5707963267948966, \"index\": 1}\n");
   r = quatcalc({"--angles", "rad", "-e", "angle(rot([0, 0, 1], π/8))"});
   CHECK(r.out == "π/8\n");
   r = quatcalc({"--angles", "grad", "-e", "1"});

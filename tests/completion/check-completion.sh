@@ -52,15 +52,15 @@ bash)
     [ "$got" = "$want" ] || fail "'$line<Tab>' offers '$got', want '$want'"
   }
   expect "quatcalc --f" "--format"
-  expect "quatcalc --format " "ascii json latex unicode"
+  expect "quatcalc --format " "ascii csv json latex unicode"
   expect "quatcalc --format l" "latex"
-  expect "quatcalc --format=" "ascii json latex unicode"
+  expect "quatcalc --format=" "ascii csv json latex unicode"
   expect "quatcalc --exact " "budget strict"
   expect "quatcalc --exact s" "strict"
   expect "quatcalc --notation " "pair sum"
   expect "quatcalc --angles " "deg rad"
   expect "quatcalc --completion " "bash fish zsh"
-  expect "quatcalc --no" "--no-history --notation"
+  expect "quatcalc --no" "--no-history --no-wrap --notation"
   expect "quatcalc --s" "--serve --steps"
   expect "quatcalc --lesson g" "gimbal-lock"
   expect "quatcalc -e " ""
@@ -86,7 +86,7 @@ zsh)
   for o in $options; do
     grep -qE -e "(^|[{,' ])$o[]}',\[]" "$dir/_quatcalc" || fail "_quatcalc does not name $o"
   done
-  grep -q "'(unicode ascii latex json)'\|:(unicode ascii latex json)" "$dir/_quatcalc" || fail "_quatcalc lacks the words of --format"
+  grep -q "'(unicode ascii latex json csv)'\|:(unicode ascii latex json csv)" "$dir/_quatcalc" || fail "_quatcalc lacks the words of --format"
   grep -q '_files -g "\*.qc(-.)"' "$dir/_quatcalc" || fail "_quatcalc does not complete *.qc for FILE"
   ;;
 fish)
@@ -94,7 +94,7 @@ fish)
   fish --no-execute "$dir/quatcalc.fish" || fail "fish --no-execute rejects $dir/quatcalc.fish"
   # fish itself, asked for its candidates with the script loaded
   got=$(fish --no-config -c "source '$dir/quatcalc.fish'; complete -C 'quatcalc --format '" | cut -f1 | sort | tr '\n' ' ')
-  [ "$got" = "ascii json latex unicode " ] || fail "fish offers '$got' after --format"
+  [ "$got" = "ascii csv json latex unicode " ] || fail "fish offers '$got' after --format"
   got=$(fish --no-config -c "source '$dir/quatcalc.fish'; complete -C 'quatcalc --'" | cut -f1 | sort | tr '\n' ' ')
   for o in $options; do
     case $o in --*) case " $got" in *" $o "*) ;; *) fail "fish does not offer $o (got: $got)" ;; esac ;; esac

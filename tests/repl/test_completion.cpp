@@ -126,7 +126,7 @@ TEST_CASE("completion: the values of :mode, :format, :notation and :rationalize"
   qc::lang::Session session;
   CHECK(at_end(session, ":mode ex", 6).matches == Names{"exact"});
   CHECK(at_end(session, ":mode ", 6).matches == Names{"approx", "exact"});
-  CHECK(at_end(session, ":format ", 8).matches == Names{"ascii", "json", "latex", "unicode"});
+  CHECK(at_end(session, ":format ", 8).matches == Names{"ascii", "csv", "json", "latex", "unicode"});
   CHECK(at_end(session, ":format la", 8).matches == Names{"latex"});
   CHECK(at_end(session, ":notation s", 10).matches == Names{"sum"});
   CHECK(at_end(session, ":rationalize o", 13).matches == Names{"off", "on"});

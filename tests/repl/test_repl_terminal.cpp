@@ -519,6 +519,6 @@ TEST_CASE("with stdout redirected, prompts and echo stay on the terminal and std
   terminal.send("\x04");
   CHECK(terminal.wait_exit() == 0);
   CHECK(read_text(out) ==
-        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5, \"index\": 1}\n"
         "{\"error\": \"division by zero\", \"source\": \"[2]\", \"line\": 1, \"column\": 8}\n");
 }

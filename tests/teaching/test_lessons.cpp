@@ -93,7 +93,9 @@ TEST_CASE("output: --steps and --cost in JSON: a steps array first, a cost objec
   CHECK(r.out ==
         "{\"steps\": [{\"formula\": \"i j (multiplication table)\", \"value\": {\"type\": \"quaternion\", \"text\": "
         "\"(0, (0, 0, 1))\", \"exact\": true, \"value\": [0, 0, 0, 1]}}], \"type\": \"quaternion\", \"text\": "
-        "\"(0, (0, 0, 1))\", \"exact\": true, \"value\": [0, 0, 0, 1], \"cost\": {\"mul\": 16, \"add\": 12, \"div\": "
+        "\"(0, (0, 0, 1))\", \"exact\": true, \"value\": [0, 0, 0, 1], \"index\": 1, \"cost\": {\"mul\": 16, \"add\": "
+        "12, "
+        "\"div\": "
         "0, \"sqrt\": 0, \"trig\": 0}}\n");
   // an assignment shows its steps and cost under its name
   auto a =

@@ -13,7 +13,10 @@
 namespace qc::lang {
 
 enum class Notation { pair, sum };
-enum class OutputFormat { unicode, ascii, latex, json };
+enum class OutputFormat { unicode, ascii, latex, json, csv };
+// The order of a quaternion's components in tuples, CSV and JSON: the lecture's (w, v), or
+// scalar-last (x, y, z, w) as ROS, SciPy, Eigen's coeffs() and Unity hold them.
+enum class Order { wxyz, xyzw };
 
 template <typename T>
 struct Choice {
@@ -23,7 +26,8 @@ struct Choice {
 
 inline constexpr Choice<OutputFormat> k_formats[] = {
     {"unicode", OutputFormat::unicode}, {"ascii", OutputFormat::ascii}, {"latex", OutputFormat::latex},
-    {"json", OutputFormat::json}};
+    {"json", OutputFormat::json}, {"csv", OutputFormat::csv}};
+inline constexpr Choice<Order> k_orders[] = {{"wxyz", Order::wxyz}, {"xyzw", Order::xyzw}};
 inline constexpr Choice<Notation> k_notations[] = {{"pair", Notation::pair}, {"sum", Notation::sum}};
 inline constexpr Choice<bool> k_modes[] = {{"exact", false}, {"approx", true}};       // approximate?
 inline constexpr Choice<bool> k_exactness[] = {{"budget", false}, {"strict", true}};  // strict?

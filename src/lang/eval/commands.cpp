@@ -99,6 +99,10 @@ void cmd_format(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.format = chosen(k_formats, args[0]);
 }
 
+void cmd_order(Session& s, const std::vector<std::string>& args, Output&) {
+  s.settings.order = chosen(k_orders, args[0]);
+}
+
 void cmd_angles(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.degrees = chosen(k_angle_units, args[0]);
 }
@@ -130,6 +134,7 @@ constexpr auto k_exact_values = names_of(k_exactness);
 constexpr auto k_notation_values = names_of(k_notations);
 constexpr auto k_format_values = names_of(k_formats);
 constexpr auto k_on_off = names_of(k_switch);
+constexpr auto k_order_values = names_of(k_orders);
 constexpr auto k_angle_values = names_of(k_angle_units);
 constexpr std::string_view k_assume_values[] = {"unit"};
 
@@ -148,6 +153,8 @@ const CommandSpec k_commands[] = {
     {"notation", "", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", k_notation_values, 1, 1,
      cmd_notation},
     {"format", "", "the output format", k_format_values, 1, 1, cmd_format},
+    {"order", "", "quaternions in tuples, CSV and JSON as (w, x, y, z), the lecture's, or scalar-last (x, y, z, w)",
+     k_order_values, 1, 1, cmd_order},
     {"rationalize", "", "print √2/2 rather than the document's 1/√2", k_on_off, 1, 1, cmd_rationalize},
     {"angles", "", "print the angles of euler, angle, rotvec and screw in radians or degrees", k_angle_values, 1, 1,
      cmd_angles},

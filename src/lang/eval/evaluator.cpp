@@ -450,6 +450,14 @@ Value Evaluator::eval_member_of(Value object, const Member& member) {
   fail(member.name_span, "'." + n + "' takes a vector, a quaternion or a record, got " + a_kind(object));
 }
 
+// Four scalars of a tuple from `at` as a quaternion, in the session's order (:order xyzw: the
+// scalar last).
+Quaternion Evaluator::quaternion_of(const std::vector<Value>& items, std::size_t at) const {
+  auto n = [&](std::size_t i) -> const Number& { return std::get<Number>(items[at + i]); };
+  if (session_.settings.order == Order::xyzw) return Quaternion::from_components(n(3), n(0), n(1), n(2));
+  return Quaternion::from_components(n(0), n(1), n(2), n(3));
+}
+
 Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
   std::vector<Value> items;
   for (const auto& item : tuple.items) items.push_back(eval(*item));
@@ -489,7 +497,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
       if (all(Kind::scalar)) return algebra::make_vector(scalar(0), scalar(1), scalar(2));
       break;
     case 4: {
-      if (all(Kind::scalar)) return Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3));
+      if (all(Kind::scalar)) return quaternion_of(items, 0);
       Vector3 v, v_eps;
       if (kind_of(items[0]) == Kind::scalar && kind_of(items[2]) == Kind::scalar && vector_slot(1, v) &&
           vector_slot(3, v_eps))
@@ -498,8 +506,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
     }
     case 8:
       if (all(Kind::scalar))
-        return DualQuaternion(Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3)),
-                              Quaternion::from_components(scalar(4), scalar(5), scalar(6), scalar(7)));
+        return DualQuaternion(quaternion_of(items, 0), quaternion_of(items, 4));
       break;
     default: break;
   }

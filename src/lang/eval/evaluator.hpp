@@ -57,6 +57,7 @@ class Evaluator {
   Value eval_member(const Expr& expr, const Member& member);
   Value eval_member_of(Value object, const Member& member);
   std::string call_text(const Expr& expr, const Call& call) const;
+  Quaternion quaternion_of(const std::vector<Value>& items, std::size_t at) const;
   Value eval_tuple(const Expr& expr, const Tuple& tuple);
   Value eval_bracket(const Expr& expr, const Bracket& bracket);
   Value eval_matrix(const Expr& expr, const Bracket& bracket);

@@ -25,6 +25,7 @@ class Runner {
 
   void statement(Stmt& stmt) {
     session_.trace = StatementTrace{};
+    ++session_.index;
     session_.pictures.clear();
     record_input(stmt);
     try {

@@ -28,6 +28,8 @@ struct Settings {
   bool degrees = false;      // :angles deg — euler, angle, rotvec, screw print their angles in degrees
   bool steps = false;        // :steps on — each statement shows its worked steps
   bool cost = false;         // :cost on — each value shows the operations its formulas used
+  Order order = Order::wxyz; // :order xyzw — quaternions scalar-last in tuples, CSV and JSON
+  bool wrap = true;          // a long value over several lines (--no-wrap, and stdout not a terminal: one)
 };
 
 // The transcript keeps what a session did, statement by statement (its input, its values, its
@@ -82,6 +84,9 @@ class Session {
   // The relations :assume added, as :vars lists them: "q₀² + q₁² + q₂² + q₃² = 1".
   std::vector<std::string> assumptions;
   std::optional<Value> ans;
+  // The number of the statement that ran last, counted over the session from 1 (under --rows,
+  // the row's number instead): JSON's "index".
+  long index = 0;
   // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
