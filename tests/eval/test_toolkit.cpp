@@ -41,7 +41,7 @@ TEST_CASE("matrices of rotations, and back", "[eval][matrix]") {
   CHECK(eval1("frommatrix([[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]])") == "(1, 0, 0, (1/2, 1, 3/2))");
   CHECK(eval1("frommatrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]])").rfind("error: not a rotation matrix", 0) == 0);
   CHECK(eval1("frommatrix([[1, 0, 0], [0, 1, 0], [0, 0, -1]])").rfind("error: not a rotation matrix", 0) == 0);
-  CHECK(eval1("frommatrix([[1, 2], [3, 4]])") == "error: frommatrix takes a 3×3 or a 4×4 matrix, got 2×2");
+  CHECK(eval1("frommatrix([[1, 2], [3, 4]])") == "error: frommatrix takes a 3×3, a 4×4 or a 3×4 matrix, got 2×2");
 }
 
 TEST_CASE("strings are options, nothing else", "[eval][text]") {

@@ -67,7 +67,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
   CHECK(c.matches == Names{"double"});
   CHECK(c.append == '(');
   c = at_end(session, "rot([0,0,1], p", 13);
-  CHECK(c.matches == Names{"pi", "point", "pow"});
+  CHECK(c.matches == Names{"pi", "point", "pose", "pow"});
   c = at_end(session, "e", 0);
   CHECK(c.matches == Names{"eps", "euler", "exp", "expand"});
   CHECK(at_end(session, "ep", 0).matches == Names{"eps"});
@@ -78,7 +78,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
 
 TEST_CASE("completion: after a number or √, the name that follows", "[repl][completion]") {
   qc::lang::Session session;
-  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point", "2pow"});
+  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point", "2pose", "2pow"});
   CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg", "1.5det"});
   CHECK(at_end(session, "1.5deg", 0).matches == Names{"1.5deg"});
   CHECK(at_end(session, "12", 0).matches.empty());
@@ -112,7 +112,7 @@ TEST_CASE("completion: :commands after a leading ':', and :help's topics", "[rep
   CHECK(at_end(session, ":", 0).matches.size() >= 9);
   CHECK(at_end(session, "x + :he", 4).matches.empty());  // a command only starts the line
   c = at_end(session, ":help ro", 6);
-  CHECK(c.matches == Names{"rot", "rotvec"});
+  CHECK(c.matches == Names{"rot", "rotation", "rotvec"});
   c = at_end(session, ":help rotv", 6);
   CHECK(c.matches == Names{"rotvec"});
   CHECK(c.append == '\0');

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -49,8 +50,37 @@ Value dconj_fn(std::span<const Value> args, Session&) {
   return args[0];  // no dual part to negate
 }
 
+template <int N>
+Eigen::Matrix<Number, N, N> square_matrix(const Matrix& m);
+
 Value inv_fn(std::span<const Value> args, Session&) {
+  if (const Matrix* m = std::get_if<Matrix>(&args[0])) {
+    if (m->rows() != m->cols() || m->rows() < 2)
+      throw TypeError("inv takes a square matrix of 2 to 4 rows, got " + std::to_string(m->rows()) + "×" +
+                      std::to_string(m->cols()));
+    // Eigen's closed forms for a fixed size (cofactors over the determinant), so that an exact
+    // matrix has an exact inverse
+    Number det = m->rows() == 2 ? square_matrix<2>(*m).determinant()
+                 : m->rows() == 3 ? square_matrix<3>(*m).determinant()
+                                  : square_matrix<4>(*m).determinant();
+    if (det.is_zero()) throw NumberError("this matrix is singular (its determinant is 0): it has no inverse");
+    switch (m->rows()) {
+      case 2: return Matrix(square_matrix<2>(*m).inverse());
+      case 3: return Matrix(square_matrix<3>(*m).inverse());
+      default: return Matrix(square_matrix<4>(*m).inverse());
+    }
+  }
   return divide(Value(Number::integer(context_of(args[0]), 1)), args[0]);
+}
+
+Value fromxyzw_fn(std::span<const Value> args, Session&) {
+  return Quaternion::from_components(scalar(args, 3), scalar(args, 0), scalar(args, 1), scalar(args, 2));
+}
+
+Value xyzw_fn(std::span<const Value> args, Session&) {
+  const Quaternion q = rotation(args, 0);
+  const Vector3& v = q.vector();
+  return Record{{{"x", v(0)}, {"y", v(1)}, {"z", v(2)}, {"w", q.scalar()}}};
 }
 
 Value norm_fn(std::span<const Value> args, Session&) {
@@ -111,14 +141,48 @@ Value trans_fn(std::span<const Value> args, Session&) { return DualQuaternion::t
 
 Value point_fn(std::span<const Value> args, Session&) { return DualQuaternion::point(vector(args, 0)); }
 
+// R, F and matrix agree on a quaternion that is not unit: each uses it normalised, with a warning
+// that says how far its norm is from 1 (once a statement: the events say a message once). Off by
+// less than 1e-12, as doubles' rounding leaves a unit quaternion typed with 17 digits, it is
+// normalised without one; a symbolic quaternion is taken as it is (q x q⁻¹ holds for any norm).
+bool symbolic(const Quaternion& q) {
+  for (const Number& n : q.components())
+    if (n.is_symbolic()) return true;
+  return false;
+}
+
+Number unit_scale(const Quaternion& q, const char* what) {
+  Number n2 = q.norm2();
+  if (n2.is_one()) return n2;
+  if (n2.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  Number n = sqrt(n2);
+  const double off = std::abs(n.to_double() - 1);
+  if (off > 1e-12)
+    q.context().events.warn(std::string(what) + ": the quaternion is not unit (‖q‖ = " + n.decimal(6) +
+                            "); it is used normalised");
+  return n;
+}
+
+Quaternion unit_rotation(const Quaternion& q, const char* what) {
+  if (symbolic(q)) return q;
+  Number n = unit_scale(q, what);
+  return n.is_one() ? q : q / n;
+}
+
+DualQuaternion unit_transform(const DualQuaternion& d, const char* what) {
+  if (symbolic(d.real()) || symbolic(d.dual())) return d;
+  Number n = unit_scale(d.real(), what);
+  return n.is_one() ? d : d / n;
+}
+
 Value r_fn(std::span<const Value> args, Session&) {
-  Quaternion q = rotation(args, 0);
+  Quaternion q = unit_rotation(rotation(args, 0), "R");
   if (kind_of(args[1]) == Kind::vector) return algebra::rotate(q, vector(args, 1));
   return algebra::rotate(q, std::get<Quaternion>(args[1]));
 }
 
 Value f_fn(std::span<const Value> args, Session&) {
-  DualQuaternion q = transform(args, 0);
+  DualQuaternion q = unit_transform(transform(args, 0), "F");
   if (kind_of(args[1]) == Kind::vector) return algebra::transform(q, DualQuaternion::point(vector(args, 1)));
   return algebra::transform(q, std::get<DualQuaternion>(args[1]));
 }
@@ -161,15 +225,20 @@ Matrix language_matrix(const M& m) {
 
 Value matrix_fn(std::span<const Value> args, Session&) {
   if (kind_of(args[0]) == Kind::quaternion)
-    return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
-  return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
+    return language_matrix(algebra::rotation_matrix(unit_rotation(std::get<Quaternion>(args[0]), "matrix")));
+  return language_matrix(algebra::homogeneous_matrix(unit_transform(std::get<DualQuaternion>(args[0]), "matrix")));
 }
 
 Value frommatrix_fn(std::span<const Value> args, Session&) {
-  const Matrix& m = std::get<Matrix>(args[0]);
+  Matrix m = std::get<Matrix>(args[0]);
+  if (m.rows() == 3 && m.cols() == 4) {
+    // a 3×4 [R | t] (KITTI's poses): the homogeneous matrix without its last row (0, 0, 0, 1)
+    m.conservativeResize(4, 4);
+    for (int j = 0; j < 4; ++j) m(3, j) = Number::integer(m(0, 0).context(), j == 3 ? 1 : 0);
+  }
   if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
   if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
-  throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" +
+  throw TypeError("frommatrix takes a 3×3, a 4×4 or a 3×4 matrix, got " + std::to_string(m.rows()) + "×" +
                   std::to_string(m.cols()));
 }
 
@@ -255,6 +324,32 @@ Value mdh_fn(std::span<const Value> args, Session&) {
   return algebra::mdh(scalar(args, 0), scalar(args, 1), scalar(args, 2), scalar(args, 3));
 }
 
+// ---- poses as users hold them: a translation and a rotation ----
+
+Value translation_fn(std::span<const Value> args, Session&) {
+  const auto m = algebra::homogeneous_matrix(transform(args, 0));
+  return algebra::make_vector(m(0, 3), m(1, 3), m(2, 3));
+}
+
+Value rotation_fn(std::span<const Value> args, Session&) {
+  const Quaternion q = transform(args, 0).real();
+  if (q.is_zero()) throw NumberError("a dual quaternion with zero real part is not a rigid motion");
+  return q.normalized();
+}
+
+// T = trans(t) q: x ↦ R_q(x) + t
+Value pose_fn(std::span<const Value> args, Session&) {
+  return multiply(Value(DualQuaternion::translation(vector(args, 1))), Value(rotation(args, 0)));
+}
+
+// URDF's <origin xyz rpy>: roll, pitch, yaw about the fixed x, y, z axes in that order, so the
+// rotation is Rz(yaw) Ry(pitch) Rx(roll), the intrinsic ZYX sequence of yaw, pitch, roll.
+Value origin_fn(std::span<const Value> args, Session&) {
+  const Vector3& rpy = vector(args, 1);
+  Quaternion q = algebra::from_euler("ZYX", rpy(2), rpy(1), rpy(0));
+  return multiply(Value(DualQuaternion::translation(vector(args, 0))), Value(q));
+}
+
 const BuiltinRow k_parts[] = {
     {"re(q: scalar|vector|quaternion)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1",
      re_fn},
@@ -264,7 +359,9 @@ const BuiltinRow k_parts[] = {
      "real((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4))", real_fn},
     {"dual(q̌: algebraic)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
      "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
-    {"conj(x: algebraic)", "conjugate; for a dual quaternion the document's combined conjugate",
+    {"conj(x: algebraic)",
+     "conjugate; of a dual quaternion the document's combined conjugate (a, −v, −aε, vε), which is not its inverse "
+     "(other libraries' conjugate of a unit one is qconj; the transform's inverse is inv)",
      "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
     {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion", "(q, qε) ↦ (q̄, q̄ε)",
      "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
@@ -279,7 +376,8 @@ const BuiltinRow k_products[] = {
      "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
     {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)", "q / ‖q‖",
      "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
-    {"inv(x: algebraic)", "inverse; of a dual quaternion too (its real part must not be 0)",
+    {"inv(x: algebraic|matrix)",
+     "inverse; of a dual quaternion the transform's inverse (real part not 0); of a square matrix, its inverse",
      "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
     {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions",
      "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
@@ -300,6 +398,11 @@ const BuiltinRow k_rotations[] = {
     {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)", rotvec_fn},
     {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)", "fromrotvec([0, 0, π/2])",
      "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
+    {"fromxyzw(x: scalar, y: scalar, z: scalar, w: scalar)",
+     "the quaternion of scalar-last components (ROS, SciPy, Eigen's coeffs())", "w + x i + y j + z k",
+     "fromxyzw(0, 0, 1, 0)", "(0, (0, 0, 1))", fromxyzw_fn},
+    {"xyzw(q: rotation)", "the components of q scalar-last, as a record", "(x, y, z, w) of q = (w, (x, y, z))",
+     "xyzw((1, (2, 3, 4)))", "(x: 2, y: 3, z: 4, w: 1)", xyzw_fn},
     {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
      "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
     {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)",
@@ -314,6 +417,16 @@ const BuiltinRow k_motions[] = {
      "(1, 0, 0, (3, 1, 0))", point_fn},
     {"F(q̌: transform, x: vector|dual)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
      "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
+    {"translation(T: transform)", "the translation t of a pose T = trans(t) q (of a non-unit one too)",
+     "t = 2 qε q̄ / ‖q‖²", "translation(trans([1, 2, 3]) * rot([0, 0, 1], π/2))", "(1, 2, 3)", translation_fn},
+    {"rotation(T: transform)", "the unit rotation q of a pose T = trans(t) q", "q / ‖q‖",
+     "rotation(trans([1, 2, 3]) * rot([0, 0, 1], π/2))", "(1/√2, (0, 0, 1/√2))", rotation_fn},
+    {"pose(q: rotation, t: vector)", "the pose that rotates by q, then translates by t", "trans(t) q",
+     "pose(rot([0, 0, 1], π/2), [1, 2, 3])", "(1/√2, (0, 0, 1/√2), -3√2/4, (3√2/4, √2/4, 3√2/4))", pose_fn},
+    {"origin(xyz: vector, rpy: vector)",
+     "a URDF <origin xyz rpy>: roll, pitch, yaw about the fixed x, y, z axes, then the translation xyz",
+     "trans(xyz) rot(z, yaw) rot(y, pitch) rot(x, roll)", "matrix(origin([1, 2, 3], [π/2, 0, π/2]))",
+     "[[0, 0, 1, 1],\n [1, 0, 0, 2],\n [0, 1, 0, 3],\n [0, 0, 0, 1]]", origin_fn},
     {"screw(q̌: transform)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
      "q̌ = cos(θ̂/2) + sin(θ̂/2)(l̂ + ε m), θ̂ = θ + ε d", "screw(rot([0, 0, 1], π/2) * trans([0, 0, 2]))",
      "(axis: (0, 0, 1), angle: π/2, displacement: 2, moment: (0, 0, 0))", screw_fn},
@@ -329,7 +442,7 @@ const BuiltinRow k_motions[] = {
 const BuiltinRow k_matrices[] = {
     {"matrix(q: quaternion|dual)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
      "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
-    {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
+    {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4 or a 3×4)",
      "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
     {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
      "[[1, 3],\n [2, 4]]", transpose_fn},

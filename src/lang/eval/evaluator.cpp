@@ -522,6 +522,13 @@ Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
   if (items.size() == 3 &&
       std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; }))
     return algebra::make_vector(std::get<Number>(items[0]), std::get<Number>(items[1]), std::get<Number>(items[2]));
+  // [x, y, z, 1]: a homogeneous point, the column a 4×4 matrix multiplies
+  if (items.size() == 4 &&
+      std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; })) {
+    Matrix column(4, 1);
+    for (Eigen::Index i = 0; i < 4; ++i) column(i, 0) = std::get<Number>(items[static_cast<std::size_t>(i)]);
+    return column;
+  }
   fail(expr.span, "a vector [x, y, z] takes three scalars, got " + std::to_string(items.size()) + " item" +
                       (items.size() == 1 ? "" : "s") +
                       (items.size() == 3 ? " that are not all scalars" : ""));
