@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -141,50 +142,48 @@ Value trans_fn(std::span<const Value> args, Session&) { return DualQuaternion::t
 
 Value point_fn(std::span<const Value> args, Session&) { return DualQuaternion::point(vector(args, 0)); }
 
-// R, F and matrix agree on a quaternion that is not unit: each uses it normalised, with a warning
-// that says how far its norm is from 1 (once a statement: the events say a message once). Off by
-// less than 1e-12, as doubles' rounding leaves a unit quaternion typed with 17 digits, it is
-// normalised without one; a symbolic quaternion is taken as it is (q x q⁻¹ holds for any norm).
+// R, F and matrix agree on a quaternion that is not unit: each gives what its normalised form
+// gives, with a warning that says how far its norm is from 1 (once a statement: the events say a
+// message once). Off by less than 1e-12, as doubles' rounding leaves a unit quaternion typed with
+// 17 digits, there is no warning. R (q x q⁻¹) and matrix (which divides by ‖q‖²) are the same for
+// any norm; F's q̌ x̌ q̌̄ is ‖q‖² times the normalised one's, so it divides by ‖q‖² (no root taken,
+// so exact input stays cheap). A symbolic quaternion is taken as it is.
 bool symbolic(const Quaternion& q) {
   for (const Number& n : q.components())
     if (n.is_symbolic()) return true;
   return false;
 }
 
-Number unit_scale(const Quaternion& q, const char* what) {
+// ‖q‖², after warning when it is not 1
+Number checked_norm2(const Quaternion& q, const char* what) {
+  if (symbolic(q)) return Number::integer(q.context(), 1);
   Number n2 = q.norm2();
   if (n2.is_one()) return n2;
   if (n2.is_zero()) throw NumberError("the zero quaternion is not a rotation");
-  Number n = sqrt(n2);
-  const double off = std::abs(n.to_double() - 1);
-  if (off > 1e-12)
-    q.context().events.warn(std::string(what) + ": the quaternion is not unit (‖q‖ = " + n.decimal(6) +
+  const double norm = std::sqrt(n2.to_double());
+  if (std::abs(norm - 1) > 1e-12) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", norm);
+    q.context().events.warn(std::string(what) + ": the quaternion is not unit (‖q‖ = " + text +
                             "); it is used normalised");
-  return n;
-}
-
-Quaternion unit_rotation(const Quaternion& q, const char* what) {
-  if (symbolic(q)) return q;
-  Number n = unit_scale(q, what);
-  return n.is_one() ? q : q / n;
-}
-
-DualQuaternion unit_transform(const DualQuaternion& d, const char* what) {
-  if (symbolic(d.real()) || symbolic(d.dual())) return d;
-  Number n = unit_scale(d.real(), what);
-  return n.is_one() ? d : d / n;
+  }
+  return n2;
 }
 
 Value r_fn(std::span<const Value> args, Session&) {
-  Quaternion q = unit_rotation(rotation(args, 0), "R");
+  Quaternion q = rotation(args, 0);
+  checked_norm2(q, "R");
   if (kind_of(args[1]) == Kind::vector) return algebra::rotate(q, vector(args, 1));
   return algebra::rotate(q, std::get<Quaternion>(args[1]));
 }
 
 Value f_fn(std::span<const Value> args, Session&) {
-  DualQuaternion q = unit_transform(transform(args, 0), "F");
-  if (kind_of(args[1]) == Kind::vector) return algebra::transform(q, DualQuaternion::point(vector(args, 1)));
-  return algebra::transform(q, std::get<DualQuaternion>(args[1]));
+  DualQuaternion q = transform(args, 0);
+  Number n2 = checked_norm2(q.real(), "F");
+  DualQuaternion x = kind_of(args[1]) == Kind::vector ? DualQuaternion::point(vector(args, 1))
+                                                      : std::get<DualQuaternion>(args[1]);
+  DualQuaternion out = algebra::transform(q, x);
+  return n2.is_one() ? out : out / n2;
 }
 
 Value re_fn(std::span<const Value> args, Session&) { return to_quaternion(args[0]).scalar(); }
@@ -224,9 +223,12 @@ Matrix language_matrix(const M& m) {
 }
 
 Value matrix_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) == Kind::quaternion)
-    return language_matrix(algebra::rotation_matrix(unit_rotation(std::get<Quaternion>(args[0]), "matrix")));
-  return language_matrix(algebra::homogeneous_matrix(unit_transform(std::get<DualQuaternion>(args[0]), "matrix")));
+  if (kind_of(args[0]) == Kind::quaternion) {
+    checked_norm2(std::get<Quaternion>(args[0]), "matrix");
+    return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
+  }
+  checked_norm2(std::get<DualQuaternion>(args[0]).real(), "matrix");
+  return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
 }
 
 Value frommatrix_fn(std::span<const Value> args, Session&) {
