@@ -1,6 +1,7 @@
 """--rows in a pipeline: random poses and points written as CSV by this script, transformed by
 quatcalc (F of a pose made from the columns), read back with the csv module and compared with
-numpy's rotation matrix R(q) x + t to 1e-12; in the lecture's order and scalar-last (xyzw)."""
+numpy's rotation matrix R(q) x + t to 1e-12; in the lecture's order and scalar-last (xyzw);
+and URDF origins against numpy's Rz(yaw) Ry(pitch) Rx(roll)."""
 import csv
 import os
 import subprocess
@@ -69,4 +70,39 @@ with tempfile.TemporaryDirectory() as tmp:
             print("pose as x,y,z,qx,qy,qz,qw: max error", err)
             if not err < 1e-12:
                 failures += 1
+    # URDF's origin(xyz, rpy): numpy's Rz(yaw) Ry(pitch) Rx(roll), as the URDF specification
+    # states the fixed-axis roll, pitch, yaw, and the translation in the last column
+    rpy = rng.uniform(-np.pi, np.pi, size=(n, 3))
+    path = os.path.join(tmp, "origins.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["x", "y", "z", "roll", "pitch", "yaw"])
+        for i in range(n):
+            w.writerow([repr(float(v)) for v in list(t[i]) + list(rpy[i])])
+    r = subprocess.run([quatcalc, "--rows", path, "--format", "csv", "--approx", "-e",
+                        "matrix(origin([x, y, z], [roll, pitch, yaw]))"], capture_output=True, text=True, timeout=100)
+    rows = list(csv.reader(r.stdout.splitlines()))
+    if r.returncode != 0 or rows[0] != ["m%d%d" % (i, j) for i in range(4) for j in range(4)]:
+        print("origin:", r.returncode, r.stderr, rows[:1])
+        sys.exit(1)
+
+    def rx(a):
+        return np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+
+    def ry(a):
+        return np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+
+    def rz(a):
+        return np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+
+    got = np.array([[float(c) for c in row] for row in rows[1:]]).reshape(n, 4, 4)
+    err = 0.0
+    for i in range(n):
+        want = np.eye(4)
+        want[:3, :3] = rz(rpy[i][2]) @ ry(rpy[i][1]) @ rx(rpy[i][0])
+        want[:3, 3] = t[i]
+        err = max(err, np.max(np.abs(got[i] - want)))
+    print("origin(xyz, rpy) against Rz Ry Rx: max error", err)
+    if not err < 1e-12:
+        failures += 1
 sys.exit(1 if failures else 0)
