@@ -31,6 +31,9 @@ struct Options {
   bool open = false;
   std::string lesson;
   std::string export_page;  // --export FILE.html: the run's page, as :export writes it
+  std::string rows;  // --rows FILE: the data file the program runs over, a row at a time
+  std::string order = "wxyz";
+  bool no_wrap = false;
 };
 
 // What CLI11 itself does with a row instead of setting a field: print the help or the version.

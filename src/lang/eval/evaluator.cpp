@@ -484,6 +484,14 @@ Value Evaluator::eval_member_of(Value object, const Member& member) {
   fail(member.name_span, "'." + n + "' takes a vector, a quaternion or a record, got " + a_kind(object));
 }
 
+// Four scalars of a tuple from `at` as a quaternion, in the session's order (:order xyzw: the
+// scalar last).
+Quaternion Evaluator::quaternion_of(const std::vector<Value>& items, std::size_t at) const {
+  auto n = [&](std::size_t i) -> const Number& { return std::get<Number>(items[at + i]); };
+  if (session_.settings.order == Order::xyzw) return Quaternion::from_components(n(3), n(0), n(1), n(2));
+  return Quaternion::from_components(n(0), n(1), n(2), n(3));
+}
+
 Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
   std::vector<Value> items;
   for (const auto& item : tuple.items) items.push_back(eval(*item));
@@ -523,7 +531,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
       if (all(Kind::scalar)) return algebra::make_vector(scalar(0), scalar(1), scalar(2));
       break;
     case 4: {
-      if (all(Kind::scalar)) return Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3));
+      if (all(Kind::scalar)) return quaternion_of(items, 0);
       Vector3 v, v_eps;
       if (kind_of(items[0]) == Kind::scalar && kind_of(items[2]) == Kind::scalar && vector_slot(1, v) &&
           vector_slot(3, v_eps))
@@ -532,8 +540,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
     }
     case 8:
       if (all(Kind::scalar))
-        return DualQuaternion(Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3)),
-                              Quaternion::from_components(scalar(4), scalar(5), scalar(6), scalar(7)));
+        return DualQuaternion(quaternion_of(items, 0), quaternion_of(items, 4));
       break;
     default: break;
   }
@@ -549,6 +556,13 @@ Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
   if (items.size() == 3 &&
       std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; }))
     return algebra::make_vector(std::get<Number>(items[0]), std::get<Number>(items[1]), std::get<Number>(items[2]));
+  // [x, y, z, 1]: a homogeneous point, the column a 4×4 matrix multiplies
+  if (items.size() == 4 &&
+      std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; })) {
+    Matrix column(4, 1);
+    for (Eigen::Index i = 0; i < 4; ++i) column(i, 0) = std::get<Number>(items[static_cast<std::size_t>(i)]);
+    return column;
+  }
   fail(expr.span, "a vector [x, y, z] takes three scalars, got " + std::to_string(items.size()) + " item" +
                       (items.size() == 1 ? "" : "s") +
                       (items.size() == 3 ? " that are not all scalars" : ""));
