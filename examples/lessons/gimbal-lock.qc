@@ -2,7 +2,6 @@
 # yaw ψ, pitch θ, roll φ about the moving z, y, x axes (the sequence ZYX)
 # step:   1. fromeuler(seq, a, b, c) = (3cos(π/24)/4 + cos(π/8)/4 - cos(7π/24)/4, (3cos(π/24)/4 - cos(π/8)/4 - cos(7π/24)/4, cos(π/8)/4 + 3cos(7π/24)/4 - cos(π/24)/4, cos(π/24)/4 + cos(π/8)/4 - 3cos(7π/24)/4))
 # step:   2. q = (3cos(π/24)/4 + cos(π/8)/4 - cos(7π/24)/4, (3cos(π/24)/4 - cos(π/8)/4 - cos(7π/24)/4, cos(π/8)/4 + 3cos(7π/24)/4 - cos(π/24)/4, cos(π/24)/4 + cos(π/8)/4 - 3cos(7π/24)/4))
-q = fromeuler("ZYX", π/6, π/4, π/3)
 # step:   1. R = matrix(q) = [[√6/4, (3√2-2)/8, √(18+12√2)/8],
 # step:                       [1/(2√2), √(18+12√2)/8, (√2-6)/8],
 # step:                       [-1/√2, √6/4, 1/(2√2)]]

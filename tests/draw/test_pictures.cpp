@@ -238,10 +238,11 @@ TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps,
                   "<p class=\"remark\">the x axis</p>") != std::string::npos);
   CHECK(html.find("expect") == std::string::npos);
   CHECK(html.find("<p class=\"prose\">the end</p>\n</body>") != std::string::npos);
-  // ‖3i + 4j‖² = 9 + 16 = 25, ‖3i + 4j‖ = 5: the last two of its nine steps, numbered, then the value
-  CHECK(html.find("<li><span class=\"number\">8.</span> <span class=\"formula\">‖q‖² = a² + ⟨v, v⟩</span> = "
+  // ‖3i + 4j‖² = 9 + 16 = 25, ‖3i + 4j‖ = 5: the last two of its seven steps, named by the
+  // user's expression, numbered, then the value
+  CHECK(html.find("<li><span class=\"number\">6.</span> <span class=\"formula\">‖(3i + 4j)‖²</span> = "
                   "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"25\"><mn>25</mn>"
-                  "</math></li>\n<li><span class=\"number\">9.</span> <span class=\"formula\">‖q‖ = √(a² + ⟨v, v⟩)"
+                  "</math></li>\n<li><span class=\"number\">7.</span> <span class=\"formula\">‖(3i + 4j)‖ = √(a² + ⟨v, v⟩)"
                   "</span> = <math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"5\">"
                   "<mn>5</mn></math></li>\n</ol>\n<div class=\"result\"><math xmlns=\"http://www.w3.org/1998/Math/"
                   "MathML\" display=\"block\" alttext=\"5\"><mn>5</mn></math></div>") != std::string::npos);

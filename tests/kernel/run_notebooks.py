@@ -136,12 +136,13 @@ def teaching(tmp):
     ]
     nb = executed(cells, 2, tmp)
     outs = nb.cells[0].outputs
-    # x = 2 i: s = 2, s (a, v) = (0, (2, 0, 0)); ‖x‖² = 0² + 2² = 4, ‖x‖ = 2
+    # x = 2 i = (0, (2, 0, 0)), the steps ending with the assignment's name; ‖x‖² = 0² + 2² = 4,
+    # ‖x‖ = 2, the steps named by the user's expressions
     check("an assignment's steps", [o["output_type"] for o in outs], ["display_data", "execute_result"])
     check("the assignment's steps, numbered", outs[0]["data"]["text/plain"],
-          "  1. s = 2\n  2. s (a, v) = (s a, s v) = (0, (2, 0, 0))")
+          "  1. 2 * i = (0, (2, 0, 0))\n  2. x = (0, (2, 0, 0))")
     check("steps before the value, numbered, then the value", outs[1]["data"]["text/plain"],
-          "  1. ‖q‖² = a² + ⟨v, v⟩ = 4\n  2. ‖q‖ = √(a² + ⟨v, v⟩) = 2\n2")
+          "  1. ‖x‖² = 4\n  2. ‖x‖ = √(a² + ⟨v, v⟩) = 2\n2")
     check("the value is Out[n]", outs[1].get("execution_count"), 1)
     check("steps in LaTeX as text, not a dict", "{'type'" in outs[1]["data"]["text/latex"], False)
     quit_out = [o for o in nb.cells[1].outputs if o["output_type"] == "stream"]

@@ -115,7 +115,7 @@ outputs = []
 try:
     kc.wait_for_ready(timeout=60)
     kc.execute_interactive("rot([0, 0, 1], π/2)", timeout=60,
-                           output_hook=lambda m: outputs.append(m["content"].get("data", {})) if m["msg_type"] == "display_data" else None)
+                           output_hook=lambda m: outputs.append(m["content"].get("data", {})) if m["msg_type"] in ("display_data", "execute_result") else None)
 finally:
     kc.stop_channels()
     km.shutdown_kernel(now=True)
