@@ -85,7 +85,7 @@ bool wait_for_enter(const lang::Session& session) {
   std::string line;
   for (;;) {
     // the REPL's SIGINT handler restarts reads, so Ctrl-C is seen through the flag it sets
-    if (session.interrupt != nullptr && session.interrupt->load()) return false;
+    if (lang::interrupted(session)) return false;
     pollfd input{STDIN_FILENO, POLLIN, 0};
     const int ready = ::poll(&input, 1, 100);
     if (ready < 0 && errno != EINTR) return false;
@@ -104,9 +104,11 @@ bool wait_for_enter(const lang::Session& session) {
 int dump(const std::shared_ptr<const diag::Source>& source, bool color) {
   lang::ParseResult parsed = lang::parse(*source);
   int errors = 0;
+  lang::ErrorsPerLine per_line;
   for (const auto& stmt : parsed.statements) {
     if (const auto* bad = std::get_if<lang::Invalid>(&stmt.node)) {
-      std::fputs(diag::render(*source, bad->diagnostic, color).c_str(), stderr);
+      if (std::optional<diag::Diagnostic> shown = per_line.shown(*source, bad->diagnostic))
+        std::fputs(diag::render(*source, *shown, color).c_str(), stderr);
       ++errors;
     } else {
       std::puts(lang::dump(stmt).c_str());
@@ -139,7 +141,22 @@ void set_up(CLI::App& app, Options& opt) {
           },
           o.field);
       if (!o.choices.empty()) added->check(CLI::IsMember(o.choices));
-      if (o.max > o.min) added->check(CLI::Range(o.min, o.max));
+      if (o.max > o.min) {
+        // a decimal integer only: CLI11 alone would read 0x10 as 16 and 015 as 13 (octal), and
+        // call 15x "not in range"; the text it converts is the number without leading zeros
+        added->transform(CLI::Validator(
+            [o](std::string& text) -> std::string {
+              const bool decimal = !text.empty() && text.size() <= 9 &&
+                                   text.find_first_not_of("0123456789") == std::string::npos;
+              if (decimal && std::stol(text) >= o.min && std::stol(text) <= o.max) {
+                text = std::to_string(std::stol(text));
+                return {};
+              }
+              return "takes a decimal integer from " + std::to_string(o.min) + " to " + std::to_string(o.max) +
+                     ", not '" + text + "'";
+            },
+            o.value_text()));
+      }
       if (!o.choices.empty() || o.max > o.min || o.positional())
         added->option_text(o.value_text());
       else

@@ -84,7 +84,10 @@ std::string bash() {
 std::string zsh() {
   std::string out = "#compdef quatcalc\n# zsh completion for quatcalc(1), ";
   out += k_header;
-  out += ".\n_arguments -s -S \\\n";
+  // One text for both uses: installed as _quatcalc on $fpath, compinit autoloads the file as the
+  // body of _quatcalc, which then defines and runs the function; read by `eval "$(quatcalc
+  // --completion zsh)"` (after compinit), it defines the function and registers it with compdef.
+  out += ".\n_quatcalc() {\n_arguments -s -S \\\n";
   std::string files;
   for (const OptionSpec& o : option_table()) {
     if (o.hidden) continue;
@@ -112,7 +115,12 @@ std::string zsh() {
     }
     out.append("  ").append(exclusive).append(names).append(sh_quoted(tail)).append(" \\\n");
   }
-  out += files + "\n";
+  out += files + "\n}\n";
+  out += "if [[ $funcstack[1] == _quatcalc ]]; then\n"
+         "  _quatcalc \"$@\"\n"
+         "else\n"
+         "  compdef _quatcalc quatcalc\n"
+         "fi\n";
   return out;
 }
 

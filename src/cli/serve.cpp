@@ -269,7 +269,7 @@ std::size_t byte_offset(std::string_view text, std::size_t n) {
 
 class Server {
  public:
-  explicit Server(lang::Session& session) : session_(session) {}
+  Server(lang::Session& session, std::FILE* out) : session_(session), out_(out) {}
 
   bool failed() const { return failed_; }
 
@@ -308,7 +308,7 @@ class Server {
   // Jupyter's front ends ask for a request's replies as they come: each line is flushed.
   void emit(const std::string& line) {
     if (failed_) return;
-    if (std::fwrite(line.data(), 1, line.size(), stdout) != line.size() || std::fflush(stdout) != 0) {
+    if (std::fwrite(line.data(), 1, line.size(), out_) != line.size() || std::fflush(out_) != 0) {
       failed_ = true;
       std::fprintf(stderr, "quatcalc: cannot write to standard output: %s\n", std::strerror(errno));
     }
@@ -425,9 +425,7 @@ class Server {
     std::string_view line = std::string_view(text).substr(line_start);
     line = line.substr(0, line.find('\n'));
     std::size_t end = cursor - line_start;
-    std::size_t start = end;
-    const std::string& breaks = repl::word_break_characters();
-    while (start > 0 && breaks.find(line[start - 1]) == std::string::npos) --start;
+    std::size_t start = repl::word_start(line, end);
     repl::Completion c = repl::complete(session_, line, start, end);
     std::string matches;
     for (std::string& m : c.matches) {
@@ -446,9 +444,16 @@ class Server {
   }
 
   lang::Session& session_;
+  std::FILE* out_;
   int cells_ = 0;
   bool failed_ = false;
 };
+
+// A request line as read: without its line end; a blank one is none.
+bool request_of(std::string& line) {
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line.find_first_not_of(" \t") != std::string::npos;
+}
 
 }  // namespace
 
@@ -461,20 +466,28 @@ int serve(lang::Session& session) {
   sigaction(SIGINT, &action, &saved);
   session.interrupt = &g_interrupt;
 
-  Server server(session);
+  Server server(session, stdout);
   char* line = nullptr;
   std::size_t capacity = 0;
   ssize_t n;
   while (!server.failed() && !session.quit_requested && (n = ::getline(&line, &capacity, stdin)) >= 0) {
     std::string request(line, static_cast<std::size_t>(n));
-    while (!request.empty() && (request.back() == '\n' || request.back() == '\r')) request.pop_back();
-    if (request.find_first_not_of(" \t") == std::string::npos) continue;
-    server.request(request);
+    if (request_of(request)) server.request(request);
   }
   std::free(line);
   session.interrupt = nullptr;
   sigaction(SIGINT, &saved, nullptr);
   return server.failed() ? 2 : 0;
+}
+
+void serve_text(lang::Session& session, std::string_view input, std::FILE* out) {
+  Server server(session, out);
+  while (!input.empty() && !server.failed() && !session.quit_requested) {
+    std::size_t end = input.find('\n');
+    std::string request(input.substr(0, end));
+    input.remove_prefix(end == std::string_view::npos ? input.size() : end + 1);
+    if (request_of(request)) server.request(request);
+  }
 }
 
 }  // namespace qc::cli

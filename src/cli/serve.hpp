@@ -20,11 +20,18 @@
 // session goes on with the next request. The man page's OUTPUT FORMATS has all this.
 #pragma once
 
+#include <cstdio>
+#include <string_view>
+
 #include "lang/eval/session.hpp"
 
 namespace qc::cli {
 
 // Serves until end of input; returns 0, or 2 when stdout cannot be written.
 int serve(lang::Session& session);
+
+// Answers the requests of `input`, one a line, on `out`, as serve() answers stdin's (without its
+// SIGINT handler): the fuzz target's way in.
+void serve_text(lang::Session& session, std::string_view input, std::FILE* out);
 
 }  // namespace qc::cli

@@ -47,6 +47,25 @@ std::size_t forward_code_points(std::string_view line, std::size_t at, int count
   return at;
 }
 
+// The excerpt as a terminal may be shown it: what is no character, or a control character (a NUL,
+// an escape, which would act on the terminal), is U+FFFD, one column as Source::locate counts the
+// byte; a stray continuation byte, which locate counts as none, is left out. A tab stays.
+void append_shown(std::string& out, std::string_view text) {
+  constexpr std::string_view replacement = "\xEF\xBF\xBD";
+  for (std::size_t at = 0; at < text.size();) {
+    const CodePoint c = decode(text, at);
+    if (c.length == 0) {
+      if (!is_continuation_byte(text[at])) out += replacement;
+      ++at;
+      continue;
+    }
+    const bool control = (c.value < 0x20 && c.value != '\t') || (c.value >= 0x7F && c.value < 0xA0);
+    if (control) out += replacement;
+    else out.append(text.substr(at, c.length));
+    at += c.length;
+  }
+}
+
 }  // namespace
 
 std::string render(const Source& source, const Diagnostic& diagnostic, bool color) {
@@ -74,7 +93,7 @@ std::string render(const Source& source, const Diagnostic& diagnostic, bool colo
 
   const std::string_view ellipsis = "…";
   if (from > 0) out += ellipsis;
-  out += line.substr(from, to - from);
+  append_shown(out, line.substr(from, to - from));
   if (to < line.size()) out += ellipsis;
   out += '\n';
 

@@ -75,4 +75,34 @@ std::size_t display_width(std::string_view text) {
   return w;
 }
 
+CodePoint decode(std::string_view text, std::size_t at) {
+  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
+  const unsigned lead = byte(at);
+  if (lead < 0x80) return {lead, 1};
+  std::uint32_t length = 0;
+  char32_t value = 0;
+  unsigned low = 0x80;
+  unsigned high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2, value = lead & 0x1F;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3, value = lead & 0x0F;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4, value = lead & 0x07;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return {0, 0};
+  }
+  for (std::uint32_t i = 1; i < length; ++i) {
+    const unsigned next = byte(at + i);
+    if (next < low || next > high) return {0, 0};
+    low = 0x80, high = 0xBF;
+    value = (value << 6) | (next & 0x3F);
+  }
+  return {value, length};
+}
+
 }  // namespace qc::diag

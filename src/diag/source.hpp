@@ -60,4 +60,13 @@ class Source {
 // U+036F, the ̌ of q̌), which take none. Help tables align by it; a name of width 1 is one letter.
 std::size_t display_width(std::string_view text);
 
+// The code point of the valid UTF-8 sequence at `at` and its length in bytes; length 0 if the
+// bytes there are no valid sequence. Overlong forms, surrogates and code points past U+10FFFF are
+// invalid (RFC 3629, section 4).
+struct CodePoint {
+  char32_t value;
+  std::uint32_t length;
+};
+CodePoint decode(std::string_view text, std::size_t at);
+
 }  // namespace qc::diag

@@ -16,42 +16,8 @@
 namespace qc::lang {
 namespace {
 
-// Length in bytes of the valid UTF-8 sequence at `at`, or 0. Overlong forms, surrogates and code
-// points past U+10FFFF are invalid (RFC 3629, section 4).
-struct CodePoint {
-  char32_t value;
-  std::uint32_t length;
-};
-
-CodePoint decode(std::string_view text, std::size_t at) {
-  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
-  const unsigned lead = byte(at);
-  if (lead < 0x80) return {lead, 1};
-  std::uint32_t length = 0;
-  char32_t value = 0;
-  unsigned low = 0x80;
-  unsigned high = 0xBF;
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2, value = lead & 0x1F;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3, value = lead & 0x0F;
-    if (lead == 0xE0) low = 0xA0;
-    if (lead == 0xED) high = 0x9F;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4, value = lead & 0x07;
-    if (lead == 0xF0) low = 0x90;
-    if (lead == 0xF4) high = 0x8F;
-  } else {
-    return {0, 0};
-  }
-  for (std::uint32_t i = 1; i < length; ++i) {
-    const unsigned next = byte(at + i);
-    if (next < low || next > high) return {0, 0};
-    low = 0x80, high = 0xBF;
-    value = (value << 6) | (next & 0x3F);
-  }
-  return {value, length};
-}
+using diag::CodePoint;
+using diag::decode;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
@@ -94,6 +60,8 @@ constexpr std::array<Spelling, 28> operators{{
 constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
 
 class Lexer {
+  friend std::size_t qc::lang::trailing_word_start(std::string_view text);  // the same name rules
+
  public:
   explicit Lexer(const diag::Source& source) : text_(source.text()) {}
 
@@ -456,6 +424,20 @@ std::vector<Token> lex(const diag::Source& source) {
     out.push_back(stream.at(i));
     if (out.back().kind == TokenKind::end_of_input) return out;
   }
+}
+
+std::size_t trailing_word_start(std::string_view text) {
+  // forward, code point by code point: a byte that is no character (a torn one) ends a word too
+  std::size_t start = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const CodePoint c = decode(text, at);
+    const bool word = c.length > 0 && ((c.value < 0x80 && (is_word_character(static_cast<char>(c.value)) ||
+                                                           c.value == ':')) ||
+                                       Lexer::is_greek(c.value) || Lexer::is_mark(c.value));
+    at += c.length > 0 ? c.length : 1;
+    if (!word) start = at;
+  }
+  return start;
 }
 
 }  // namespace qc::lang

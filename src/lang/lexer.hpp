@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "diag/source.hpp"
@@ -37,5 +38,10 @@ class TokenStream {
 
 // Every token at once (for tests and tools).
 std::vector<Token> lex(const diag::Source& source);
+
+// Where the word that `text` ends with begins, by code points: letters (Greek ones too), digits,
+// '_', the marks and subscripts of a name, and ':' (of a :command) are a word's; anything else,
+// and a byte that is no UTF-8 character, breaks it. Tab completion's word before the cursor.
+std::size_t trailing_word_start(std::string_view text);
 
 }  // namespace qc::lang

@@ -42,6 +42,20 @@ std::string tidy_numeral(std::string s) {
   bool negative = exponent[0] == '-';
   std::size_t start = (exponent[0] == '-' || exponent[0] == '+') ? 1 : 0;
   while (start + 1 < exponent.size() && exponent[start] == '0') ++start;
+  // Below a million a decimal is written out, as printf's %g writes 9.96 to six digits: with one
+  // or two digits, 9.96 is 10 and π is 3, not 1e1 and 3e0 (the digits are still the ones asked for).
+  if (!negative && exponent.size() - start == 1 && exponent[start] < '6') {
+    const std::size_t shift = static_cast<std::size_t>(exponent[start] - '0');
+    const std::size_t sign = !mantissa.empty() && mantissa[0] == '-' ? 1 : 0;
+    std::string digits = mantissa.substr(sign);
+    std::size_t point = digits.find('.');
+    if (point == std::string::npos) point = digits.size();
+    else digits.erase(point, 1);
+    point += shift;
+    if (digits.size() < point) digits.append(point - digits.size(), '0');
+    if (point < digits.size()) digits.insert(point, 1, '.');
+    return mantissa.substr(0, sign) + digits;
+  }
   return mantissa + "e" + (negative ? "-" : "") + exponent.substr(start);
 }
 

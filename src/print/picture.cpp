@@ -227,7 +227,13 @@ std::string escaped(std::string_view text) { return draw::Svg::escape(text); }
 
 std::string page_of(const lang::Session& session) {
   std::string body;
-  for (const lang::TranscriptEntry& e : session.transcript) {
+  const lang::Transcript& transcript = session.transcript;
+  if (transcript.dropped_entries() > 0 || transcript.dropped_items() > 0)
+    body += "<p>(The session's first " + std::to_string(transcript.dropped_entries()) + " statements" +
+            (transcript.dropped_items() > 0 ? " and " + std::to_string(transcript.dropped_items()) + " results" : "") +
+            " are not on this page: it keeps the last " + std::to_string(lang::Transcript::max_entries) +
+            " statements and " + std::to_string(lang::Transcript::max_bytes >> 20) + " MiB of them.)</p>\n";
+  for (const lang::TranscriptEntry& e : transcript.entries()) {
     body += "<section class=\"entry\">\n<pre class=\"input\">" + escaped(e.input) + "</pre>\n";
     // a statement that drew shows the picture, with its file as the caption, not the file again
     auto drawn = [&](const Value& v) {
@@ -261,9 +267,6 @@ std::string page_of(const lang::Session& session) {
     }
     body += "</section>\n";
   }
-  if (session.transcript.size() >= lang::max_transcript_entries)
-    body += "<p>(The session went on; only its first " + std::to_string(lang::max_transcript_entries) +
-            " statements are kept.)</p>\n";
   return "<!DOCTYPE html>\n"
          "<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n"
          "<head>\n<meta charset=\"utf-8\"/>\n<title>quatcalc session</title>\n"

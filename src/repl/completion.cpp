@@ -9,6 +9,7 @@
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
+#include "lang/lexer.hpp"
 
 namespace qc::repl {
 
@@ -67,11 +68,19 @@ const std::string& word_break_characters() {
     std::string s;
     for (int c = 1; c < 256; ++c) {
       bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':';
+      // the lead bytes of the Greek letters and combining marks (U+0300 to U+03FF), and every
+      // continuation byte (readline tests a character's first byte; without multibyte support,
+      // each byte): complete() finds the name's own start in what readline gives it
+      word = word || (c >= 0xCC && c <= 0xCF) || (c >= 0x80 && c <= 0xBF);
       if (!word) s += static_cast<char>(c);
     }
     return s;
   }();
   return characters;
+}
+
+std::size_t word_start(std::string_view line, std::size_t end) {
+  return lang::trailing_word_start(line.substr(0, std::min(end, line.size())));
 }
 
 Completion complete(const lang::Session& session, std::string_view line, std::size_t start, std::size_t end) {
@@ -112,16 +121,15 @@ Completion complete(const lang::Session& session, std::string_view line, std::si
     if (!*quote) return result;
     for (std::string_view seq : lang::euler_sequences()) names.emplace(seq, Kind::sequence);
   } else {
-    // A name in an expression, perhaps right after a number (implicit multiplication: 2pi). Readline
-    // breaks a word after the first byte of a non-ASCII character, so the word may begin with the
-    // rest of that character (of √ in "√wi"); that stays too.
-    std::size_t kept = 0;
-    while (kept < text.size() && static_cast<unsigned char>(text[kept]) >= 0x80) ++kept;
+    // A name in an expression, perhaps right after a number (implicit multiplication: 2pi). The word
+    // readline gives may begin with what is no part of the name (the rest of √ in "√wi", or all of
+    // it): that stays, as the number does. The name may start with a Greek letter (θ₁).
+    std::size_t kept = word_start(text, text.size());
     while (kept < text.size() && ((text[kept] >= '0' && text[kept] <= '9') || text[kept] == '.')) ++kept;
     head = text.substr(0, kept);
     word = text.substr(kept);
     if (!head.empty() && word.empty()) return result;
-    if (!word.empty() && !starts_name(word[0])) return result;
+    if (!word.empty() && !starts_name(word[0]) && static_cast<unsigned char>(word[0]) < 0x80) return result;
     add_names(session, names);
   }
 

@@ -26,8 +26,13 @@ struct Completion {
 // so do the trailing bytes of a non-ASCII character the word starts with.
 Completion complete(const lang::Session& session, std::string_view line, std::size_t start, std::size_t end);
 
-// Every byte that cannot be part of a name or a :command: ASCII punctuation and blanks, and every
-// byte of a non-ASCII character (√, ×, °, π …), so that "rot([0,0,1], √p" completes the "p".
+// The bytes at which readline ends the word before the cursor: ASCII punctuation and blanks, and
+// the first bytes of non-ASCII characters other than Greek letters and marks (√, ×, °); complete()
+// then finds the name inside, by code points, so "rot([0,0,1], √p" completes the "p" and "θ" θ₁.
 const std::string& word_break_characters();
+
+// Where the word before line[end] starts, by code points (lang::trailing_word_start): --serve's
+// complete request, which knows the whole line.
+std::size_t word_start(std::string_view line, std::size_t end);
 
 }  // namespace qc::repl

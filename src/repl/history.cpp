@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "lang/eval/files.hpp"
+
 namespace qc::repl {
 
 namespace {
@@ -62,14 +64,12 @@ bool read_all(int fd, std::string& text) {
   }
 }
 
-bool write_all(int fd, std::string_view text) {
-  while (!text.empty()) {
-    ssize_t n = ::write(fd, text.data(), text.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    text.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
+// The index of the first of the newest `lines` that fit both limits (each line with its newline).
+std::size_t newest_within(const std::vector<std::string_view>& lines, std::size_t limit) {
+  std::size_t first = lines.size(), bytes = 0;
+  while (first > 0 && lines.size() - first < limit && bytes + lines[first - 1].size() + 1 <= max_history_bytes)
+    bytes += lines[--first].size() + 1;
+  return first;
 }
 
 // The complete lines of `text` (a last line without '\n' is a torn write and not one of them).
@@ -151,8 +151,7 @@ std::vector<std::string> HistoryFile::load() {
   ::close(fd);
   if (!ok) return entries;
   std::vector<std::string_view> lines = complete_lines(text);
-  std::size_t first = lines.size() > limit_ ? lines.size() - limit_ : 0;
-  for (std::size_t i = first; i < lines.size(); ++i)
+  for (std::size_t i = newest_within(lines, limit_); i < lines.size(); ++i)
     if (!lines[i].empty() && lines[i].find('\0') == std::string_view::npos) entries.push_back(decode_entry(lines[i]));
   return entries;
 }
@@ -183,23 +182,23 @@ bool HistoryFile::append(std::string_view entry) {
     text.resize(kept);
   }
   std::string line = encode_entry(entry) + "\n";
-  if (!write_all(fd, line)) {
+  if (!lang::write_all(fd, line)) {
     ::close(fd);
     return fail("cannot write");
   }
   text += line;
 
   std::vector<std::string_view> lines = complete_lines(text);
-  if (lines.size() > limit_) {
+  if (std::size_t first = newest_within(lines, limit_); first > 0) {
     std::string newest;
-    for (std::size_t i = lines.size() - limit_; i < lines.size(); ++i) (newest += lines[i]) += '\n';
+    for (std::size_t i = first; i < lines.size(); ++i) (newest += lines[i]) += '\n';
     std::string temp = path_ + ".XXXXXX";
     int out = ::mkstemp(temp.data());
     if (out < 0) {
       ::close(fd);
       return fail("cannot create a temporary file next to");
     }
-    bool written = write_all(out, newest) && ::fsync(out) == 0;
+    bool written = lang::write_all(out, newest) && ::fsync(out) == 0;
     written = ::close(out) == 0 && written;
     if (!written || ::rename(temp.c_str(), path_.c_str()) != 0) {
       int saved = errno;
@@ -231,7 +230,12 @@ bool History::record(std::string_view entry) {
   if (entry.find_first_not_of(" \t\r\n") == std::string_view::npos) return false;
   if (!entries_.empty() && entries_.back() == entry) return false;
   entries_.emplace_back(entry);
-  if (entries_.size() > limit_) entries_.erase(entries_.begin());
+  std::size_t bytes = 0;
+  for (const std::string& e : entries_) bytes += e.size() + 1;
+  while (entries_.size() > 1 && (entries_.size() > limit_ || bytes > max_history_bytes)) {
+    bytes -= entries_.front().size() + 1;
+    entries_.erase(entries_.begin());
+  }
   if (file_ && !warned_ && !file_->append(entry)) warn();
   return true;
 }

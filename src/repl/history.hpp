@@ -20,6 +20,10 @@
 
 namespace qc::repl {
 
+// Besides the limit on entries, the history (the file and the session's) keeps at most this many
+// bytes of them, the newest: a session of long pasted entries cannot make the file grow without end.
+inline constexpr std::size_t max_history_bytes = std::size_t{1} << 20;
+
 // $XDG_STATE_HOME/quatcalc/history if XDG_STATE_HOME is an absolute path, else
 // $HOME/.local/state/quatcalc/history; nullopt if neither variable helps.
 std::optional<std::string> default_history_path();

@@ -302,3 +302,39 @@ TEST_CASE("output that cannot be written is an error: exit 2", "[cli][robust]") 
             "'; echo \"status $?\" >&2; } | exit 0");
   CHECK(r.err == "quatcalc: cannot write to standard output: Broken pipe\nstatus 2\n");
 }
+
+TEST_CASE("option --digits takes a decimal integer only, and 1 or 2 digits read plainly", "[cli]") {
+  for (const char* bad : {"0x10", "015x", "15x", "1e1", "+5", " 5", "0", "1001"}) {
+    INFO(bad);
+    auto r = quatcalc({"--digits", bad, "-e", "1"});
+    CHECK(r.status == 2);
+    CHECK(r.err.find("takes a decimal integer from 1 to 1000, not '" + std::string(bad) + "'") != std::string::npos);
+  }
+  // 015 is fifteen (decimal), not thirteen (octal)
+  CHECK(quatcalc({"--digits", "015", "-e", "approx(1/3)"}).out == "≈0.333333333333333\n");
+  // π ≈ 3.14159, 9.96, 99.6 and 0.0996 to one and two significant digits
+  CHECK(quatcalc({"--digits", "1", "-e", "approx(π); approx(9.96); approx(99.6); approx(0.0996)"}).out ==
+        "≈3\n≈10\n≈100\n≈0.1\n");
+  CHECK(quatcalc({"--digits", "2", "-e", "approx(π); approx(9.96); approx(99.6)"}).out == "≈3.1\n≈10\n≈100\n");
+  CHECK(quatcalc({"--approx", "--digits", "1", "-e", "9.96"}).out == "10\n");
+}
+
+TEST_CASE("option --dump-ast shows at most 10 errors a line, as a run does", "[cli][robust]") {
+  std::string line;
+  for (int i = 0; i < 5000; ++i) line += ");";
+  auto r = quatcalc({"--dump-ast"}, line + "\n");
+  CHECK(r.status == 1);
+  CHECK(r.err.size() < 4000);
+  CHECK(r.err.find("<stdin>:1:21: note: more than 10 errors on this line; the rest are not shown\n") !=
+        std::string::npos);
+  CHECK(r.err.find("<stdin>:1:23:") == std::string::npos);
+}
+
+TEST_CASE("a NUL, a control character or an invalid byte is not echoed into the diagnostic", "[cli][robust]") {
+  auto r = quatcalc({}, std::string("1 +\0 2\n", 7));
+  CHECK(r.err == "<stdin>:1:4: error: NUL byte in input\n1 +\xEF\xBF\xBD 2\n   ^\n");
+  r = quatcalc({}, "1 + \xC3\x28\n");
+  CHECK(r.err.find("\n1 + \xEF\xBF\xBD(\n    ^\n") != std::string::npos);
+  r = quatcalc({}, "1 + \x1b[2J 2\n");
+  CHECK(r.err.find('\x1b') == std::string::npos);
+}

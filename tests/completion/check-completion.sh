@@ -9,7 +9,9 @@
 #       after -e and --digits, directories and *.qc files for FILE and after --.
 #   check-completion.sh zsh|fish QUATCALC SCRIPT_DIR
 #       the script parses (zsh -n, fish --no-execute) and names every option of the table (read
-#       back from the bash script's option list, which the same table wrote).
+#       back from the bash script's option list, which the same table wrote); zsh's Tab is pressed
+#       in a real zsh on a pseudo-terminal (zsh-tab.zsh), the script loaded through eval and from
+#       $fpath.
 #
 # Exit status 0 when every check holds, 1 otherwise, 77 (CTest's skip) when the shell or
 # bash-completion is not installed.
@@ -88,6 +90,9 @@ zsh)
   done
   grep -q "'(unicode ascii latex json)'\|:(unicode ascii latex json)" "$dir/_quatcalc" || fail "_quatcalc lacks the words of --format"
   grep -q '_files -g "\*.qc(-.)"' "$dir/_quatcalc" || fail "_quatcalc does not complete *.qc for FILE"
+  # Tab in a real zsh, with the script loaded both ways: through eval and as an installed _quatcalc
+  zsh -f "$(dirname "$0")/zsh-tab.zsh" eval "$qc" || fail "Tab after eval \"\$(quatcalc --completion zsh)\""
+  zsh -f "$(dirname "$0")/zsh-tab.zsh" fpath "$dir" || fail "Tab with _quatcalc on \$fpath"
   ;;
 fish)
   command -v fish >/dev/null 2>&1 || { echo "check-completion: fish is not installed" >&2; exit 77; }

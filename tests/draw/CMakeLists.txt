@@ -37,3 +37,7 @@ quatcalc_unit_test(test_pictures SOURCES test_pictures.cpp
                    LIBS quatcalc_eval quatcalc_print quatcalc_test_support)
 target_compile_definitions(test_pictures PRIVATE QUATCALC_PICTURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/pictures-unit")
 add_dependencies(test_pictures quatcalc)
+
+# The files the writers are given (lang/eval/files.hpp): FIFOs, links, read-only files, replacing.
+quatcalc_unit_test(test_files SOURCES test_files.cpp LIBS quatcalc_test_support quatcalc_test_terminal)
+add_dependencies(test_files quatcalc)

@@ -219,6 +219,43 @@ TEST_CASE(":draw FILE EXPR in the REPL: the expression's picture, its path print
   // (q, 0)(1, ε(0, u)) = (q, ε q(0, u)), q(0, u) = (−⟨v, u⟩, a u + v × u) = (0, (1/(2√2), 1/(2√2), 0))
   CHECK(read(file).find("<title>The pose q̌ = (1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))</title>") !=
         std::string::npos);
-  CHECK(run.err.find("error: usage: :draw FILE.svg EXPR") != std::string::npos);
+  CHECK(run.err.find("error: usage: :draw [force] FILE.svg EXPR") != std::string::npos);
   CHECK(run.err.find("error: :draw wants one expression after the file") != std::string::npos);
+}
+
+TEST_CASE("the transcript keeps the newest statements within its byte and count limits", "[export][limits]") {
+  using qc::lang::Transcript;
+  using qc::lang::TranscriptItem;
+  const std::string svg(std::size_t{4} << 20, 'x');  // 4 MiB a picture
+  auto picture = [&] { return TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, "p.svg", {}}; };
+  SECTION("bytes: 32 MiB hold 7 statements of a 4 MiB picture (and its input, path); 8 do not") {
+    Drawing d;
+    Transcript& t = d.session.transcript;
+    for (int i = 0; i < 20; ++i) {
+      t.start("draw " + std::to_string(i));
+      t.add(picture());
+    }
+    CHECK(t.bytes() <= Transcript::max_bytes);
+    CHECK(t.size() == 7);
+    CHECK(t.dropped_entries() == 13);
+    CHECK(t[0].input == "draw 13");
+    std::string page = qc::print::painter().page(d.session);
+    CHECK(page.find("<p>(The session's first 13 statements are not on this page: it keeps the last 10000 "
+                    "statements and 32 MiB of them.)</p>") != std::string::npos);
+  }
+  SECTION("one statement that alone holds more keeps its newest items") {
+    Transcript t;
+    t.start("many");
+    for (int i = 0; i < 10; ++i) t.add(picture());
+    CHECK(t.size() == 1);
+    CHECK(t[0].items.size() == 7);
+    CHECK(t.dropped_items() == 3);
+  }
+  SECTION("count: the last 10000 statements") {
+    Transcript t;
+    for (int i = 0; i <= 10000; ++i) t.start(std::to_string(i));
+    CHECK(t.size() == 10000);
+    CHECK(t.dropped_entries() == 1);
+    CHECK(t[0].input == "1");
+  }
 }

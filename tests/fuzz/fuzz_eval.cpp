@@ -5,12 +5,20 @@
 //
 // The last byte of an input also picks a harness for what the interpreter meets from outside: an
 // output that fails after some writes (stdout full or closed), or a Ctrl-C that arrives after
-// some output. Most inputs end in a newline, which picks neither.
+// some output. Most inputs end in a newline, which picks neither. An input that starts with '{'
+// is --serve's: one JSON request a line (the Jupyter kernel's code, complete and inspect).
+//
+// An "internal error" diagnostic (a bug of quatcalc caught at its statement) is a finding too:
+// the target aborts on one, so the fuzzer keeps the input and the corpus replay fails.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
+#include "cli/serve.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "print/value.hpp"
 
@@ -31,8 +39,16 @@ struct Discard : qc::lang::Output {
     wrote();
   }
   void diagnostic(const qc::diag::Source& source, const qc::diag::Diagnostic& d) override {
-    sink += qc::diag::render(source, d, false).size();
+    std::string shown = qc::diag::render(source, d, false);
+    internal_error_found(shown);
+    sink += shown.size();
     wrote();
+  }
+
+  static void internal_error_found(const std::string& text) {
+    if (text.find("internal error") == std::string::npos) return;
+    std::fprintf(stderr, "fuzz: an internal error:\n%s\n", text.c_str());
+    std::abort();
   }
   bool failed() const override { return writes_left == 0; }
 
@@ -63,6 +79,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     session.interrupt = &out.interrupt;
   }
   std::string text(reinterpret_cast<const char*>(data), size);
+  if (!text.empty() && text[0] == '{') {
+    char* buffer = nullptr;
+    std::size_t length = 0;
+    std::FILE* replies = open_memstream(&buffer, &length);
+    if (replies == nullptr) return 0;
+    qc::cli::serve_text(session, text, replies);
+    std::fclose(replies);
+    std::string answered(buffer, length);
+    std::free(buffer);
+    Discard::internal_error_found(answered);
+    return 0;
+  }
   qc::lang::run(session, std::make_shared<const qc::diag::Source>("fuzz", std::move(text)), out);
   return 0;
 }

@@ -18,5 +18,5 @@ set_tests_properties("kernel: notebooks" PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE
                      ENVIRONMENT "PYDEVD_DISABLE_FILE_VALIDATION=1;PYTHONDONTWRITEBYTECODE=1")
 
 # the protocol under the kernel, through the real binary
-quatcalc_unit_test(test_serve SOURCES test_serve.cpp LIBS quatcalc_test_support)
+quatcalc_unit_test(test_serve SOURCES test_serve.cpp LIBS quatcalc_test_support quatcalc_test_terminal)
 add_dependencies(test_serve quatcalc)

@@ -17,6 +17,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 try:
     import nbformat
@@ -160,6 +161,7 @@ def complete_and_inspect(tmp):
         reply = kc.inspect("nosuchname", 3, reply=True, timeout=30)["content"]
         check("inspect an unknown name", reply["found"], False)
         interrupt(km, kc)
+        interrupt_one_operation(km, kc)
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
@@ -198,6 +200,66 @@ def interrupt(km, kc):
     kc.execute_interactive("rotation_axis\nafter", timeout=30, output_hook=lambda m: values.append(
         m["content"]["data"]["text/plain"]) if m["msg_type"] == "display_data" else None)
     check("after the interrupt: the variables kept, the statement after it not run", values, ["(0, 0, 1)"])
+
+
+# one long operation: the 79th power of an exact quaternion, 0.8 s of CPU in one call of the algebra
+LONG_BASE = "b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])"
+
+
+def cpu_ticks(pid):
+    """utime + stime of /proc/PID/stat, in clock ticks."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return int(fields[11]) + int(fields[12])
+
+
+def quatcalc_pid(km):
+    """The quatcalc --serve process under the kernel."""
+    kernel = km.provisioner.process.pid if getattr(km, "provisioner", None) else km.kernel.pid
+    for task in os.listdir(f"/proc/{kernel}/task"):
+        with open(f"/proc/{kernel}/task/{task}/children") as f:
+            for child in f.read().split():
+                with open(f"/proc/{child}/cmdline", "rb") as c:
+                    if b"--serve" in c.read():
+                        return int(child)
+    raise RuntimeError("no quatcalc --serve under the kernel")
+
+
+def interrupt_one_operation(km, kc):
+    """An interrupt while a statement is inside one long operation lands too: the statement fails
+    with "interrupted" at its line, its assignment does not happen, the rest of the cell is reported
+    as not run. The interrupt goes once the cell has used 2 clock ticks (20 ms) of CPU after its
+    first value showed, 40 times less than the power takes: inside it, however fast the machine."""
+    kc.execute_interactive(LONG_BASE, timeout=60)
+    pid = quatcalc_pid(km)
+    msg_id = kc.execute("1\nx = b^79\nafter2 = 1")
+    errors, values, interrupted = [], [], False
+    while True:
+        msg = kc.get_iopub_msg(timeout=300)
+        if msg["parent_header"].get("msg_id") != msg_id:
+            continue
+        if msg["msg_type"] == "display_data":
+            values.append(msg["content"]["data"]["text/plain"])
+            if not interrupted:
+                since = cpu_ticks(pid)
+                deadline = time.time() + 60
+                while cpu_ticks(pid) < since + 2 and time.time() < deadline:
+                    time.sleep(0.002)
+                km.interrupt_kernel()
+                interrupted = True
+        if msg["msg_type"] == "error":
+            errors.append((msg["content"]["evalue"], msg["content"]["traceback"][0].split(": ", 1)[-1]))
+        if msg["msg_type"] == "status" and msg["content"]["execution_state"] == "idle":
+            break
+    check("the value before the long operation", values, ["1"])
+    check("an interrupt inside one operation", errors[:2],
+          [("interrupted", "error: interrupted"),
+           ("not run: the entry was interrupted before this statement",
+            "error: not run: the entry was interrupted before this statement")])
+    missing = []
+    kc.execute_interactive("x", timeout=30, output_hook=lambda m: missing.append(
+        m["content"]["evalue"]) if m["msg_type"] == "error" else None)
+    check("the interrupted assignment did not happen", [e.split(";")[0] for e in missing], ["unknown name 'x'"])
 
 
 if __name__ == "__main__":

@@ -3,7 +3,10 @@
 // per request out; variables persist; a bad line is answered and the next one still served.
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+
 #include "subprocess.hpp"
+#include "terminal.hpp"
 
 using qc::test::Completed;
 
@@ -65,6 +68,18 @@ TEST_CASE("serve: completion counts code points, as Jupyter does", "[serve]") {
         R"j({"id": 3, "done": true, "errors": 0})j" "\n"
         R"j({"id": 4, "matches": [":notation "], "cursor_start": 0, "cursor_end": 5})j" "\n"
         R"j({"id": 4, "done": true, "errors": 0})j" "\n");
+}
+
+TEST_CASE("serve: completion of a name that starts with a Greek letter", "[serve]") {
+  auto r = serve(R"j({"id": 1, "code": "θ1 = 1"})j" "\n"
+                 R"j({"id": 2, "complete": "θ", "cursor": 1})j" "\n"
+                 R"j({"id": 3, "complete": "2 + √θ", "cursor": 6})j" "\n");
+  CHECK(r.out ==
+        R"j({"id": 1, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 2, "matches": ["θ1"], "cursor_start": 0, "cursor_end": 1})j" "\n"
+        R"j({"id": 2, "done": true, "errors": 0})j" "\n"
+        R"j({"id": 3, "matches": ["θ1"], "cursor_start": 5, "cursor_end": 6})j" "\n"
+        R"j({"id": 3, "done": true, "errors": 0})j" "\n");
 }
 
 TEST_CASE("serve: inspect is :help NAME", "[serve]") {
@@ -153,4 +168,36 @@ TEST_CASE("serve: the options of a run apply, and -e or FILE is a usage error", 
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(r.err.find("--serve reads its requests from standard input") != std::string::npos);
+}
+
+// One long operation: the 79th power of an exact quaternion of π and square roots, computed by
+// one call of the algebra (0.8 s of CPU in a Release build, as long under the sanitizers, which do
+// not slow the number library). SIGINT is sent once the statement has used 2 clock ticks (20 ms)
+// of CPU, 40 times less: it is then inside the power, however fast or loaded the machine.
+constexpr const char* k_long_power = "b^79";
+constexpr const char* k_base = "b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])";
+
+TEST_CASE("serve: SIGINT during a statement's one long operation fails it, and the rest is not run and counted",
+          "[serve][interrupt]") {
+  qc::test::TempDir home;
+  qc::test::Terminal server(qc::test::quatcalc_path(), {"--serve"}, home.path());
+  server.send(std::string(R"j({"id": 0, "code": ")j") + k_base + R"j("})j" "\n");
+  server.expect(R"j({"id": 0, "done": true, "errors": 0})j");
+  server.send(std::string(R"j({"id": 1, "code": "1; x = )j") + k_long_power + R"j(; 5\n6"})j" "\n");
+  server.expect(R"j({"id": 1, "type": "scalar", "text": "1")j");
+  server.expect_cpu(server.cpu_ticks(), 2);
+  ::kill(server.pid(), SIGINT);
+  server.expect(R"j({"id": 1, "error": "interrupted", "source": "[2]", "line": 1, "column": 4, )j",
+                std::chrono::seconds(300));
+  server.expect(R"j({"id": 1, "error": "not run: the entry was interrupted before this statement", )j"
+                R"j("source": "[2]", "line": 1, "column": 14, )j");
+  server.expect(R"j({"id": 1, "error": "not run: the entry was interrupted before this statement", )j"
+                R"j("source": "[2]", "line": 2, "column": 1, )j");
+  server.expect(R"j({"id": 1, "done": true, "errors": 3})j");
+  // the assignment did not happen, and the next request runs as usual
+  server.send(R"j({"id": 2, "code": "x"})j" "\n");
+  server.expect(R"j({"id": 2, "error": "unknown name 'x')j");
+  server.expect(R"j({"id": 2, "done": true, "errors": 1})j");
+  server.send(R"j({"id": 3, "code": "2+2"})j" "\n");
+  server.expect(R"j({"id": 3, "type": "scalar", "text": "4")j");
 }

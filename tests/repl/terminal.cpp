@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -157,6 +158,30 @@ void Terminal::expect_canonical_mode(std::chrono::milliseconds timeout) {
   while (!canonical_mode()) {
     if (Clock::now() >= deadline) fail("expected the terminal to be in canonical mode");
     pump(std::min(left(deadline), std::chrono::milliseconds(5)));
+  }
+}
+
+long Terminal::cpu_ticks() const {
+  std::FILE* stat = std::fopen(("/proc/" + std::to_string(pid_) + "/stat").c_str(), "r");
+  if (stat == nullptr) return -1;
+  char line[1024] = {};
+  const bool read = std::fgets(line, sizeof line, stat) != nullptr;
+  std::fclose(stat);
+  // after "PID (NAME) ": the state is field 3, utime and stime fields 14 and 15
+  const char* after_name = read ? std::strrchr(line, ')') : nullptr;
+  if (after_name == nullptr) return -1;
+  unsigned long utime = 0, stime = 0;
+  if (std::sscanf(after_name + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &utime, &stime) != 2)
+    return -1;
+  return static_cast<long>(utime + stime);
+}
+
+void Terminal::expect_cpu(long since, long ticks, std::chrono::milliseconds timeout) {
+  auto deadline = Clock::now() + timeout;
+  // CPU time makes no event to wait for either: look again every few milliseconds.
+  while (cpu_ticks() < since + ticks) {
+    if (Clock::now() >= deadline) fail("expected the program to be computing");
+    pump(std::min(left(deadline), std::chrono::milliseconds(2)));
   }
 }
 

@@ -54,6 +54,15 @@ class Terminal {
   // and the entry is being evaluated. Throws on timeout.
   void expect_canonical_mode(std::chrono::milliseconds timeout = default_timeout);
 
+  // The CPU time the program has used so far, in clock ticks (utime + stime of /proc/PID/stat),
+  // or -1 if it cannot be read.
+  long cpu_ticks() const;
+
+  // Waits until the program has used `ticks` clock ticks of CPU more than `since`: it is then in
+  // the middle of a computation, however fast the machine, and not merely between two steps (a
+  // step takes far less than a tick) or waiting for the scheduler. Throws on timeout.
+  void expect_cpu(long since, long ticks, std::chrono::milliseconds timeout = default_timeout);
+
   // Waits for the program to end (reading all it writes); returns its exit status, or 128 + the
   // signal number that ended it. Throws on timeout.
   int wait_exit(std::chrono::milliseconds timeout = default_timeout);

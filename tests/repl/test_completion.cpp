@@ -184,6 +184,25 @@ TEST_CASE("completion: the word break characters", "[repl][completion]") {
     CHECK(breaks.find(c) != std::string::npos);
   for (char c : std::string("az_AZ09:"))
     CHECK(breaks.find(c) == std::string::npos);
-  for (char c : std::string("√×π°ε"))  // every byte of a non-ASCII character
-    CHECK(breaks.find(c) != std::string::npos);
+  for (std::string_view c : {"√", "×", "°", "·"})  // the first byte of an operator's character
+    CHECK(breaks.find(c[0]) != std::string::npos);
+  for (char c : std::string("πεθΘq̌"))  // no byte of a Greek letter or a mark of a name
+    CHECK(breaks.find(c) == std::string::npos);
+}
+
+TEST_CASE("completion: a name that starts with a Greek letter, by code points", "[repl][completion]") {
+  qc::lang::Session session;
+  run(session, "θ1 = 1; θ2 = 2; width = 3");
+  CHECK(at_end(session, "θ", 0).matches == Names{"θ1", "θ2"});
+  CHECK(at_end(session, "1 + θ", 4).matches == Names{"θ1", "θ2"});
+  CHECK(at_end(session, "2θ", 0).matches == Names{"2θ1", "2θ2"});
+  // readline's word may start inside √ or at it: the name's own start is found in it
+  CHECK(at_end(session, "√θ", 1).matches == Names{"\x88\x9a" "θ1", "\x88\x9a" "θ2"});
+  CHECK(at_end(session, "√θ", 0).matches == Names{"√θ1", "√θ2"});
+  CHECK(at_end(session, "×wi", 0).matches == Names{"×width"});
+  // --serve's word start, in bytes
+  CHECK(qc::repl::word_start("θ", 2) == 0);
+  CHECK(qc::repl::word_start("x = √θ₁", 12) == 7);
+  CHECK(qc::repl::word_start("√rotation_a", 13) == 3);
+  CHECK(qc::repl::word_start(":nota", 5) == 0);
 }

@@ -221,3 +221,29 @@ TEST_CASE("the history's place: XDG_STATE_HOME, else ~/.local/state", "[repl][hi
   if (saved_state) setenv("XDG_STATE_HOME", state.c_str(), 1);
   if (saved_home) setenv("HOME", home.c_str(), 1);
 }
+
+TEST_CASE("history: at most max_history_bytes of entries, the newest, in the file and the session",
+          "[repl][history][limits]") {
+  TempDir dir;
+  const std::string path = dir.path() + "/history";
+  // 30 entries of 100000 bytes: each line is 100001 bytes with its newline, and 10 of them
+  // (1000010 bytes) fit in 1 MiB (1048576) where 11 (1100011) do not
+  REQUIRE(qc::repl::max_history_bytes == 1048576);
+  {
+    History history(HistoryFile(path, 1000), 1000);
+    for (int n = 0; n < 30; ++n) history.record(std::string(99998, 'a') + std::to_string(n + 10));
+    REQUIRE(history.entries().size() == 10);
+    CHECK(history.entries().front().ends_with("30"));
+    CHECK(history.entries().back().ends_with("39"));
+  }
+  std::vector<std::string> lines = lines_of(read_text(path));
+  REQUIRE(lines.size() == 10);
+  CHECK(lines.front().ends_with("30"));
+  CHECK(lines.back().ends_with("39"));
+  // a file made larger elsewhere is read back within the limit too
+  std::ofstream(path, std::ios::app) << std::string(99998, 'b') << "40\n";
+  std::vector<std::string> loaded = HistoryFile(path, 1000).load();
+  REQUIRE(loaded.size() == 10);
+  CHECK(loaded.front().ends_with("31"));
+  CHECK(loaded.back().ends_with("40"));
+}

@@ -232,6 +232,14 @@ TEST_CASE("Tab completes functions with '(', variables, and :commands", "[repl][
     repl.enter("i)");
     repl.terminal.expect("(0, (0, 0, 1))\r\n> ");
   }
+  SECTION("a name that starts with a Greek letter") {
+    repl.enter("θ1x = 5");
+    repl.terminal.expect("> ");
+    repl.terminal.send("2θ\t");
+    repl.terminal.expect("2θ1x");
+    repl.enter("");
+    repl.terminal.expect("10\r\n> ");
+  }
   SECTION("a :command after a leading ':'") {
     repl.terminal.send(":qu\t");
     repl.terminal.expect(":quit ");
@@ -277,6 +285,34 @@ TEST_CASE("Ctrl-C during an evaluation stops it with 'interrupted' and the sessi
   repl.terminal.expect("interrupted\r\na20(m)\r\n^~~~~~\r\n> ");
   repl.enter("a3(1)");
   repl.terminal.expect("64\r\n> ");
+  repl.terminal.send("\x04");
+  CHECK(repl.terminal.wait_exit() == 0);
+}
+
+// Ctrl-C while the entry's assignment is inside its one long operation (the 79th power of an exact
+// quaternion: 0.8 s of CPU in one call into the algebra; Ctrl-C goes once the entry has used 2 clock
+// ticks, 20 ms, of CPU after the value before it showed): the statement fails with "interrupted" at
+// its span, x is not assigned, and the statement after it is reported as not run.
+TEST_CASE("Ctrl-C during a statement's one long operation fails it, and the rest of the entry is not run",
+          "[repl][terminal][interrupt]") {
+  TempDir home;
+  Repl repl(home);
+  repl.enter("b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])");
+  repl.terminal.expect("> ");
+  const std::string entry = "1; x = b^79; 5";
+  repl.enter(entry);
+  repl.terminal.expect("1\r\n");
+  repl.terminal.expect_cpu(repl.terminal.cpu_ticks(), 2);
+  repl.terminal.send("\x03");
+  repl.terminal.expect("[2]:1:4: error: interrupted\r\n" + entry + "\r\n   ^~~~~~~~\r\n", std::chrono::seconds(300));
+  repl.terminal.expect("[2]:1:14: error: not run: the entry was interrupted before this statement\r\n");
+  repl.terminal.expect("> ");
+  CHECK(repl.terminal.unmatched().find("5\r\n") == std::string::npos);
+  repl.enter("x");
+  repl.terminal.expect("error: unknown name 'x'");
+  repl.terminal.expect("> ");
+  repl.enter("2+2");
+  repl.terminal.expect("4\r\n> ");
   repl.terminal.send("\x04");
   CHECK(repl.terminal.wait_exit() == 0);
 }

@@ -1,5 +1,5 @@
 # The evaluator: values and promotion, built-ins, :commands, statement execution.
-add_library(quatcalc_eval STATIC value.cpp builtins.cpp evaluator.cpp commands.cpp interpreter.cpp symbols.cpp pictures.cpp
+add_library(quatcalc_eval STATIC value.cpp builtins.cpp evaluator.cpp commands.cpp interpreter.cpp symbols.cpp pictures.cpp files.cpp
                               steps.cpp teaching.cpp lessons.cpp ${CMAKE_CURRENT_BINARY_DIR}/lesson_texts.cpp)
 target_include_directories(quatcalc_eval PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quatcalc_eval PUBLIC quatcalc_syntax quatcalc_algebra)

@@ -157,9 +157,11 @@ const CommandSpec k_commands[] = {
      1, 1, cmd_cost},
     {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
      cmd_lesson},
-    {"draw", "FILE.svg EXPR", "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\")", {}, 2,
-     1 << 20, draw_command},
-    {"export", "FILE.html", "write the session so far (inputs, results, pictures) as one HTML page", {}, 1, 1,
+    {"draw", "[force] FILE.svg EXPR",
+     "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\"); force: over a read-only file", {},
+     2, 1 << 20, draw_command},
+    {"export", "[force] FILE.html",
+     "write the session so far (inputs, results, pictures) as one HTML page; force: over a read-only file", {}, 1, 2,
      export_command},
 };
 

@@ -117,13 +117,19 @@ class Deeper {
 
 Value Evaluator::eval(const Expr& expr) { return decay(eval_marked(expr)); }
 
+void Evaluator::check_interrupt(const Expr& expr) const {
+  if (interrupted(session_)) throw EvalError{source_, expr.span, "interrupted", true, true};
+}
+
 Value Evaluator::eval_marked(const Expr& expr) {
-  if (session_.interrupt != nullptr && session_.interrupt->load())
-    throw EvalError{source_, expr.span, "interrupted", true, true};
+  check_interrupt(expr);
   const Deeper deeper(budget_->depth);
   spend(expr);
   try {
-    return std::visit(
+    // Checked again once the node's operation is done: a SIGINT that came during one long
+    // operation (a power, a product of symbolic matrices) stops the statement there, before its
+    // value is used or kept.
+    Value v = std::visit(
         [&](const auto& node) -> Value {
           using T = std::decay_t<decltype(node)>;
           if constexpr (std::is_same_v<T, NumberLit>) {
@@ -148,6 +154,8 @@ Value Evaluator::eval_marked(const Expr& expr) {
           }
         },
         expr.node);
+    check_interrupt(expr);
+    return v;
   } catch (const number::NumberError& e) {
     fail(expr.span, e.what());
   } catch (const TypeError& e) {

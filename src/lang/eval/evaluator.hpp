@@ -61,6 +61,7 @@ class Evaluator {
   Value eval_bracket(const Expr& expr, const Bracket& bracket);
   Value eval_matrix(const Expr& expr, const Bracket& bracket);
   [[noreturn]] void fail(diag::Span span, std::string message) const;
+  void check_interrupt(const Expr& expr) const;  // throws "interrupted" once SIGINT has come
 
   Session& session_;
   std::shared_ptr<const diag::Source> source_;

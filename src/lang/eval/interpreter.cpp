@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <new>
+#include <optional>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
@@ -16,6 +17,8 @@ namespace qc::lang {
 
 namespace {
 
+constexpr const char* k_not_run = "not run: the entry was interrupted before this statement";
+
 class Runner {
  public:
   Runner(Session& session, std::shared_ptr<const diag::Source> source, Output& out)
@@ -24,15 +27,26 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
+    // After an interrupt, each statement left of the entry is said not to have run, and counted.
+    if (interrupted(session_)) {
+      recording_ = false;
+      report(*source_, diag::Severity::error, stmt.span, k_not_run);
+      return;
+    }
     session_.trace = StatementTrace{};
     session_.pictures.clear();
     record_input(stmt);
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
     } catch (const EvalError& e) {
-      report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
-      for (const EvalNote& n : e.notes)
-        report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
+      if (e.interrupted) {
+        // at the statement, wherever (in whichever function body) the evaluation stopped
+        report(*source_, diag::Severity::error, stmt.span, "interrupted");
+      } else {
+        report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
+        for (const EvalNote& n : e.notes)
+          report(n.source ? *n.source : *source_, diag::Severity::note, n.span, n.message);
+      }
     } catch (const std::bad_alloc&) {
       report(*source_, diag::Severity::error, stmt.span, "out of memory: the statement needs more than there is");
     } catch (const std::exception& e) {
@@ -55,15 +69,13 @@ class Runner {
     }
   }
 
-  // The statement's entry in the transcript (for :export), unless the transcript is full.
+  // The statement's entry in the transcript (for :export).
   void record_input(const Stmt& stmt) {
-    recording_ = session_.transcript.size() < max_transcript_entries;
-    if (!recording_) return;
-    std::string text = source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin);
-    session_.transcript.push_back(TranscriptEntry{std::move(text), {}});
+    recording_ = true;
+    session_.transcript.start(source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin));
   }
   void record(TranscriptItem item) {
-    if (recording_ && !session_.transcript.empty()) session_.transcript.back().items.push_back(std::move(item));
+    if (recording_) session_.transcript.add(std::move(item));
   }
 
   void report(const diag::Source& source, diag::Severity severity, diag::Span span, std::string message) {
@@ -79,28 +91,22 @@ class Runner {
                             std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {},
                             session_.settings});
     }
-    const int line = source.locate(d.span.begin).line;
-    if (&source != line_source_ || line != line_) {
-      line_source_ = &source;
-      line_ = line;
-      line_errors_ = 0;
-    }
-    if (line_errors_ > max_errors_per_line) return;
-    if (d.severity == diag::Severity::error && ++line_errors_ > max_errors_per_line) {
-      out_.diagnostic(source, diag::Diagnostic{diag::Severity::note, d.span,
-                                               "more than " + std::to_string(max_errors_per_line) +
-                                                   " errors on this line; the rest are not shown"});
-      return;
-    }
-    out_.diagnostic(source, d);
+    if (std::optional<diag::Diagnostic> shown = per_line_.shown(source, d)) out_.diagnostic(source, *shown);
   }
 
   void run(Stmt& stmt, ExprStmt& s) {
     Value v = Evaluator(session_, source_).evaluate_statement(*s.expr);
+    committing(stmt);
     session_.ans = v;
     report_warnings(stmt.span);
     record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings});
     out_.value(v);
+  }
+
+  // The last look at SIGINT before a statement's effects (a value shown and kept as ans, a binding,
+  // a setting) happen: an interrupt during the statement's last operation fails it too.
+  void committing(const Stmt& stmt) const {
+    if (interrupted(session_)) throw EvalError{source_, stmt.span, "interrupted", true, true};
   }
 
   // A name the language owns cannot be rebound: constants, ans, built-in functions.
@@ -111,16 +117,17 @@ class Runner {
       throw EvalError{source_, span, "cannot use the built-in function '" + name + "' as " + what};
   }
 
-  void run(Stmt&, Assign& s) {
+  void run(Stmt& stmt, Assign& s) {
     check_bindable(s.name, s.name_span, "a variable");
     Value v = Evaluator(session_, source_).evaluate_statement(*s.value);
+    committing(stmt);
     session_.functions.erase(s.name);
     forget_symbol(session_, s.name);
     session_.variables.insert_or_assign(s.name, std::move(v));
     if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
 
-  void run(Stmt&, FunctionDef& s) {
+  void run(Stmt& stmt, FunctionDef& s) {
     check_bindable(s.name, s.name_span, "a function name");
     for (std::size_t i = 0; i < s.params.size(); ++i) {
       check_bindable(s.params[i], s.param_spans[i], "a parameter");
@@ -128,13 +135,14 @@ class Runner {
         if (s.params[j] == s.params[i])
           throw EvalError{source_, s.param_spans[i], "parameter '" + s.params[i] + "' appears twice"};
     }
+    committing(stmt);
     session_.variables.erase(s.name);
     forget_symbol(session_, s.name);
     session_.functions.insert_or_assign(
         s.name, UserFunction{s.params, std::shared_ptr<const Expr>(std::move(s.body)), source_});
   }
 
-  void run(Stmt&, Command& s) {
+  void run(Stmt& stmt, Command& s) {
     const CommandSpec* c = find_command(s.name);
     if (c == nullptr) {
       std::string known;
@@ -157,6 +165,7 @@ class Runner {
       throw EvalError{source_, s.arg_spans[0],
                       "'" + s.args[0] + "' is not one of the choices" + choices + ": usage: " + c->usage()};
     }
+    committing(stmt);
     try {
       c->run(session_, s.args, out_);
     } catch (const CommandError& e) {
@@ -166,9 +175,10 @@ class Runner {
     }
   }
 
-  void run(Stmt&, SymDecl& s) {
+  void run(Stmt& stmt, SymDecl& s) {
     if (s.names.empty()) throw EvalError{source_, s.kind_span, "sym needs a name: sym a, sym v : vector"};
     for (std::size_t i = 0; i < s.names.size(); ++i) check_bindable(s.names[i], s.name_spans[i], "a symbol");
+    committing(stmt);
     try {
       for (const std::string& name : s.names) declare_symbol(session_, name, s.kind);
     } catch (const TypeError& e) {
@@ -181,23 +191,75 @@ class Runner {
   Session& session_;
   std::shared_ptr<const diag::Source> source_;
   Output& out_;
-  // the line of the last diagnostic shown, and how many errors it has had
-  const diag::Source* line_source_ = nullptr;
-  int line_ = 0;
-  int line_errors_ = 0;
+  ErrorsPerLine per_line_;
   bool recording_ = false;  // the current statement has its transcript entry
 };
 
 }  // namespace
 
+void Transcript::start(std::string input) {
+  bytes_ += input.size();
+  entries_.push_back(TranscriptEntry{std::move(input), {}});
+  trim();
+}
+
+void Transcript::add(TranscriptItem item) {
+  if (entries_.empty()) return;
+  bytes_ += size_of(item);
+  entries_.back().items.push_back(std::move(item));
+  trim();
+}
+
+void Transcript::drop_last() {
+  if (entries_.empty()) return;
+  bytes_ -= entries_.back().input.size();
+  for (const TranscriptItem& i : entries_.back().items) bytes_ -= size_of(i);
+  entries_.pop_back();
+}
+
+std::size_t Transcript::size_of(const TranscriptItem& item) {
+  return item.text.size() + item.path.size() + (item.value ? k_value_bytes : 0);
+}
+
+void Transcript::trim() {
+  while (entries_.size() > max_entries || (bytes_ > max_bytes && entries_.size() > 1)) {
+    bytes_ -= entries_.front().input.size();
+    for (const TranscriptItem& i : entries_.front().items) bytes_ -= size_of(i);
+    entries_.pop_front();
+    ++dropped_entries_;
+  }
+  // one statement that alone holds more: its oldest items go
+  while (bytes_ > max_bytes && !entries_.empty() && !entries_.front().items.empty()) {
+    std::vector<TranscriptItem>& items = entries_.front().items;
+    bytes_ -= size_of(items.front());
+    items.erase(items.begin());
+    ++dropped_items_;
+  }
+}
+
+std::optional<diag::Diagnostic> ErrorsPerLine::shown(const diag::Source& source, const diag::Diagnostic& d) {
+  const int line = source.locate(d.span.begin).line;
+  if (&source != source_ || line != line_) {
+    source_ = &source;
+    line_ = line;
+    errors_ = 0;
+  }
+  if (errors_ > max_errors_per_line) return std::nullopt;
+  if (d.severity == diag::Severity::error && ++errors_ > max_errors_per_line)
+    return diag::Diagnostic{diag::Severity::note, d.span,
+                            "more than " + std::to_string(max_errors_per_line) +
+                                " errors on this line; the rest are not shown"};
+  return d;
+}
+
 namespace {
 
-// Runs one statement; false when the run is to stop (:quit, output that cannot be written, or
-// Ctrl-C, which stops the whole entry, not only the statement it interrupted).
+// Runs one statement; false when the run is to stop (:quit, output that cannot be written). After
+// Ctrl-C the rest of the entry goes on only to be reported as not run (Runner::statement).
 bool step(Session& session, Runner& runner, Stmt& stmt, const Output& out) {
   if (session.quit_requested || out.failed()) return false;
   runner.statement(stmt);
-  return !out.failed() && (session.interrupt == nullptr || !session.interrupt->load());
+  return !out.failed();
 }
 
 }  // namespace

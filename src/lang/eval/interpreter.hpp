@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,18 @@ class Output {
 // fail) but not shown, after one note saying so. A line of a thousand broken statements would
 // otherwise print a thousand diagnostics.
 inline constexpr int max_errors_per_line = 10;
+
+// Which of a run's diagnostics are shown, by the rule above (the interpreter's, and --dump-ast's).
+class ErrorsPerLine {
+ public:
+  // `d` itself, the note that the line's other errors are not shown, or nothing.
+  std::optional<diag::Diagnostic> shown(const diag::Source& source, const diag::Diagnostic& d);
+
+ private:
+  const diag::Source* source_ = nullptr;  // the line of the last diagnostic, and its errors
+  int line_ = 0;
+  int errors_ = 0;
+};
 
 struct RunResult {
   int errors = 0;

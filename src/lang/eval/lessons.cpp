@@ -110,7 +110,7 @@ RunResult run_lesson(Session& session, const Lesson& lesson, Output& out) {
     one.push_back(std::move(stmt));
     total.errors += run(session, source, one, out).errors;
     if (session.quit_requested || out.failed()) break;
-    if (session.interrupt != nullptr && session.interrupt->load()) break;
+    if (interrupted(session)) break;
     if (i + 1 < parsed.statements.size() && session.lesson_pause && !session.lesson_pause()) break;
   }
   return total;

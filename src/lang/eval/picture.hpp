@@ -30,6 +30,7 @@ struct Figure {
   int steps = 4;
   double azimuth = 30, elevation = 20;  // degrees
   std::string path = "quatcalc.svg";
+  bool force = false;  // "force": the file may replace a read-only one (files.hpp)
 };
 
 // A picture drawn in the current statement: the file it went to and its SVG.

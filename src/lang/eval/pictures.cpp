@@ -1,13 +1,11 @@
 // The Pictures library (draw, drawpath) and the :draw and :export commands, with what
 // they share (figure_of, paint). The drawing itself is the session's Painter's (picture.hpp).
-#include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <fstream>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 #include "lang/eval/evaluator.hpp"
+#include "lang/eval/files.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/picture.hpp"
 #include "lang/eval/session.hpp"
@@ -51,9 +49,11 @@ std::vector<Value> read_strings(std::span<const Value> args, Figure& f) {
     const std::string& s = std::get<Text>(v).text;
     if (s.size() > 4 && (s.ends_with(".svg") || s.ends_with(".SVG"))) {
       f.path = s;
+    } else if (s == k_force_word) {
+      f.force = true;
     } else if (!option(s, "azimuth", f.azimuth) && !option(s, "elevation", f.elevation)) {
       throw NumberError("draw: \"" + s +
-                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20)");
+                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, force)");
     }
   }
   return rest;
@@ -87,7 +87,8 @@ const BuiltinRow k_pictures[] = {
     {"draw(x: any, more...: any)",
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
      "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
-     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view",
+     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view, \"force\" lets it replace a "
+     "read-only file",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
      "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
@@ -132,22 +133,36 @@ Figure figure_of(std::span<const Value> args) {
 Value paint(Session& session, const Figure& figure) {
   if (session.painter == nullptr) throw NumberError("pictures cannot be drawn here");
   std::string svg = session.painter->svg(figure, session);
-  std::ofstream file(figure.path, std::ios::binary | std::ios::trunc);
-  if (file) file.write(svg.data(), static_cast<std::streamsize>(svg.size()));
-  if (file) file.close();
-  if (!file) {
-    const int error = errno;
-    throw NumberError("cannot write '" + figure.path + "': " + (error != 0 ? std::strerror(error) : "write error"));
+  try {
+    write_file(figure.path, svg, figure.force);
+  } catch (const FileError& e) {
+    throw NumberError(e.what());
   }
-  if (!session.transcript.empty())
-    session.transcript.back().items.push_back(
-        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
+  session.transcript.add(TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
   session.pictures.push_back(Picture{figure.path, std::move(svg)});
+  // the statement's pictures for --format json: the newest within max_statement_picture_bytes
+  std::size_t bytes = 0;
+  for (const Picture& p : session.pictures) bytes += p.svg.size();
+  std::size_t dropped = 0;
+  while (bytes > max_statement_picture_bytes && session.pictures.size() > 1) {
+    bytes -= session.pictures.front().svg.size();
+    session.pictures.erase(session.pictures.begin());
+    ++dropped;
+  }
+  if (dropped > 0)
+    session.context.events.note("the statement's pictures pass " +
+                                std::to_string(max_statement_picture_bytes >> 20) +
+                                " MiB: the oldest is left out of its output (its file is written)");
   return Text{figure.path};
 }
 
 // The interpreter has checked the arity its row declares (commands.cpp).
-void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
+void draw_command(Session& session, const std::vector<std::string>& given, Output& out) {
+  // :draw force FILE.svg EXPR may replace a read-only file (files.hpp)
+  const bool force = !given.empty() && given[0] == k_force_word;
+  const std::vector<std::string> args(given.begin() + (force ? 1 : 0), given.end());
+  const int shift = force ? 1 : 0;  // the words' indexes in the command, for the caret
+  if (args.size() < 2) throw CommandError("usage: " + find_command("draw")->usage(), -1);
   // the expression is the rest of the line, its words joined again
   std::string text;
   for (std::size_t i = 1; i < args.size(); ++i) text += (i > 1 ? " " : "") + args[i];
@@ -157,34 +172,39 @@ void draw_command(Session& session, const std::vector<std::string>& args, Output
     std::string why = "an expression to draw";
     if (parsed.statements.size() == 1)
       if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
-    throw CommandError(":draw wants one expression after the file: " + why, 1);
+    throw CommandError(":draw wants one expression after the file: " + why, 1 + shift);
   }
   try {
     Value v = Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr);
     Value figure_args[] = {std::move(v), Text{args[0]}};
-    out.value(paint(session, figure_of(figure_args)));
+    Figure figure = figure_of(figure_args);
+    figure.force = force;
+    out.value(paint(session, figure));
   } catch (const EvalError& e) {
-    throw CommandError(e.message, 1);
+    if (e.interrupted) throw;  // the statement's, not the expression's
+    throw CommandError(e.message, 1 + shift);
   } catch (const number::NumberError& e) {
-    throw CommandError(e.what(), 1);
+    throw CommandError(e.what(), 1 + shift);
   }
 }
 
 void export_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  const std::string& path = args[0];
+  // :export force FILE.html may replace a read-only file (files.hpp)
+  const bool force = args.size() == 2 && args[0] == k_force_word;
+  if (args.size() == 2 && !force) throw CommandError("usage: " + find_command("export")->usage(), 0);
+  const int at = force ? 1 : 0;
+  const std::string& path = args[static_cast<std::size_t>(at)];
   if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
-    throw CommandError("the page's file name must end in .html", 0);
+    throw CommandError("the page's file name must end in .html", at);
   if (session.painter == nullptr) throw CommandError("pages cannot be written here", -1);
   // the :export statement itself is no part of the page
   if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export"))
-    session.transcript.pop_back();
+    session.transcript.drop_last();
   std::string page = session.painter->page(session);
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file) file.write(page.data(), static_cast<std::streamsize>(page.size()));
-  if (file) file.close();
-  if (!file) {
-    const int error = errno;
-    throw CommandError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"), 0);
+  try {
+    write_file(path, page, force);
+  } catch (const FileError& e) {
+    throw CommandError(e.what(), at);
   }
   out.text("wrote " + path + " (" + std::to_string(session.transcript.size()) + " statements)\n");
 }

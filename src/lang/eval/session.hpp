@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -47,8 +48,38 @@ struct TranscriptEntry {
   std::vector<TranscriptItem> items;
 };
 
-// At most this many statements are kept; later ones are not recorded (the page says so).
-inline constexpr std::size_t max_transcript_entries = 10000;
+// The session's statements for :export, the newest kept: at most max_entries statements and
+// max_bytes of what they hold (inputs, pictures' SVG, error texts; a value counts k_value_bytes).
+// Past either, the oldest statements go (and, of one statement that alone holds more, its oldest
+// items); the page says how many went.
+class Transcript {
+ public:
+  static constexpr std::size_t max_entries = 10000;
+  static constexpr std::size_t max_bytes = std::size_t{32} << 20;
+  static constexpr std::size_t k_value_bytes = 64;
+
+  void start(std::string input);  // a statement's entry, its input as typed
+  void add(TranscriptItem item);  // to the statement's entry
+  void drop_last();               // the last entry (:export's own)
+  const std::deque<TranscriptEntry>& entries() const { return entries_; }
+  std::size_t size() const { return entries_.size(); }
+  bool empty() const { return entries_.empty(); }
+  const TranscriptEntry& operator[](std::size_t i) const { return entries_[i]; }
+  const TranscriptEntry& back() const { return entries_.back(); }
+  std::size_t dropped_entries() const { return dropped_entries_; }
+  std::size_t dropped_items() const { return dropped_items_; }
+  std::size_t bytes() const { return bytes_; }
+
+ private:
+  static std::size_t size_of(const TranscriptItem& item);
+  void trim();
+  std::deque<TranscriptEntry> entries_;
+  std::size_t bytes_ = 0, dropped_entries_ = 0, dropped_items_ = 0;
+};
+
+// The pictures of one statement, for --format json's "svg": at most this many bytes of SVG; past
+// them the oldest go, with a note (each is still written to its file).
+inline constexpr std::size_t max_statement_picture_bytes = std::size_t{32} << 20;
 
 // What one statement may spend, across the bodies of the user functions it calls: nodes nested
 // (each costs stack; a tree the parser allowed, run in a call the call limit allowed, could
@@ -82,7 +113,8 @@ class Session {
   // The relations :assume added, as :vars lists them: "q₀² + q₁² + q₂² + q₃² = 1".
   std::vector<std::string> assumptions;
   std::optional<Value> ans;
-  // Set from a SIGINT handler to stop an evaluation; the evaluator checks it at every node.
+  // Set from a SIGINT handler to stop an evaluation; the evaluator checks it before and after
+  // every node, the interpreter before a statement's effects are kept (interrupted()).
   std::atomic<bool>* interrupt = nullptr;
   bool quit_requested = false;
   // Warnings and notes raised while a statement runs are on context.events (diag/events.hpp).
@@ -98,7 +130,10 @@ class Session {
   // The pictures drawn in the current statement (cleared at its start), for --format json.
   std::vector<Picture> pictures;
   // The session so far, a statement an entry, for :export.
-  std::vector<TranscriptEntry> transcript;
+  Transcript transcript;
 };
+
+// Whether SIGINT has come since the entry (the request, the cell) started.
+inline bool interrupted(const Session& session) { return session.interrupt != nullptr && session.interrupt->load(); }
 
 }  // namespace qc::lang

@@ -31,15 +31,23 @@ inline std::string formula_words(const std::string& words) { return "\x03" + wor
 struct StatementTrace {
   // A statement keeps at most this many steps (a recursion of user functions could make millions);
   // the rest are counted in `omitted` and said in one line.
+  // And at most this many bytes of formulas (a step of a huge value is long), the first steps
+  // kept as for the count: a derivation read from its start.
   static constexpr std::size_t k_max_steps = 500;
+  static constexpr std::size_t k_max_step_bytes = std::size_t{1} << 20;
 
   std::vector<Step> steps;
   std::size_t omitted = 0;
+  std::size_t bytes = 0;  // of the kept steps' formulas
   std::optional<algebra::OpCounts> cost;  // set under :cost on
 
   void add(Step step) {
-    if (steps.size() < k_max_steps) steps.push_back(std::move(step));
-    else ++omitted;
+    if (steps.size() < k_max_steps && bytes + step.formula.size() <= k_max_step_bytes) {
+      bytes += step.formula.size();
+      steps.push_back(std::move(step));
+    } else {
+      ++omitted;
+    }
   }
   bool empty() const { return steps.empty() && !cost; }
 };
