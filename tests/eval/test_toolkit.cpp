@@ -152,6 +152,16 @@ TEST_CASE("frommatrix reads a matrix printed by another tool", "[eval][matrix]")
                    &diagnostics);
   CHECK(values == std::vector<std::string>{"(≈0.965925826289068, (≈0, ≈0, ≈0.258819045102521))"});
   CHECK(diagnostics.empty());
+  // Exact entries are checked as decimal ones are (the man page's rule): 1.000001 is an exact
+  // number, and 1.000001² − 1 = 2.000001e-6 is within 1e-5: the rotation it approximates, the
+  // identity (the antisymmetric part is 0), with the warning; 1.001² − 1 = 0.002001 is no rotation.
+  values = eval_in(s, "frommatrix([[1, 0, 0], [0, 1, 0], [0, 0, 1.000001]])\n", &diagnostics);
+  CHECK(values == std::vector<std::string>{"(≈1, (≈0, ≈0, ≈0))"});
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0] ==
+        "1:1: warning: the matrix is 2e-06 away from a rotation; it is read as the rotation it approximates");
+  CHECK(eval1("frommatrix([[1, 0, 0], [0, 1, 0], [0, 0, 1.001]])") ==
+        "error: not a rotation matrix: MᵀM is 0.002 away from the identity (up to 1e-05 is taken as rounding)");
   // 3 decimals: 4.4e-5 off, more than the 1e-5 taken as rounding
   CHECK(eval1("frommatrix([[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]])") ==
         "error: not a rotation matrix: MᵀM is 4.4e-05 away from the identity (up to 1e-05 is taken as rounding)");

@@ -32,6 +32,10 @@ bool within_last_place(Context& ctx, const std::string& printed, const Number& x
   long after_point = 0;
   if (auto dot = mantissa.find('.'); dot != std::string::npos)
     after_point = static_cast<long>(mantissa.size() - dot - 1);
+  else  // a whole number written out below a million: "40" of one digit is 4·10¹
+    while (after_point > -static_cast<long>(mantissa.size()) + 1 &&
+           mantissa[mantissa.size() - 1 + static_cast<std::size_t>(after_point)] == '0')
+      --after_point;
   long place = std::stol(exponent) - after_point;
   Number ulp = pow(Number::integer(ctx, 10), place);
   return compare(abs(shown - x), ulp) <= 0;
@@ -39,9 +43,12 @@ bool within_last_place(Context& ctx, const std::string& printed, const Number& x
 
 std::string strip_sign(std::string s) { return !s.empty() && s[0] == '-' ? s.substr(1) : s; }
 
-// The significant digits of a decimal numeral: "0.00123" has 3, "1.5e20" has 2.
+// The significant digits of a decimal numeral: "0.00123" has 3, "1.5e20" has 2, "40" (a whole
+// number without a point: its trailing zeros hold places) has 1.
 int significant(const std::string& numeral) {
   std::string m = strip_sign(numeral.substr(0, numeral.find('e')));
+  if (m.find('.') == std::string::npos)
+    while (m.size() > 1 && m.back() == '0') m.pop_back();
   int count = 0;
   bool started = false;
   for (char c : m) {

@@ -21,7 +21,7 @@ const char* kind_of_file(mode_t mode) {
   if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
   if (S_ISSOCK(mode)) return "a socket";
   if (S_ISDIR(mode)) return "a directory";
-  return "not a regular file";
+  return "something else";
 }
 
 std::string directory_of(const std::string& path) {
@@ -49,7 +49,8 @@ void write_file(const std::string& path, std::string_view contents, bool force) 
   if (::lstat(path.c_str(), &named) == 0) {
     if (S_ISLNK(named.st_mode))
       refuse(path, "it is a symbolic link, which quatcalc does not write through; name the file it points to");
-    if (!S_ISREG(named.st_mode)) refuse(path, std::string("it is ") + kind_of_file(named.st_mode) + ", not a regular file");
+    if (!S_ISREG(named.st_mode))
+      refuse(path, std::string("it is ") + kind_of_file(named.st_mode) + ", not a regular file");
     // read-only: no write permission for its owner (as root may write anything, the mode is what
     // the user said), or none for this user
     const bool read_only = (named.st_mode & S_IWUSR) == 0 || ::access(path.c_str(), W_OK) != 0;

@@ -138,7 +138,8 @@ Value paint(Session& session, const Figure& figure) {
   } catch (const FileError& e) {
     throw NumberError(e.what());
   }
-  session.transcript.add(TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
+  session.transcript.add(
+      TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
   session.pictures.push_back(Picture{figure.path, std::move(svg)});
   // the statement's pictures for --format json: the newest within max_statement_picture_bytes
   std::size_t bytes = 0;
