@@ -35,7 +35,7 @@ std::string OptionSpec::value_text() const {
   if (!choices.empty()) {
     std::string out;
     for (const std::string& c : choices) out += (out.empty() ? "" : "|") + c;
-    return out;
+    return or_file ? out + "|FILE.qc" : out;
   }
   if (max > min) return value_name + " (" + std::to_string(min) + " to " + std::to_string(max) + ")";
   return value_name;
@@ -65,6 +65,15 @@ const std::vector<OptionSpec>& option_table() {
       r.completes = Completes::scripts;
     }
     row("--format", &Options::format, "output format").choices = words(lang::k_formats);
+    {
+      OptionSpec& r = row("--rows", &Options::rows,
+                          "run the -e statements once for each row of FILE (CSV with a header, or JSON Lines; - is "
+                          "stdin), its columns bound as variables, and show each row's last value");
+      r.value_name = "FILE";
+    }
+    row("--order", &Options::order, "quaternions in tuples, CSV and JSON as (w, x, y, z) or scalar-last (x, y, z, w)")
+        .choices = words(lang::k_orders);
+    row("--no-wrap", &Options::no_wrap, "write each value on one line (the default when stdout is not a terminal)");
     row("--approx", &Options::approx, "compute in balls (proven decimals) instead of exactly");
     row("--exact", &Options::exact, "exact work within the budget, or exact however long it takes").choices =
         words(lang::k_exactness);
@@ -81,11 +90,16 @@ const std::vector<OptionSpec>& option_table() {
     row("--rationalize", &Options::rationalize, "print √2/2 rather than the document's 1/√2");
     row("--steps", &Options::steps, "show each statement's worked steps in the document's notation");
     row("--cost", &Options::cost, "show after each value the real operations its formulas used");
+    row("--open", &Options::open, "hand each picture drawn to the desktop's viewer (xdg-open), as :show does");
     {
-      OptionSpec& r =
-          row("--lesson", &Options::lesson, "run a lesson, waiting for Enter between statements on a terminal");
+      OptionSpec& r = row("--lesson", &Options::lesson,
+                          "run a lesson, or your own FILE.qc, waiting for Enter between statements on a terminal");
       for (std::string_view name : lang::lesson_names()) r.choices.emplace_back(name);
+      r.or_file = true;
     }
+    row("--export", &Options::export_page,
+        "after the run, write its page (comments, inputs, steps, results, pictures) to FILE.html, as :export")
+        .value_name = "FILE.html";
     row("--no-history", &Options::no_history, "do not read or write the REPL's history file");
     row("--serve", &Options::serve,
         "answer JSON requests on stdin, one a line (the Jupyter kernel's protocol; see quatcalc(1))");

@@ -28,7 +28,12 @@ struct Options {
   bool interactive = false;
   bool steps = false;
   bool cost = false;
+  bool open = false;
   std::string lesson;
+  std::string export_page;  // --export FILE.html: the run's page, as :export writes it
+  std::string rows;  // --rows FILE: the data file the program runs over, a row at a time
+  std::string order = "wxyz";
+  bool no_wrap = false;
 };
 
 // What CLI11 itself does with a row instead of setting a field: print the help or the version.
@@ -52,6 +57,7 @@ struct OptionSpec {
   std::vector<std::string> choices;  // the words its value can be (checked, listed, completed)
   int min = 0, max = 0;              // an integer's range, when max > min
   bool hidden = false;               // parsed but left out of --help, the man page and completion
+  bool or_file = false;              // the choices are offered, and a FILE.qc is taken as well
   Completes completes = Completes::nothing;
 
   bool takes_value() const {

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <string_view>
 
+#include "lang/greek.hpp"
+
 namespace qc::print {
 
 namespace {
@@ -35,19 +37,8 @@ bool symbolic(const Form& f) {
   return false;
 }
 
-struct Letter {
-  std::string_view glyph, ascii, latex;
-};
-constexpr Letter k_greek[] = {
-    {"α", "alpha", "\\alpha"}, {"β", "beta", "\\beta"},     {"γ", "gamma", "\\gamma"},   {"δ", "delta", "\\delta"},
-    {"ε", "eps", "\\varepsilon"}, {"ζ", "zeta", "\\zeta"},  {"η", "eta", "\\eta"},       {"θ", "theta", "\\theta"},
-    {"ι", "iota", "\\iota"},   {"κ", "kappa", "\\kappa"},   {"λ", "lambda", "\\lambda"}, {"μ", "mu", "\\mu"},
-    {"ν", "nu", "\\nu"},       {"ξ", "xi", "\\xi"},         {"ρ", "rho", "\\rho"},       {"σ", "sigma", "\\sigma"},
-    {"τ", "tau", "\\tau"},     {"υ", "upsilon", "\\upsilon"}, {"φ", "phi", "\\varphi"},  {"χ", "chi", "\\chi"},
-    {"ψ", "psi", "\\psi"},     {"ω", "omega", "\\omega"},   {"Γ", "Gamma", "\\Gamma"},   {"Δ", "Delta", "\\Delta"},
-    {"Θ", "Theta", "\\Theta"}, {"Λ", "Lambda", "\\Lambda"}, {"Ξ", "Xi", "\\Xi"},         {"Σ", "Sigma", "\\Sigma"},
-    {"Φ", "Phi", "\\Phi"},     {"Ψ", "Psi", "\\Psi"},       {"Ω", "Omega", "\\Omega"},
-};
+using Letter = lang::GreekLetter;
+constexpr const auto& k_greek = lang::k_greek_letters;
 constexpr std::string_view k_subscripts[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
 constexpr std::string_view k_superscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
 
@@ -158,6 +149,11 @@ class Writer {
   std::string symbol(const Form& f) {
     std::string base, digits;
     split_name(f, base, digits);
+    // the dual part's aε, qε₁ as the lecture writes them: a_ε, q_{ε,1} (aε would read as a product)
+    if (latex() && base.size() > std::string_view("ε").size() && std::string_view(base).ends_with("ε")) {
+      base.erase(base.size() - std::string_view("ε").size());
+      return spelt(base, true) + "_{\\varepsilon" + (digits.empty() ? "" : "," + digits) + "}";
+    }
     if (latex()) return spelt(base, true) + (digits.empty() ? "" : "_{" + digits + "}");
     if (ascii()) return spelt(base, false) + digits;
     std::string out = base;

@@ -214,7 +214,7 @@ std::string strip_marks(std::string_view f) {
 std::string to_ascii(std::string_view f) {
   static const std::pair<std::string_view, std::string_view> extra[] = {
       {"₀", "0"}, {"₁", "1"}, {"₂", "2"}, {"₃", "3"}, {"ᵢ", "i"}, {"ⱼ", "j"}, {"ₖ", "k"},
-      {"Σ", "sum "}, {"Ω", "Omega"}, {"ⁿ", "^n"}, {"√⟨v, v⟩", "sqrt(<v, v>)"}, {"\u030C", "~"},
+      {"Σ", "sum "}, {"Ω", "Omega"}, {"ⁿ", "^n"}, {"√⟨v, v⟩", "sqrt(<v, v>)"},
   };
   std::string s = strip_marks(f);
   for (const auto& [glyph, ascii] : extra)
@@ -239,13 +239,12 @@ std::string value_text(const lang::Value& v, const Style& style) {
   return format_value(v, one_line);
 }
 
-// "12 more steps not shown", for a statement past StatementTrace::k_max_steps.
+}  // namespace
+
 std::string omitted_text(std::size_t omitted) {
   std::string text = std::to_string(omitted);
   return text.append(omitted == 1 ? " more step not shown" : " more steps not shown");
 }
-
-}  // namespace
 
 std::string format_formula(std::string_view formula, Flavour flavour) {
   switch (flavour) {

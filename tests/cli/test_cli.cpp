@@ -2,7 +2,6 @@
 // diagnostics with caret lines, usage errors.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -102,16 +101,19 @@ TEST_CASE("JSON: one object per value or error, one per line", "[cli][json]") {
   auto r = quatcalc({"--format", "json", "-e", "1/2; [1, 2, 3]; i; point([3, 1, 0]); cos(1); 1/0"});
   CHECK(r.status == 1);
   CHECK(r.out ==
-        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
-        "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3]}\n"
-        "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0]}\n"
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5, \"index\": 1}\n"
+        "{\"type\": \"vector\", \"text\": \"(1, 2, 3)\", \"exact\": true, \"value\": [1, 2, 3], \"index\": 2}\n"
+        "{\"type\": \"quaternion\", \"text\": \"(0, (1, 0, 0))\", \"exact\": true, \"value\": [0, 1, 0, 0], \"index\": "
+        "3}\n"
         "{\"type\": \"dualquat\", \"text\": \"(1, 0, 0, (3, 1, 0))\", \"exact\": true, \"value\": [1, 0, 0, 0, 0, 3, "
-        "1, 0]}\n"
-        "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977}\n"
+        "1, 0], \"index\": 4}\n"
+        "{\"type\": \"scalar\", \"text\": \"≈0.54030230586814\", \"exact\": false, \"value\": 0.54030230586813977, "
+        "\"digits\": \"0.540302305868139717400936\", \"index\": 5}\n"
         "{\"error\": \"division by zero\", \"source\": \"-e\", \"line\": 1, \"column\": 48}\n");
   CHECK(r.err.empty());
   r = quatcalc({"--format", "json", "-e", "cos(π/4)"});
-  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757}\n");
+  CHECK(r.out ==
+        "{\"type\": \"scalar\", \"text\": \"1/√2\", \"exact\": true, \"value\": 0.70710678118654757, \"index\": 1}\n");
 }
 
 TEST_CASE("output options", "[cli]") {
@@ -181,7 +183,8 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
   r = quatcalc({"--angles", "deg", "--format", "latex", "-e", "angle(rot([0, 0, 1], π/8))"});
   CHECK(r.out == "\\left(\\frac{45}{2}\\right)^\\circ\n");
   r = quatcalc({"--angles", "deg", "--format", "json", "-e", "angle(rot([0, 0, 1], π/2))"});
-  CHECK(r.out == "{\"type\": \"scalar\", \"text\": \"90°\", \"exact\": true, \"value\": 1.5707963267948966}\n");
+  CHECK(r.out ==
+        "{\"type\": \"scalar\", \"text\": \"90°\", \"exact\": true, \"value\": 1.5707963267948966, \"index\": 1}\n");
   r = quatcalc({"--angles", "rad", "-e", "angle(rot([0, 0, 1], π/8))"});
   CHECK(r.out == "π/8\n");
   r = quatcalc({"--angles", "grad", "-e", "1"});
@@ -190,12 +193,35 @@ TEST_CASE("option --angles deg prints the angles of euler, angle, rotvec and scr
 
 TEST_CASE("LaTeX: record fields and strings are upright text, and a rounded sum is marked once", "[cli]") {
   auto r = quatcalc({"--format", "latex", "-e", "screw(trans([0, 0, 1])); \"Z_Y\""});
+  // the colon inside the text: in math it would be spaced as a relation
   CHECK(r.out ==
-        "\\left(\\text{axis}: \\left(0, 0, 1\\right), \\text{angle}: 0, \\text{displacement}: 1, "
-        "\\text{moment}: \\left(0, 0, 0\\right)\\right)\n"
+        "\\left(\\text{axis: }\\left(0, 0, 1\\right), \\text{angle: }0, \\text{displacement: }1, "
+        "\\text{moment: }\\left(0, 0, 0\\right)\\right)\n"
         "\\text{Z\\_Y}\n");
   r = quatcalc({"--format", "latex", "--notation", "sum", "-e", "approx(1/4 + k/2); 1/3 + √2 i"});
   CHECK(r.out == "\\approx 0.25 + 0.5 k\n\\frac{1}{3} + \\sqrt{2} i\n");
+}
+
+TEST_CASE("LaTeX a class can read: a_ε, full-size fractions in a matrix, a long result in rows", "[cli]") {
+  // the dual part's components as the lecture writes them, a_ε: not the product a ε
+  auto r = quatcalc({"--format", "latex", "-e", "sym a : dual; dual(a)"});
+  CHECK(r.out ==
+        "\\left(a_{\\varepsilon,0}, \\left(a_{\\varepsilon,1}, a_{\\varepsilon,2}, "
+        "a_{\\varepsilon,3}\\right)\\right)\n");
+  // the rotation by π/3 about x: cos π/3 = 1/2, sin π/3 = √3/2
+  r = quatcalc({"--format", "latex", "-e", "matrix(rot([1, 0, 0], π/3))"});
+  CHECK(r.out == "\\begin{pmatrix}1 & 0 & 0 \\\\[3pt] 0 & \\dfrac{1}{2} & -\\dfrac{\\sqrt{3}}{2} \\\\[3pt] 0 & "
+                 "\\dfrac{\\sqrt{3}}{2} & \\dfrac{1}{2}\\end{pmatrix}\n");
+  // (a, v)(b, u) = (ab − ⟨v, u⟩, a u + b v + v × u): one row a component, brackets that span rows
+  // as \bigl( \bigr) (a \left( cannot), the vector's rows indented under its bracket
+  r = quatcalc({"--format", "latex", "-e", "sym a b; sym v u : vector; (a, v)*(b, u)"});
+  CHECK(r.out == "\\begin{aligned}&\\bigl(a b - v_{1} u_{1} - v_{2} u_{2} - v_{3} u_{3}, \\\\ "
+                 "&\\kern0.5em \\bigl(a u_{1} + b v_{1} + v_{2} u_{3} - v_{3} u_{2}, \\\\ "
+                 "&\\kern1em a u_{2} + b v_{2} - v_{1} u_{3} + v_{3} u_{1}, \\\\ "
+                 "&\\kern1em a u_{3} + b v_{3} + v_{1} u_{2} - v_{2} u_{1}\\bigr)\\bigr)\\end{aligned}\n");
+  // a short one stays one line
+  CHECK(quatcalc({"--format", "latex", "-e", "(1, [2, 3, 4])"}).out ==
+        "\\left(1, \\left(2, 3, 4\\right)\\right)\n");
 }
 
 TEST_CASE("an unreadable FILE is named with the system's reason", "[cli]") {
@@ -204,7 +230,7 @@ TEST_CASE("an unreadable FILE is named with the system's reason", "[cli]") {
   CHECK(r.err == "quatcalc: cannot read '/nonexistent-dir/nonexist.qc': No such file or directory\n");
 }
 
-TEST_CASE("JSON diagnostics name their source; a warning comes before the value it concerns", "[cli]") {
+TEST_CASE("JSON diagnostics name their source, a warning comes before the value it concerns", "[cli]") {
   std::string f = temp_file("second.qc", "\n1/0\n");
   auto r = quatcalc({"--format", "json", "-e", "1/0", f});
   CHECK(r.status == 1);
@@ -258,16 +284,15 @@ TEST_CASE("an unterminated string inside brackets ends its statement at its line
         "         ^~~~~\n");
 }
 
-TEST_CASE("a line of many errors gives a short report, quickly", "[cli][robust]") {
+TEST_CASE("a line of many errors gives a short report", "[cli][robust]") {
   // 100 KB of ");" made 7.5 GB of diagnostics: each echoed the whole line and a caret line as long.
+  // (What this took is the size of the report, checked below, not a time: the test's timeout
+  // stops a run that writes gigabytes.)
   std::string line;
   for (int i = 0; i < 50000; ++i) line += ");";
-  const auto start = std::chrono::steady_clock::now();
   auto r = quatcalc({}, line + "\n2\n");
-  const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(r.status == 1);
   CHECK(r.out == "2\n");
-  CHECK(seconds < 20);
   // 10 errors and a note, each with an excerpt of at most 161 characters and its caret line
   CHECK(r.err.size() < 4000);
   // the caret's character and the 79 after it, and up to 80 before it

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 #include "../eval/capture.hpp"
 #include "lang/eval/picture.hpp"
 #include "print/mathml.hpp"
@@ -46,7 +48,7 @@ std::string between(const std::string& s, const std::string& open, const std::st
 
 }  // namespace
 
-TEST_CASE("draw: the value decides the figure; strings are the file and the view", "[draw][pictures]") {
+TEST_CASE("draw: the value decides the figure, strings are the file and the view", "[draw][pictures]") {
   // the values live in this session (a number keeps its session's context)
   qc::lang::Session s;
   using qc::lang::Figure;
@@ -75,7 +77,7 @@ TEST_CASE("draw: the value decides the figure; strings are the file and the view
   CHECK(chain.path == "arm.svg");
   CHECK(chain.azimuth == 45);
   CHECK(chain.elevation == -10);
-  CHECK(of({"i"}).path == "quatcalc.svg");
+  CHECK(of({"i"}).path.empty());  // paint names it draw-N.svg
   CHECK_THROWS_WITH(of({"[1, 2, 3]"}), Catch::Contains("draw takes a quaternion or a dual quaternion"));
   CHECK_THROWS_WITH(of({"i", "\"picture.png\""}), Catch::Contains("neither a file name ending in .svg"));
   CHECK_THROWS_WITH(of({"i", "\"azimuth=east\""}), Catch::Contains("azimuth takes an angle in degrees"));
@@ -108,10 +110,13 @@ TEST_CASE("the rotation's title and desc hold its values in the document's notat
   CHECK(between(svg, "<title>", "</title>") == "The rotation q = (1/√2, (1/2, 0, 1/2))");
   std::string desc = between(svg, "<desc>", "</desc>");
   CHECK(desc.find("turns by θ = π/2 about the axis v̂ = (1/√2, 0, 1/√2)") != std::string::npos);
-  CHECK(desc.find("R(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)") != std::string::npos);
+  CHECK(desc.find("R_q(x) = q x q⁻¹ = (1/2, 1/√2, 1/2)") != std::string::npos);
   CHECK(desc.find("x red, y green, z blue") != std::string::npos);
   CHECK(svg.find(">θ = π/2</text>") != std::string::npos);
-  CHECK(svg.find(">R(x) = (1/2, 1/√2, 1/2)</text>") != std::string::npos);
+  // R_q(x), the q a subscript, as the lecture writes it; the labels are placed in one group, last
+  CHECK(svg.find(">R<tspan font-size=\"10.5\" dy=\"3.5\">q</tspan>"
+                 "<tspan dy=\"-3.5\">(x) = (1/2, 1/√2, 1/2)</tspan></text>") != std::string::npos);
+  CHECK(svg.find("<g class=\"labels\">") > svg.find("<g class=\"point\">"));
   // the same input gives the same bytes
   Drawing again;
   CHECK(again.run("q = rot([1/√2, 0, 1/√2], π/2); draw(q, [1, 0, 0], \"" + work("e1.svg") + "\")") == svg);
@@ -130,14 +135,22 @@ TEST_CASE("poses, chains and paths say what they draw", "[draw][pictures]") {
   std::string pose = d.run("draw(trans([0, 2, 4]), [3, 1, 0], \"" + work("e2.svg") + "\")");
   REQUIRE(d.errors.empty());
   CHECK(between(pose, "<title>", "</title>") == "The pose q̌ = (1, 0, 0, (0, 1, 2))");
-  CHECK(pose.find(">t = (0, 2, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">T = (0, 2, 4)</text>") != std::string::npos);
+  CHECK(pose.find(">q̌</text>") != std::string::npos);
   CHECK(pose.find(">F(x) = (3, 3, 4)</text>") != std::string::npos);
-  CHECK(pose.find(">screw: θ = 0, d = 2√5</text>") != std::string::npos);
+  CHECK(pose.find("x̌ = (1, 0, 0, (3, 1, 0)), goes to F(x̌) = q̌ x̌ q̌̄ = (1, 0, 0, (3, 3, 4))") != std::string::npos);
+  CHECK(pose.find("screw") == std::string::npos);  // only when asked
+  std::string screwed = d.run("draw(trans([0, 2, 4]), \"screw\", \"" + work("e2-screw.svg") + "\")");
+  CHECK(screwed.find(">screw: θ = 0, d = 2√5</text>") != std::string::npos);
   std::string chain = d.run("draw(dh(0, 1, 0, 0), dh(π/2, 0, 1, 0), \"" + work("two.svg") + "\")");
   CHECK(between(chain, "<title>", "</title>") == "A chain of 2 links, its end at (0, 1, 1)");
   std::string strip = d.run("drawpath(1, rot([0, 0, 1], π/2), 2, \"" + work("strip.svg") + "\")");
-  CHECK(strip.find("width=\"450\" height=\"200\"") != std::string::npos);
+  CHECK(strip.find("width=\"450\" height=\"230\"") != std::string::npos);
   CHECK(strip.find(">t = 1/2</text>") != std::string::npos);
+  CHECK(strip.find(">θ = π/4</text>") != std::string::npos);  // half of π/2
+  CHECK(strip.find(">v̂ = (0, 0, 1)</text>") != std::string::npos);
+  CHECK(strip.find(">y′</text>") != std::string::npos);
+  CHECK(between(strip, "<title>", "</title>").ends_with("turning by θ = π/2 about v̂ = (0, 0, 1)"));
   std::string anim = d.run("drawpath(1, rot([0, 0, 1], π/2), 3, \"animate\", \"" + work("anim.svg") + "\")");
   CHECK(anim.find("<animate attributeName=\"x2\"") != std::string::npos);
   CHECK(anim.find("<script") == std::string::npos);
@@ -148,7 +161,7 @@ TEST_CASE("poses, chains and paths say what they draw", "[draw][pictures]") {
   CHECK(between(screw, "<title>", "</title>").starts_with("The frames of sclerp(q0, q1, t)"));
 }
 
-TEST_CASE("MathML: fractions, roots, π; the pair and sum notations; the 0 of a dual quaternion", "[draw][mathml]") {
+TEST_CASE("MathML: fractions, roots, π, the pair and sum notations, the 0 of a dual quaternion", "[draw][mathml]") {
   qc::lang::Session s;
   auto math = [&](const std::string& e, qc::print::Notation n = qc::print::Notation::pair) {
     qc::test::Capture c(s);
@@ -184,17 +197,111 @@ TEST_CASE("the transcript: each statement's input, values in the notation of the
   CHECK(t[1].items[0].settings.notation == qc::lang::Notation::pair);
   CHECK(t[3].items[0].settings.notation == qc::lang::Notation::sum);
   CHECK(t[4].items[0].kind == qc::lang::TranscriptItem::Kind::error);
-  CHECK(t[4].items[0].text == "5:1: error: the zero quaternion has no inverse");
+  CHECK(t[4].items[0].text == "test:5:1: error: the zero quaternion has no inverse");
   CHECK(t[5].items[0].kind == qc::lang::TranscriptItem::Kind::picture);
   std::string html = read(page);
   CHECK(html.find("alttext=\"(1/√2, (0, 0, 1/√2))\"") != std::string::npos);
   CHECK(html.find("alttext=\"1/√2 + 1/√2 k\"") != std::string::npos);
-  CHECK(html.find("<pre class=\"error\">5:1: error: the zero quaternion has no inverse</pre>") != std::string::npos);
+  // each entry numbered; the error with its source, line and column, as the terminal shows it
+  CHECK(html.find("<section class=\"entry\" id=\"entry-5\">\n<pre class=\"input\"><span class=\"number\">[5]</span> "
+                  "inv(0*i)</pre>\n<pre class=\"error\">test:5:1: error: the zero quaternion has no inverse</pre>") !=
+        std::string::npos);
   CHECK(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
   CHECK(html.find("<?xml") == std::string::npos);  // the picture inline, without its declaration
   CHECK(html.find("<script") == std::string::npos);
   d.run(":export page.txt");
   CHECK(d.errors == std::vector<std::string>{"1:9: error: the page's file name must end in .html"});
+}
+
+TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps, counts, numbered entries",
+          "[draw][export]") {
+  Drawing d;
+  std::string page = work("lesson-page.html");
+  qc::test::Capture c(d.session);
+  qc::lang::run(d.session,
+                std::make_shared<const qc::diag::Source>(
+                    "lesson.qc", "## Rotating a point\n# The axis and the angle\n# of the rotation.\n"
+                                 "v = [1, 0, 0]   # the x axis\n:steps on\nnorm(3i + 4j)     # expect: 5\n"
+                                 "# step:   9. ‖q‖ = √(a² + ⟨v, v⟩) = 5\n:cost on\ni * j\ninv(0*i)\n# the end\n"
+                                 ":export " +
+                                     page),
+                c);
+  CHECK(c.texts == "wrote " + page + " (6 statements)\n");
+  std::string html = read(page);
+  // the first heading is the title, and not repeated under it
+  CHECK(between(html, "<title>", "</title>") == "Rotating a point");
+  CHECK(between(html, "<h1>", "</h1>") == "Rotating a point");
+  CHECK(html.find("<h2>") == std::string::npos);
+  // the comment lines of a paragraph joined; the runner's notes (expect, step) left out
+  CHECK(html.find("<p class=\"prose\">The axis and the angle of the rotation.</p>\n<section class=\"entry\" "
+                  "id=\"entry-1\">\n<pre class=\"input\"><span class=\"number\">[1]</span> v = [1, 0, 0]</pre>\n"
+                  "<p class=\"remark\">the x axis</p>") != std::string::npos);
+  CHECK(html.find("expect") == std::string::npos);
+  CHECK(html.find("<p class=\"prose\">the end</p>\n</body>") != std::string::npos);
+  // ‖3i + 4j‖² = 9 + 16 = 25, ‖3i + 4j‖ = 5: the last two of its nine steps, numbered, then the value
+  CHECK(html.find("<li><span class=\"number\">8.</span> <span class=\"formula\">‖q‖² = a² + ⟨v, v⟩</span> = "
+                  "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"25\"><mn>25</mn>"
+                  "</math></li>\n<li><span class=\"number\">9.</span> <span class=\"formula\">‖q‖ = √(a² + ⟨v, v⟩)"
+                  "</span> = <math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"5\">"
+                  "<mn>5</mn></math></li>\n</ol>\n<div class=\"result\"><math xmlns=\"http://www.w3.org/1998/Math/"
+                  "MathML\" display=\"block\" alttext=\"5\"><mn>5</mn></math></div>") != std::string::npos);
+  // i j = k, then its count after the value: a product of quaternions is 16 mul, 12 add
+  CHECK(html.find("<span class=\"formula\">i j (multiplication table)</span>") != std::string::npos);
+  CHECK(html.find("alttext=\"(0, (0, 0, 1))\"><mrow><mo>(</mo><mn>0</mn><mo>,</mo><mrow><mo>(</mo><mn>0</mn><mo>,"
+                  "</mo><mn>0</mn><mo>,</mo><mn>1</mn><mo>)</mo></mrow><mo>)</mo></mrow></math></div>\n"
+                  "<p class=\"cost\">"
+                  "cost: 16 mul, 12 add</p>\n</section>") != std::string::npos);
+  CHECK(html.find("<pre class=\"error\">lesson.qc:10:1: error: the zero quaternion has no inverse</pre>") !=
+        std::string::npos);
+  // math fonts by name, then the generic family; an entry kept with its result in print
+  CHECK(html.find("math, .formula { font-family: \"STIX Two Math\", \"Latin Modern Math\"") != std::string::npos);
+  CHECK(html.find(", math; }") != std::string::npos);
+  CHECK(html.find("section.entry { break-inside: avoid;") != std::string::npos);
+}
+
+TEST_CASE(":export FILE \"TITLE\": the title asked for, one statement is \"1 statement\"", "[draw][export]") {
+  Drawing d;
+  std::string page = work("titled.html");
+  qc::test::Capture c(d.session);
+  qc::lang::run(d.session,
+                std::make_shared<const qc::diag::Source>("t", "# Opening words\n1 + 1\n:export " + page +
+                                                                  " \"Quaternions,  week 3\""),
+                c);
+  CHECK(c.texts == "wrote " + page + " (1 statement)\n");
+  std::string html = read(page);
+  CHECK(between(html, "<title>", "</title>") == "Quaternions, week 3");  // the words joined by one space
+  CHECK(html.find("<p class=\"prose\">Opening words</p>") != std::string::npos);
+  // without a title or a heading, the comment the session opens with
+  d.run(":export " + page);
+  CHECK(between(read(page), "<title>", "</title>") == "Opening words");
+  qc::lang::Session plain;
+  plain.painter = &qc::print::painter();
+  eval_in(plain, "1\n:export " + page);
+  CHECK(between(read(page), "<title>", "</title>") == "quatcalc session");
+}
+
+TEST_CASE("a long formula on the page: inline pieces the line breaks between, never inside a fraction",
+          "[draw][export][mathml]") {
+  qc::lang::Session s;
+  qc::test::Capture c(s);
+  qc::lang::run(s, std::make_shared<const qc::diag::Source>("t", "sym a b\n__v = (a + b, [a - b, 1/(a + b), a * b])"),
+                c);
+  qc::print::Style style;
+  std::vector<std::string> pieces = qc::print::format_mathml_lines(s.variables.at("__v"), style);
+  const std::string open = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"inline\">";
+  // cut before the + of a + b, after each comma; the rows open at a cut are closed and opened again
+  REQUIRE(pieces.size() == 6);
+  CHECK(pieces[0] == open + "<mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></math>");
+  CHECK(pieces[1] ==
+        open + "<mrow><mrow><mo form=\"infix\">+</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo></mrow></math>");
+  CHECK(pieces[2] == open + "<mrow><mrow><mo>(</mo><mrow><mi>a</mi></mrow></mrow></mrow></math>");
+  CHECK(pieces[3] == open + "<mrow><mrow><mrow><mo form=\"infix\">−</mo><mi>b</mi></mrow><mo form=\"infix\">,</mo>"
+                            "</mrow></mrow></math>");
+  // 1/(a + b) whole: no cut inside the fraction
+  CHECK(pieces[4] == open + "<mrow><mrow><mfrac><mn>1</mn><mrow><mi>a</mi><mo>+</mo><mi>b</mi></mrow></mfrac>"
+                            "<mo form=\"infix\">,</mo></mrow></mrow></math>");
+  CHECK(pieces[5] == open + "<mrow><mrow><mrow><mi>a</mi><mo>\u2062</mo><mi>b</mi></mrow><mo>)</mo></mrow><mo>)</mo>"
+                            "</mrow></math>");
 }
 
 TEST_CASE("JSON output (--format json): a statement that draws carries its file and its SVG", "[draw][cli]") {
@@ -219,15 +326,96 @@ TEST_CASE(":draw FILE EXPR in the REPL: the expression's picture, its path print
   // (q, 0)(1, ε(0, u)) = (q, ε q(0, u)), q(0, u) = (−⟨v, u⟩, a u + v × u) = (0, (1/(2√2), 1/(2√2), 0))
   CHECK(read(file).find("<title>The pose q̌ = (1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))</title>") !=
         std::string::npos);
-  CHECK(run.err.find("error: usage: :draw [force] FILE.svg EXPR") != std::string::npos);
-  CHECK(run.err.find("error: :draw wants one expression after the file") != std::string::npos);
+  CHECK(run.err.find("error: usage: :draw [force] [FILE.svg] EXPR, ...") != std::string::npos);
+  CHECK(run.err.find("error: :draw wants expressions separated by commas: '1 +': expected an expression after '+'") !=
+        std::string::npos);
+}
+
+namespace {
+
+// quatcalc run in its own folder (where a picture without a file name goes), with PATH as given.
+qc::test::Completed in_folder(const std::string& dir, const std::vector<std::string>& args, const std::string& input,
+                              const std::string& path) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string command = "cd '" + dir + "' && exec '" + qc::test::quatcalc_path() + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  return qc::test::run_process("/bin/sh", {"-c", command}, input, {"NO_COLOR=1", "PATH=" + path});
+}
+
+// Waits (10 s at most) for the fake viewer to have written its argument.
+std::string opened(const std::string& log) {
+  for (int k = 0; k < 200 && !std::filesystem::exists(log); ++k) usleep(50000);
+  return read(log);
+}
+
+// A folder holding a fake xdg-open that appends its argument to `log`.
+std::string fake_viewer(const std::string& dir, const std::string& log) {
+  std::filesystem::create_directories(dir);
+  std::string program = dir + "/xdg-open";
+  {
+    std::ofstream out(program);
+    out << "#!/bin/sh\necho \"$1\" >> '" << log << "'\n";
+  }
+  std::filesystem::permissions(program, std::filesystem::perms::owner_all);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE(":draw takes what draw takes, without a file, draw-N.svg of the statement's number, replaced with a "
+          "warning",
+          "[draw][repl]") {
+  std::string dir = work("default-names");
+  auto run = in_folder(dir, {"--interactive", "--no-history"},
+                       "q = rot([1/√2, 0, 1/√2], π/2)\n:draw e1.svg q, [1, 0, 0], \"azimuth=60\"\n:draw q, [1, 0, 0]\n"
+                       "draw(trans([0, 2, 4]))\n",
+                       "/nonexistent");
+  INFO(run.err);
+  CHECK(run.status == 0);
+  // Example 1 drawn by :draw with its point: R_q(x) is labelled
+  CHECK(read(dir + "/e1.svg").find(">(x) = (1/2, 1/√2, 1/2)</tspan></text>") != std::string::npos);
+  CHECK(run.out.find("\"draw-3.svg\"") != std::string::npos);  // the third statement
+  CHECK(read(dir + "/draw-3.svg").find("<title>The rotation q = (1/√2, (1/2, 0, 1/2))</title>") != std::string::npos);
+  CHECK(read(dir + "/draw-4.svg").find("<title>The pose q̌") != std::string::npos);
+  CHECK(run.err.find("replacing") == std::string::npos);
+  // a second session in the same folder: its statement 1 would replace draw-1.svg, and says so; a
+  // second picture of one statement is draw-N-2.svg
+  {
+    std::ofstream(dir + "/draw-1.svg") << "an older picture";
+  }
+  std::string command = "cd '" + dir + "' && exec '" + qc::test::quatcalc_path() + "' -e 'draw(i); draw(j) == draw(k)'";
+  auto again = qc::test::run_process("/bin/sh", {"-c", command}, {}, {"NO_COLOR=1"});
+  CHECK(again.out == "\"draw-1.svg\"\nfalse\n");  // the statement draws draw-2.svg and draw-2-2.svg
+  CHECK(again.err.find("-e:1:1: warning: draw: replacing the file draw-1.svg that was there before") !=
+        std::string::npos);
+  CHECK(read(dir + "/draw-1.svg").find("<svg") != std::string::npos);
+  CHECK(read(dir + "/draw-2-2.svg").find("<title>The rotation q = (0, (0, 0, 1))</title>") != std::string::npos);
+}
+
+TEST_CASE(":show and --open hand the picture to xdg-open where it is on PATH, else :show prints its file",
+          "[draw][repl]") {
+  std::string dir = work("viewer"), log = work("viewer.log");
+  std::filesystem::remove(log);
+  std::string bin = fake_viewer(work("viewer-bin"), log);
+  auto none = in_folder(dir, {"--interactive", "--no-history"}, ":show\ndraw(i, \"a.svg\")\n:show\n", "/nonexistent");
+  CHECK(none.err.find("error: no picture drawn yet") != std::string::npos);
+  CHECK(none.out.find("a.svg (no viewer here: xdg-open is not installed)") != std::string::npos);
+  auto shown = in_folder(dir, {"--interactive", "--no-history"}, "draw(i, \"b.svg\")\n:show\n", bin);
+  CHECK(shown.out.find("opened b.svg") != std::string::npos);
+  CHECK(opened(log) == "b.svg\n");
+  std::filesystem::remove(log);
+  auto open = in_folder(dir, {"--open", "-e", "draw(j, \"c.svg\")"}, {}, bin);
+  CHECK(open.status == 0);
+  CHECK(open.out == "\"c.svg\"\n");
+  CHECK(opened(log) == "c.svg\n");
 }
 
 TEST_CASE("the transcript keeps the newest statements within its byte and count limits", "[export][limits]") {
   using qc::lang::Transcript;
   using qc::lang::TranscriptItem;
   const std::string svg(std::size_t{4} << 20, 'x');  // 4 MiB a picture
-  auto picture = [&] { return TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, "p.svg", {}}; };
+  auto picture = [&] { return TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, "p.svg", {}, {}}; };
   SECTION("bytes: 32 MiB hold 7 statements of a 4 MiB picture (and its input, path); 8 do not") {
     Drawing d;
     Transcript& t = d.session.transcript;
@@ -239,7 +427,7 @@ TEST_CASE("the transcript keeps the newest statements within its byte and count 
     CHECK(t.size() == 7);
     CHECK(t.dropped_entries() == 13);
     CHECK(t[0].input == "draw 13");
-    std::string page = qc::print::painter().page(d.session);
+    std::string page = qc::print::painter().page(d.session, "");
     CHECK(page.find("<p>(The session's first 13 statements are not on this page: it keeps the last 10000 "
                     "statements and 32 MiB of them.)</p>") != std::string::npos);
   }

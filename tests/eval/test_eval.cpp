@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "capture.hpp"
+#include "temp_dir.hpp"
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 
@@ -95,7 +97,8 @@ TEST_CASE("type errors name both kinds", "[eval]") {
   CHECK(eval1("sin([1, 2, 3])") == "error: sin: x must be a scalar, got a vector");
   CHECK(eval1("rot(1, 2)") == "error: rot: axis must be a vector, got a scalar");
   CHECK(eval1("[1, 0, 0] ^ 0.5") == "error: a power of a vector needs an integer exponent");
-  CHECK(eval1("2 ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
+  CHECK(eval1("2 ^ [1, 2, 3]") == "error: the exponent of ^ must be a scalar or a quaternion, not a vector");
+  CHECK(eval1("ε ^ i") == "error: the exponent of ^ must be a scalar, not a quaternion");
   CHECK(eval1("√i") == "error: √ takes a scalar, got a quaternion");
 }
 
@@ -112,7 +115,12 @@ TEST_CASE("names, calls and their errors", "[eval]") {
   CHECK(eval1("ans") == "error: 'ans' has no value yet: no expression has been evaluated");
   CHECK(eval1("rot([0, 0, 0], 1)") == "error: the rotation axis is the zero vector");
   CHECK(eval1("i = 3") == "error: cannot use the constant 'i' as a variable");
-  CHECK(eval1("cos = 3") == "error: cannot use the built-in function 'cos' as a variable");
+  // a built-in's name may name a variable; before '(' it still calls the built-in
+  CHECK(eval1("cos = 3; cos + cos(0)") == "4");
+  CHECK(eval1("cos(x) = 3") ==
+        "error: cannot define the built-in function 'cos' again; name the function otherwise (mycos)");
+  CHECK(eval1("q = 1 + i; q (2)") ==
+        "error: 'q' is not a function; a name before '(' is a call, so write q*(…) for a product");
 }
 
 TEST_CASE("statements: assignment, ans, functions, recovery", "[eval]") {
@@ -173,11 +181,17 @@ TEST_CASE("approximate values are marked and rounding noise is not shown", "[eva
 }
 
 TEST_CASE("every built-in's :help example prints its stated result", "[eval][help]") {
+  // draw's and drawpath's examples write rotation.svg and slerp.svg where they run: here, a scratch
+  // directory
+  qc::test::TempDir scratch;
+  const qc::test::InDirectory in_scratch(scratch.path());
   for (const auto& b : qc::lang::builtins()) {
     INFO(b.name);
     CHECK(eval1(std::string(b.example)) == std::string(b.result));
     CHECK_FALSE(qc::lang::help_text(b.name).empty());
   }
+  CHECK(std::filesystem::is_regular_file(scratch.path() + "/rotation.svg"));
+  CHECK(std::filesystem::is_regular_file(scratch.path() + "/slerp.svg"));
   CHECK(qc::lang::help_text("nonsense").empty());
   CHECK(qc::lang::help_text("").find("Topics") != std::string::npos);
 }
@@ -229,7 +243,7 @@ TEST_CASE("an error in a user function's body names the call, and a note points 
   CHECK(errors[2] == "3:1: note: called here");
 }
 
-TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take pure quaternions", "[eval]") {
+TEST_CASE("° takes a vector of angles, (a, 0) is a quaternion, × and dot take pure quaternions", "[eval]") {
   CHECK(eval1("[180, -90, 30]°") == "(π, -π/2, π/6)");
   CHECK(eval1("i°") == "error: ° takes a scalar angle or a vector of angles, got a quaternion");
   CHECK(eval1("(0, 0)") == "(0, (0, 0, 0))");
@@ -260,7 +274,7 @@ TEST_CASE(":help functions lists every built-in once, under its library's title"
   CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
 }
 
-TEST_CASE("a built-in's declaration states its parameters once; the evaluator checks them", "[eval][signature]") {
+TEST_CASE("a built-in's declaration states its parameters once, the evaluator checks them", "[eval][signature]") {
   using qc::lang::BuiltinRow;
   auto declared = [](std::string_view d) { return qc::lang::declare(BuiltinRow{d, "", "", "", "", nullptr}, "T"); };
   qc::lang::Builtin rot = declared("rot(axis: vector, θ: scalar)");
@@ -300,7 +314,7 @@ TEST_CASE("a built-in's declaration states its parameters once; the evaluator ch
   CHECK(errors[3] == "4:1: error: squad takes 5 arguments: squad(q0, q1, s0, s1, t); got 3");
 }
 
-TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians", "[eval][angles]") {
+TEST_CASE(":angles deg marks angles to print in degrees, the values stay radians", "[eval][angles]") {
   qc::lang::Session s;
   std::vector<std::string> errors;
   auto values = eval_in(s,
@@ -314,7 +328,7 @@ TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians
                                            "e = (10°, -20°, 30°)", "(10°, -20°, 30°)", "π/60"});
 }
 
-TEST_CASE(":help NAME keeps a matrix example's rows aligned; :help constants is aligned with spaces", "[eval][help]") {
+TEST_CASE(":help NAME keeps a matrix example's rows aligned, :help constants is aligned with spaces", "[eval][help]") {
   CHECK(qc::lang::help_text("matrix").find("  example:    matrix(rot([0, 0, 1], π/2))\n"
                                            "              [[0, -1, 0],\n"
                                            "               [1, 0, 0],\n"
@@ -340,7 +354,7 @@ TEST_CASE(":help in --format ascii is ASCII only, every topic, with no character
   CHECK(qc::lang::help_text("rot", true) ==
         "rot(axis, theta) - the unit quaternion rotating by theta about axis (normalised)\n"
         "  arguments:  axis, a vector; theta, a scalar\n"
-        "  definition: q = (cos theta/2, sin theta/2 v^)\n"
+        "  definition: q = (cos(theta/2), sin(theta/2) vhat)\n"
         "  example:    rot([0, 0, 1], pi/2)\n"
         "              (1/sqrt(2), (0, 0, 1/sqrt(2)))\n");
   // the columns of a table stay aligned after spelling: rot's summary starts where re's does

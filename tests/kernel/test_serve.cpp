@@ -32,7 +32,7 @@ TEST_CASE("serve: one reply a statement, with latex, then the end marker", "[ser
       "\n");
 }
 
-TEST_CASE("serve: errors carry line, column and the rendered caret; the statements after run", "[serve]") {
+TEST_CASE("serve: errors carry line, column and the rendered caret, the statements after run", "[serve]") {
   auto r = serve(R"j({"id": "a", "code": "1 +\n inv(0*i)\n2"})j" "\n");
   CHECK(r.status == 0);
   CHECK(r.out ==
@@ -42,7 +42,7 @@ TEST_CASE("serve: errors carry line, column and the rendered caret; the statemen
         R"j({"id": "a", "done": true, "errors": 1})j" "\n");
 }
 
-TEST_CASE("serve: variables and functions persist across requests; each request is a source [N]", "[serve]") {
+TEST_CASE("serve: variables and functions persist across requests, each request is a source [N]", "[serve]") {
   auto r = serve(R"j({"id": 1, "code": "x = 3\nf(t) = t^2"})j" "\n"
                  R"j({"id": 2, "code": "f(x) + 1"})j" "\n"
                  R"j({"id": 3, "code": "y"})j" "\n");
@@ -50,8 +50,10 @@ TEST_CASE("serve: variables and functions persist across requests; each request 
         R"j({"id": 1, "done": true, "errors": 0})j" "\n"
         R"j({"id": 2, "type": "scalar", "text": "10", "exact": true, "value": 10, "latex": "10"})j" "\n"
         R"j({"id": 2, "done": true, "errors": 0})j" "\n"
-        R"j({"id": 3, "error": "unknown variable 'y'", "source": "[3]", "line": 1, "column": 1, )j"
-        R"j("rendered": "[3]:1:1: error: unknown variable 'y'\ny\n^\n"})j" "\n"
+        R"j({"id": 3, "error": "unknown name 'y'; give y a value first (y = 2), or declare it: sym y", )j"
+        R"j("source": "[3]", "line": 1, "column": 1, )j"
+        R"j("rendered": "[3]:1:1: error: unknown name 'y'; give y a value first (y = 2), or declare it: )j"
+        R"j(sym y\ny\n^\n"})j" "\n"
         R"j({"id": 3, "done": true, "errors": 1})j" "\n");
 }
 
@@ -170,12 +172,13 @@ TEST_CASE("serve: the options of a run apply, and -e or FILE is a usage error", 
   CHECK(r.err.find("--serve reads its requests from standard input") != std::string::npos);
 }
 
-// One long operation: the 79th power of an exact quaternion of π and square roots, computed by
-// one call of the algebra (0.8 s of CPU in a Release build, as long under the sanitizers, which do
-// not slow the number library). SIGINT is sent once the statement has used 2 clock ticks (20 ms)
-// of CPU, 40 times less: it is then inside the power, however fast or loaded the machine.
+// One long operation: the 79th power of an exact quaternion of π and square roots, kept exact by
+// :exact strict past the budget, computed by one call of the algebra (0.7 s of CPU in a Release
+// build, as long under the sanitizers, which do not slow the number library). SIGINT is sent once
+// the statement has used 2 clock ticks (20 ms) of CPU, 35 times less: it is then inside the power,
+// however fast or loaded the machine.
 constexpr const char* k_long_power = "b^79";
-constexpr const char* k_base = "b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])";
+constexpr const char* k_base = ":exact strict; b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])";
 
 TEST_CASE("serve: SIGINT during a statement's one long operation fails it, and the rest is not run and counted",
           "[serve][interrupt]") {

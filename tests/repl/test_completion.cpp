@@ -67,7 +67,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
   CHECK(c.matches == Names{"double"});
   CHECK(c.append == '(');
   c = at_end(session, "rot([0,0,1], p", 13);
-  CHECK(c.matches == Names{"pi", "point", "pow"});
+  CHECK(c.matches == Names{"pi", "point", "pose", "pow"});
   c = at_end(session, "e", 0);
   CHECK(c.matches == Names{"eps", "euler", "exp", "expand"});
   CHECK(at_end(session, "ep", 0).matches == Names{"eps"});
@@ -78,7 +78,7 @@ TEST_CASE("completion: constants, variables, user functions and ans", "[repl][co
 
 TEST_CASE("completion: after a number or √, the name that follows", "[repl][completion]") {
   qc::lang::Session session;
-  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point", "2pow"});
+  CHECK(at_end(session, "2p", 0).matches == Names{"2pi", "2point", "2pose", "2pow"});
   CHECK(at_end(session, "1.5de", 0).matches == Names{"1.5deg", "1.5det"});
   CHECK(at_end(session, "1.5deg", 0).matches == Names{"1.5deg"});
   CHECK(at_end(session, "12", 0).matches.empty());
@@ -112,7 +112,7 @@ TEST_CASE("completion: :commands after a leading ':', and :help's topics", "[rep
   CHECK(at_end(session, ":", 0).matches.size() >= 9);
   CHECK(at_end(session, "x + :he", 4).matches.empty());  // a command only starts the line
   c = at_end(session, ":help ro", 6);
-  CHECK(c.matches == Names{"rot", "rotvec"});
+  CHECK(c.matches == Names{"rot", "rotation", "rotvec"});
   c = at_end(session, ":help rotv", 6);
   CHECK(c.matches == Names{"rotvec"});
   CHECK(c.append == '\0');
@@ -126,7 +126,7 @@ TEST_CASE("completion: the values of :mode, :format, :notation and :rationalize"
   qc::lang::Session session;
   CHECK(at_end(session, ":mode ex", 6).matches == Names{"exact"});
   CHECK(at_end(session, ":mode ", 6).matches == Names{"approx", "exact"});
-  CHECK(at_end(session, ":format ", 8).matches == Names{"ascii", "json", "latex", "unicode"});
+  CHECK(at_end(session, ":format ", 8).matches == Names{"ascii", "csv", "json", "latex", "unicode"});
   CHECK(at_end(session, ":format la", 8).matches == Names{"latex"});
   CHECK(at_end(session, ":notation s", 10).matches == Names{"sum"});
   CHECK(at_end(session, ":rationalize o", 13).matches == Names{"off", "on"});
@@ -205,4 +205,25 @@ TEST_CASE("completion: a name that starts with a Greek letter, by code points", 
   CHECK(qc::repl::word_start("x = √θ₁", 12) == 7);
   CHECK(qc::repl::word_start("√rotation_a", 13) == 3);
   CHECK(qc::repl::word_start(":nota", 5) == 0);
+}
+
+TEST_CASE("completion: \\theta and friends become their characters, as in Julia's REPL", "[repl][completion]") {
+  qc::lang::Session session;
+  // the whole name gives the character; the text before the backslash stays
+  CHECK(at_end(session, "\\theta", 0).matches == Names{"θ"});
+  CHECK(at_end(session, "x = \\alpha", 4).matches == Names{"α"});
+  CHECK(at_end(session, "\\Omega", 0).matches == Names{"Ω"});
+  CHECK(at_end(session, "q\\bar", 0).matches == Names{"q\u0304"});
+  CHECK(at_end(session, "q\\check", 0).matches == Names{"q\u030C"});
+  CHECK(at_end(session, "v\\hat", 0).matches == Names{"v\u0302"});
+  CHECK(at_end(session, "q\\inv", 0).matches == Names{"q⁻¹"});
+  CHECK(at_end(session, "a\\_1", 0).matches == Names{"a₁"});
+  CHECK(at_end(session, "x\\sup2", 0).matches == Names{"x²"});
+  CHECK(at_end(session, "\\langle", 0).matches == Names{"⟨"});
+  // a prefix gives the names it starts
+  CHECK(at_end(session, "\\the", 0).matches == Names{"\\theta"});
+  CHECK(at_end(session, "\\ch", 0).matches == Names{"\\check", "\\chi"});
+  CHECK(at_end(session, "\\nosuch", 0).matches.empty());
+  // the backslash is part of the word readline hands over
+  CHECK(qc::repl::word_break_characters().find('\\') == std::string::npos);
 }

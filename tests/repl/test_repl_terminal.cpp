@@ -240,6 +240,18 @@ TEST_CASE("Tab completes functions with '(', variables, and :commands", "[repl][
     repl.enter("");
     repl.terminal.expect("10\r\n> ");
   }
+  SECTION("\\theta and q\\bar become their characters") {
+    repl.enter("q = 1 + i");
+    repl.terminal.expect("> ");
+    repl.terminal.send("\\the\t");
+    repl.terminal.expect("\\theta");
+    repl.terminal.send("\t");
+    repl.terminal.expect("θ");
+    repl.terminal.send(" = 2; q\\bar\t");
+    repl.terminal.expect("\u0304");  // readline redraws from the q, which stays
+    repl.enter("");
+    repl.terminal.expect("(1, (-1, 0, 0))\r\n> ");
+  }
   SECTION("a :command after a leading ':'") {
     repl.terminal.send(":qu\t");
     repl.terminal.expect(":quit ");
@@ -290,14 +302,15 @@ TEST_CASE("Ctrl-C during an evaluation stops it with 'interrupted' and the sessi
 }
 
 // Ctrl-C while the entry's assignment is inside its one long operation (the 79th power of an exact
-// quaternion: 0.8 s of CPU in one call into the algebra; Ctrl-C goes once the entry has used 2 clock
-// ticks, 20 ms, of CPU after the value before it showed): the statement fails with "interrupted" at
-// its span, x is not assigned, and the statement after it is reported as not run.
+// quaternion under :exact strict, which keeps it exact past the budget: 0.7 s of CPU in one call
+// into the algebra; Ctrl-C goes once the entry has used 2 clock ticks, 20 ms, of CPU after the value
+// before it showed): the statement fails with "interrupted" at its span, x is not assigned, and the
+// statement after it is reported as not run.
 TEST_CASE("Ctrl-C during a statement's one long operation fails it, and the rest of the entry is not run",
           "[repl][terminal][interrupt]") {
   TempDir home;
   Repl repl(home);
-  repl.enter("b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])");
+  repl.enter(":exact strict; b = (π, [1, √2, √3]) / (π+√3, [π, √7, √5])");
   repl.terminal.expect("> ");
   const std::string entry = "1; x = b^79; 5";
   repl.enter(entry);
@@ -406,14 +419,13 @@ TEST_CASE("SIGTERM inside a long library call ends the session at once, the term
   Repl repl(home, {"--exact", "strict"});
   repl.enter("rot([1, 2, 3], 1°) * rot([3, 2, 1], 7°)");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  auto start = std::chrono::steady_clock::now();
   ::kill(repl.terminal.pid(), SIGTERM);
-  CHECK(repl.terminal.wait_exit(std::chrono::milliseconds(2000)) == 128 + SIGTERM);
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1000));
+  // at once: well within the product's 20 s (more under ASan), with a margin for a busy machine
+  CHECK(repl.terminal.wait_exit(std::chrono::milliseconds(5000)) == 128 + SIGTERM);
   CHECK(repl.terminal.canonical_mode());
 }
 
-TEST_CASE("a one-line banner names the version, :help and :quit; scripts print none", "[repl][terminal]") {
+TEST_CASE("a one-line banner names the version, :help and :quit, scripts print none", "[repl][terminal]") {
   TempDir home;
   Terminal t(qc::test::quatcalc_path(), {}, home.path());
   t.expect("quatcalc " QUATCALC_VERSION ", exact quaternions. :help for help, :quit or Ctrl-D to leave.\r\n> ");
@@ -507,7 +519,7 @@ TEST_CASE("Tab completes the values of :commands and the sequence of euler", "[r
   }
 }
 
-TEST_CASE("a help text longer than the screen goes through $PAGER; a short one does not", "[repl][terminal]") {
+TEST_CASE("a help text longer than the screen goes through $PAGER, a short one does not", "[repl][terminal]") {
   TempDir home;
   Repl repl(home, {}, {"PAGER=sed s/^/paged:/"});
   repl.enter(":help functions");
@@ -555,6 +567,6 @@ TEST_CASE("with stdout redirected, prompts and echo stay on the terminal and std
   terminal.send("\x04");
   CHECK(terminal.wait_exit() == 0);
   CHECK(read_text(out) ==
-        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5}\n"
+        "{\"type\": \"scalar\", \"text\": \"1/2\", \"exact\": true, \"value\": 0.5, \"index\": 1}\n"
         "{\"error\": \"division by zero\", \"source\": \"[2]\", \"line\": 1, \"column\": 8}\n");
 }

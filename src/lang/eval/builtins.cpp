@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/LU>
 
 #include "algebra/rotation.hpp"
 #include "lang/eval/session.hpp"
+#include "lang/eval/steps.hpp"
 
 namespace qc::lang {
 
@@ -49,13 +52,42 @@ Value dconj_fn(std::span<const Value> args, Session&) {
   return args[0];  // no dual part to negate
 }
 
+template <int N>
+Eigen::Matrix<Number, N, N> square_matrix(const Matrix& m);
+
 Value inv_fn(std::span<const Value> args, Session&) {
+  if (const Matrix* m = std::get_if<Matrix>(&args[0])) {
+    if (m->rows() != m->cols() || m->rows() < 2)
+      throw TypeError("inv takes a square matrix of 2 to 4 rows, got " + std::to_string(m->rows()) + "×" +
+                      std::to_string(m->cols()));
+    // Eigen's closed forms for a fixed size (cofactors over the determinant), so that an exact
+    // matrix has an exact inverse
+    Number det = m->rows() == 2 ? square_matrix<2>(*m).determinant()
+                 : m->rows() == 3 ? square_matrix<3>(*m).determinant()
+                                  : square_matrix<4>(*m).determinant();
+    if (det.is_zero()) throw NumberError("this matrix is singular (its determinant is 0): it has no inverse");
+    switch (m->rows()) {
+      case 2: return Matrix(square_matrix<2>(*m).inverse());
+      case 3: return Matrix(square_matrix<3>(*m).inverse());
+      default: return Matrix(square_matrix<4>(*m).inverse());
+    }
+  }
   return divide(Value(Number::integer(context_of(args[0]), 1)), args[0]);
+}
+
+Value fromxyzw_fn(std::span<const Value> args, Session&) {
+  return Quaternion::from_components(scalar(args, 3), scalar(args, 0), scalar(args, 1), scalar(args, 2));
+}
+
+Value xyzw_fn(std::span<const Value> args, Session&) {
+  const Quaternion q = rotation(args, 0);
+  const Vector3& v = q.vector();
+  return Record{{{"x", v(0)}, {"y", v(1)}, {"z", v(2)}, {"w", q.scalar()}}};
 }
 
 Value norm_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
-  if (kind_of(x) == Kind::vector) return sqrt(algebra::dot(std::get<Vector3>(x), std::get<Vector3>(x)));
+  if (kind_of(x) == Kind::vector) return algebra::norm(std::get<Vector3>(x));
   if (kind_of(x) == Kind::quaternion) return std::get<Quaternion>(x).norm();
   if (kind_of(x) == Kind::dual_quaternion) {
     // the dual number ‖q‖ + ε ⟨q, qε⟩/‖q‖, as the dual quaternion (‖q‖, 0, ⟨q, qε⟩/‖q‖, 0)
@@ -80,7 +112,7 @@ Value unit_fn(std::span<const Value> args, Session&) {
   const Value& x = args[0];
   if (kind_of(x) == Kind::vector) {
     const Vector3& v = std::get<Vector3>(x);
-    Number n = sqrt(algebra::dot(v, v));
+    Number n = algebra::norm(v);
     if (n.is_zero()) throw NumberError("unit: the zero vector has no direction");
     return Vector3(v / n);
   }
@@ -111,16 +143,48 @@ Value trans_fn(std::span<const Value> args, Session&) { return DualQuaternion::t
 
 Value point_fn(std::span<const Value> args, Session&) { return DualQuaternion::point(vector(args, 0)); }
 
+// R, F and matrix agree on a quaternion that is not unit: each gives what its normalised form
+// gives, with a warning that says how far its norm is from 1 (once a statement: the events say a
+// message once). Off by less than 1e-12, as doubles' rounding leaves a unit quaternion typed with
+// 17 digits, there is no warning. R (q x q⁻¹) and matrix (which divides by ‖q‖²) are the same for
+// any norm; F's q̌ x̌ q̌̄ is ‖q‖² times the normalised one's, so it divides by ‖q‖² (no root taken,
+// so exact input stays cheap). A symbolic quaternion is taken as it is.
+bool symbolic(const Quaternion& q) {
+  for (const Number& n : q.components())
+    if (n.is_symbolic()) return true;
+  return false;
+}
+
+// ‖q‖², after warning when it is not 1
+Number checked_norm2(const Quaternion& q, const char* what) {
+  if (symbolic(q)) return Number::integer(q.context(), 1);
+  Number n2 = q.norm2();
+  if (n2.is_one()) return n2;
+  if (n2.is_zero()) throw NumberError("the zero quaternion is not a rotation");
+  const double norm = std::sqrt(n2.to_double());
+  if (std::abs(norm - 1) > 1e-12) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", norm);
+    q.context().events.warn(std::string(what) + ": the quaternion is not unit (‖q‖ = " + text +
+                            "); it is used normalised");
+  }
+  return n2;
+}
+
 Value r_fn(std::span<const Value> args, Session&) {
   Quaternion q = rotation(args, 0);
+  checked_norm2(q, "R");
   if (kind_of(args[1]) == Kind::vector) return algebra::rotate(q, vector(args, 1));
   return algebra::rotate(q, std::get<Quaternion>(args[1]));
 }
 
 Value f_fn(std::span<const Value> args, Session&) {
   DualQuaternion q = transform(args, 0);
-  if (kind_of(args[1]) == Kind::vector) return algebra::transform(q, DualQuaternion::point(vector(args, 1)));
-  return algebra::transform(q, std::get<DualQuaternion>(args[1]));
+  Number n2 = checked_norm2(q.real(), "F");
+  DualQuaternion x = kind_of(args[1]) == Kind::vector ? DualQuaternion::point(vector(args, 1))
+                                                      : std::get<DualQuaternion>(args[1]);
+  DualQuaternion out = algebra::transform(q, x);
+  return n2.is_one() ? out : out / n2;
 }
 
 Value re_fn(std::span<const Value> args, Session&) { return to_quaternion(args[0]).scalar(); }
@@ -160,16 +224,24 @@ Matrix language_matrix(const M& m) {
 }
 
 Value matrix_fn(std::span<const Value> args, Session&) {
-  if (kind_of(args[0]) == Kind::quaternion)
+  if (kind_of(args[0]) == Kind::quaternion) {
+    checked_norm2(std::get<Quaternion>(args[0]), "matrix");
     return language_matrix(algebra::rotation_matrix(std::get<Quaternion>(args[0])));
+  }
+  checked_norm2(std::get<DualQuaternion>(args[0]).real(), "matrix");
   return language_matrix(algebra::homogeneous_matrix(std::get<DualQuaternion>(args[0])));
 }
 
 Value frommatrix_fn(std::span<const Value> args, Session&) {
-  const Matrix& m = std::get<Matrix>(args[0]);
+  Matrix m = std::get<Matrix>(args[0]);
+  if (m.rows() == 3 && m.cols() == 4) {
+    // a 3×4 [R | t] (KITTI's poses): the homogeneous matrix without its last row (0, 0, 0, 1)
+    m.conservativeResize(4, 4);
+    for (int j = 0; j < 4; ++j) m(3, j) = Number::integer(m(0, 0).context(), j == 3 ? 1 : 0);
+  }
   if (m.rows() == 3 && m.cols() == 3) return algebra::from_rotation_matrix(square_matrix<3>(m));
   if (m.rows() == 4 && m.cols() == 4) return algebra::from_homogeneous_matrix(square_matrix<4>(m));
-  throw TypeError("frommatrix takes a 3×3 or a 4×4 matrix, got " + std::to_string(m.rows()) + "×" +
+  throw TypeError("frommatrix takes a 3×3, a 4×4 or a 3×4 matrix, got " + std::to_string(m.rows()) + "×" +
                   std::to_string(m.cols()));
 }
 
@@ -186,6 +258,16 @@ Value det_fn(std::span<const Value> args, Session&) {
     case 3: return square_matrix<3>(m).determinant();
     default: return square_matrix<4>(m).determinant();
   }
+}
+
+Value fromvectors_fn(std::span<const Value> args, Session&) {
+  return algebra::from_vectors(vector(args, 0), vector(args, 1));
+}
+Value lmatrix_fn(std::span<const Value> args, Session&) {
+  return language_matrix(algebra::left_matrix(rotation(args, 0)));
+}
+Value rmatrix_fn(std::span<const Value> args, Session&) {
+  return language_matrix(algebra::right_matrix(rotation(args, 0)));
 }
 
 Value axis_fn(std::span<const Value> args, Session&) { return algebra::axis(rotation(args, 0)); }
@@ -255,6 +337,32 @@ Value mdh_fn(std::span<const Value> args, Session&) {
   return algebra::mdh(scalar(args, 0), scalar(args, 1), scalar(args, 2), scalar(args, 3));
 }
 
+// ---- poses as users hold them: a translation and a rotation ----
+
+Value translation_fn(std::span<const Value> args, Session&) {
+  const auto m = algebra::homogeneous_matrix(transform(args, 0));
+  return algebra::make_vector(m(0, 3), m(1, 3), m(2, 3));
+}
+
+Value rotation_fn(std::span<const Value> args, Session&) {
+  const Quaternion q = transform(args, 0).real();
+  if (q.is_zero()) throw NumberError("a dual quaternion with zero real part is not a rigid motion");
+  return q.normalized();
+}
+
+// T = trans(t) q: x ↦ R_q(x) + t
+Value pose_fn(std::span<const Value> args, Session&) {
+  return multiply(Value(DualQuaternion::translation(vector(args, 1))), Value(rotation(args, 0)));
+}
+
+// URDF's <origin xyz rpy>: roll, pitch, yaw about the fixed x, y, z axes in that order, so the
+// rotation is Rz(yaw) Ry(pitch) Rx(roll), the intrinsic ZYX sequence of yaw, pitch, roll.
+Value origin_fn(std::span<const Value> args, Session&) {
+  const Vector3& rpy = vector(args, 1);
+  Quaternion q = algebra::from_euler("ZYX", rpy(2), rpy(1), rpy(0));
+  return multiply(Value(DualQuaternion::translation(vector(args, 0))), Value(q));
+}
+
 const BuiltinRow k_parts[] = {
     {"re(q: scalar|vector|quaternion)", "the scalar part a of q = (a, v)", "re((a, v)) = a", "re((1, (2, 3, 4)))", "1",
      re_fn},
@@ -264,35 +372,43 @@ const BuiltinRow k_parts[] = {
      "real((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4))", real_fn},
     {"dual(q̌: algebraic)", "the dual part qε of q̌ = q + ε qε", "dual(q + ε qε) = qε",
      "dual((1, (2, 3, 4), 5, (6, 7, 8)))", "(5, (6, 7, 8))", dual_fn},
-    {"conj(x: algebraic)", "conjugate; for a dual quaternion the document's combined conjugate",
-     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn},
+    {"conj(x: algebraic)",
+     "conjugate; of a dual quaternion the document's combined conjugate (a, −v, −aε, vε), which is not its inverse "
+     "(other libraries' conjugate of a unit one is qconj; the transform's inverse is inv)",
+     "q̄ = (a, −v); q̌̄ = (a, −v, −aε, vε)", "conj((1, 0, 0, (3, 1, 0)))", "(1, 0, 0, (3, 1, 0))", conj_fn,
+     SpecialForm::none, steps::conj},
     {"qconj(x: algebraic)", "quaternion conjugate of both parts of a dual quaternion", "(q, qε) ↦ (q̄, q̄ε)",
-     "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn},
+     "qconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (-2, -3, -4), 5, (-6, -7, -8))", qconj_fn, SpecialForm::none,
+     steps::qconj},
     {"dconj(x: algebraic)", "dual conjugate: negates the dual part", "(q, qε) ↦ (q, −qε)",
-     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn},
+     "dconj((1, (2, 3, 4), 5, (6, 7, 8)))", "(1, (2, 3, 4), -5, (-6, -7, -8))", dconj_fn, SpecialForm::none,
+     steps::dconj},
 };
 
 const BuiltinRow k_products[] = {
     {"norm(x: algebraic)", "norm ‖x‖; of a dual quaternion the dual number ‖q‖ + ε⟨q, qε⟩/‖q‖", "‖q‖ = √(a² + ⟨v, v⟩)",
-     "norm((1, (1, 1, 1)))", "2", norm_fn},
+     "norm((1, (1, 1, 1)))", "2", norm_fn, SpecialForm::none, steps::norm},
     {"norm2(x: scalar|vector|quaternion)", "squared norm ‖x‖² (stays rational for rational input)",
-     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn},
+     "‖q‖² = a² + ⟨v, v⟩", "norm2((1, (2, 3, 4)))", "30", norm2_fn, SpecialForm::none, steps::norm2},
     {"unit(x: algebraic)", "x divided by its norm (a dual quaternion by its real part's norm)", "q / ‖q‖",
-     "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn},
-    {"inv(x: algebraic)", "inverse; of a dual quaternion too (its real part must not be 0)",
-     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn},
+     "unit([3, 0, 4])", "(3/5, 0, 4/5)", unit_fn, SpecialForm::none, steps::unit},
+    {"inv(x: algebraic|matrix)",
+     "inverse; of a dual quaternion the transform's inverse (real part not 0); of a square matrix, its inverse",
+     "q⁻¹ = q̄ / ‖q‖²; (q + ε qε)⁻¹ = q⁻¹ − ε q⁻¹ qε q⁻¹", "inv(1 + i)", "(1/2, (-1/2, 0, 0))", inv_fn,
+     SpecialForm::none, steps::inv},
     {"dot(a: scalar|vector|quaternion, b: scalar|vector|quaternion)", "inner product of two vectors or two quaternions",
-     "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn},
+     "⟨v, u⟩", "dot([1, 2, 3], [4, 5, 6])", "32", dot_fn, SpecialForm::none, steps::dot},
     {"cross(a: vector|quaternion, b: vector|quaternion)",
      "cross product of two vectors or pure quaternions (also written a × b)", "v × u", "cross([1, 0, 0], [0, 1, 0])",
-     "(0, 0, 1)", cross_fn},
+     "(0, 0, 1)", cross_fn, SpecialForm::none, steps::cross},
 };
 
 const BuiltinRow k_rotations[] = {
     {"rot(axis: vector, θ: scalar)", "the unit quaternion rotating by θ about axis (normalised)",
-     "q = (cos θ/2, sin θ/2 v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn},
+     "q = (cos(θ/2), sin(θ/2) v̂)", "rot([0, 0, 1], π/2)", "(1/√2, (0, 0, 1/√2))", rot_fn, SpecialForm::none,
+     steps::rot},
     {"R(q: rotation, x: vector|quaternion)", "rotation of x (a vector or a quaternion) by q; returns x's kind",
-     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn},
+     "R_q(x) = q x q⁻¹", "R(rot([0, 0, 1], π/2), [1, 0, 0])", "(0, 1, 0)", r_fn, SpecialForm::none, steps::rotate},
     {"axis(q: rotation)", "the unit rotation axis of q (the identity: (1, 0, 0))", "v̂ of q = (cos θ/2, sin θ/2 v̂)",
      "axis(rot([0, 0, 2], π/2))", "(0, 0, 1)", axis_fn},
     {"angle(q: rotation)", "the rotation angle of q, in [0, π]", "θ of q = (cos θ/2, sin θ/2 v̂)",
@@ -300,8 +416,18 @@ const BuiltinRow k_rotations[] = {
     {"rotvec(q: rotation)", "the rotation vector θ v̂", "θ v̂", "rotvec(rot([0, 0, 1], π/2))", "(0, 0, π/2)", rotvec_fn},
     {"fromrotvec(v: vector)", "the unit quaternion turning by ‖v‖ about v", "rot(v, ‖v‖)", "fromrotvec([0, 0, π/2])",
      "(1/√2, (0, 0, 1/√2))", fromrotvec_fn},
+    {"fromvectors(u: vector, v: vector)",
+     "the shortest rotation taking the direction of u to that of v; against u, a half turn (see :help fromvectors)",
+     "q = unit((‖u‖ ‖v‖ + ⟨u, v⟩, u × v))", "fromvectors([1, 0, 0], [0, 1, 0])", "(1/√2, (0, 0, 1/√2))", fromvectors_fn,
+     SpecialForm::none, steps::fromvectors},
+    {"fromxyzw(x: scalar, y: scalar, z: scalar, w: scalar)",
+     "the quaternion of scalar-last components (ROS, SciPy, Eigen's coeffs())", "w + x i + y j + z k",
+     "fromxyzw(0, 0, 1, 0)", "(0, (0, 0, 1))", fromxyzw_fn},
+    {"xyzw(q: rotation)", "the components of q scalar-last, as a record", "(x, y, z, w) of q = (w, (x, y, z))",
+     "xyzw((1, (2, 3, 4)))", "(x: 2, y: 3, z: 4, w: 1)", xyzw_fn},
     {"euler(q: rotation, seq: string)", "Euler angles of q for a sequence: upper case intrinsic, lower case extrinsic",
-     "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn},
+     "q = fromeuler(s, a, b, c)", "euler(fromeuler(\"ZYX\", π/2, π/6, π/3), \"ZYX\")", "(π/2, π/6, π/3)", euler_fn,
+     SpecialForm::none, steps::euler},
     {"fromeuler(seq: string, a: scalar, b: scalar, c: scalar)",
      "the quaternion of Euler angles a, b, c about a sequence of axes", "intrinsic ZYX: rot(z, a) rot(y, b) rot(x, c)",
      "fromeuler(\"ZYX\", π/2, 0, 0)", "(1/√2, (0, 0, 1/√2))", fromeuler_fn},
@@ -309,42 +435,64 @@ const BuiltinRow k_rotations[] = {
 
 const BuiltinRow k_motions[] = {
     {"trans(T: vector)", "the dual quaternion translating by T", "q̌_T = (1, 0, 0, T/2)", "trans([0, 2, 4])",
-     "(1, 0, 0, (0, 1, 2))", trans_fn},
+     "(1, 0, 0, (0, 1, 2))", trans_fn, SpecialForm::none, steps::trans},
     {"point(x: vector)", "the point x as a dual quaternion", "x̌ = (1, 0, 0, x)", "point([3, 1, 0])",
-     "(1, 0, 0, (3, 1, 0))", point_fn},
+     "(1, 0, 0, (3, 1, 0))", point_fn, SpecialForm::none, steps::point},
     {"F(q̌: transform, x: vector|dual)", "the dual-quaternion transform of a point x (vector or dual quaternion)",
-     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn},
+     "F_q̌(x̌) = q̌ x̌ q̌̄", "F(trans([0, 2, 4]), [3, 1, 0])", "(1, 0, 0, (3, 3, 4))", f_fn, SpecialForm::none,
+     steps::transform},
+    {"translation(T: transform)", "the translation t of a pose T = trans(t) q (of a non-unit one too)",
+     "t = 2 qε q̄ / ‖q‖²", "translation(trans([1, 2, 3]) * rot([0, 0, 1], π/2))", "(1, 2, 3)", translation_fn},
+    {"rotation(T: transform)", "the unit rotation q of a pose T = trans(t) q", "q / ‖q‖",
+     "rotation(trans([1, 2, 3]) * rot([0, 0, 1], π/2))", "(1/√2, (0, 0, 1/√2))", rotation_fn},
+    {"pose(q: rotation, t: vector)", "the pose that rotates by q, then translates by t", "trans(t) q",
+     "pose(rot([0, 0, 1], π/2), [1, 2, 3])", "(1/√2, (0, 0, 1/√2), -3√2/4, (3√2/4, √2/4, 3√2/4))", pose_fn},
+    {"origin(xyz: vector, rpy: vector)",
+     "a URDF <origin xyz rpy>: roll, pitch, yaw about the fixed x, y, z axes, then the translation xyz",
+     "trans(xyz) rot(z, yaw) rot(y, pitch) rot(x, roll)", "matrix(origin([1, 2, 3], [π/2, 0, π/2]))",
+     "[[0, 0, 1, 1],\n [1, 0, 0, 2],\n [0, 1, 0, 3],\n [0, 0, 0, 1]]", origin_fn},
     {"screw(q̌: transform)", "the screw of a dual quaternion: axis, angle, displacement along the axis, moment",
      "q̌ = cos(θ̂/2) + sin(θ̂/2)(l̂ + ε m), θ̂ = θ + ε d", "screw(rot([0, 0, 1], π/2) * trans([0, 0, 2]))",
      "(axis: (0, 0, 1), angle: π/2, displacement: 2, moment: (0, 0, 0))", screw_fn},
     {"dh(θ: scalar, d: scalar, a: scalar, α: scalar)", "one Denavit–Hartenberg link (standard convention)",
      "Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)", "dh(π/2, 0, 1, 0)", "(1/√2, (0, 0, 1/√2), 0, (1/(2√2), 1/(2√2), 0))",
-     dh_fn},
+     dh_fn, SpecialForm::none, steps::dh},
     {"mdh(α: scalar, a: scalar, θ: scalar, d: scalar)",
      "one Denavit–Hartenberg link, modified (Craig) convention: α, a of the link before",
      "Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)", "mdh(π/2, 1, 0, 0)", "(1/√2, (1/√2, 0, 0), -1/(2√2), (1/(2√2), 0, 0))",
-     mdh_fn},
+     mdh_fn, SpecialForm::none, steps::mdh},
 };
 
 const BuiltinRow k_matrices[] = {
     {"matrix(q: quaternion|dual)", "the 3×3 rotation matrix of q, or the 4×4 homogeneous matrix of a dual quaternion",
-     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn},
-    {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4)",
+     "R x = q x q⁻¹", "matrix(rot([0, 0, 1], π/2))", "[[0, -1, 0],\n [1, 0, 0],\n [0, 0, 1]]", matrix_fn,
+     SpecialForm::none, steps::matrix},
+    {"frommatrix(M: matrix)", "the unit quaternion of a 3×3 rotation matrix (dual quaternion of a 4×4 or a 3×4)",
      "inverse of matrix", "frommatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "(1/√2, (0, 0, 1/√2))", frommatrix_fn},
-    {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])",
-     "[[1, 3],\n [2, 4]]", transpose_fn},
+    {"transpose(M: matrix)", "the transposed matrix", "Mᵀ", "transpose([[1, 2], [3, 4]])", "[[1, 3],\n [2, 4]]",
+     transpose_fn},
+    {"lmatrix(p: rotation)", "the 4×4 left product matrix of p: p q = lmatrix(p) q, q as the column (a, b, c, d)",
+     "L(p) = [[a, −b, −c, −d], [b, a, −d, c], [c, d, a, −b], [d, −c, b, a]]", "lmatrix((1, (2, 3, 4)))",
+     "[[1, -2, -3, -4],\n [2, 1, -4, 3],\n [3, 4, 1, -2],\n [4, -3, 2, 1]]", lmatrix_fn, SpecialForm::none,
+     steps::lmatrix},
+    {"rmatrix(q: rotation)", "the 4×4 right product matrix of q: p q = rmatrix(q) p, p as the column (a, b, c, d)",
+     "R(q) = [[a, −b, −c, −d], [b, a, d, −c], [c, −d, a, b], [d, c, −b, a]]", "rmatrix((1, (2, 3, 4)))",
+     "[[1, -2, -3, -4],\n [2, 1, 4, -3],\n [3, -4, 1, 2],\n [4, 3, -2, 1]]", rmatrix_fn, SpecialForm::none,
+     steps::rmatrix},
     {"det(M: matrix)", "the determinant of a square matrix", "det M", "det([[1, 2], [3, 4]])", "-2", det_fn},
 };
 
 const BuiltinRow k_interpolation[] = {
     {"exp(q: algebraic)", "exponential; exact when the scalar part is 0; of a pure dual quaternion, a screw",
-     "exp(a, v) = eᵃ (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn},
+     "exp((a, v)) = exp(a) (cos ‖v‖, sin ‖v‖ v̂)", "exp((0, [0, 0, π/2]))", "(0, (0, 0, 1))", exp_fn, SpecialForm::none,
+     steps::exp},
     {"log(q: algebraic)", "logarithm; exact when ‖q‖ = 1; of a unit dual quaternion, (θ/2 + ε d/2)(l̂ + ε m)",
-     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn},
-    {"pow(x: algebraic, t: scalar)", "x to the power t, the function form of x^t (any kind ^ takes)", "xᵗ",
-     "pow(rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
+     "log q = (ln ‖q‖, acos(a/‖q‖) v̂)", "log(k)", "(0, (0, 0, π/2))", log_fn, SpecialForm::none, steps::log},
+    {"pow(x: algebraic, t: scalar|quaternion)",
+     "x to the power t, the function form of x^t; a quaternion t: exp(log(x) t)", "xᵗ", "pow(rot([0, 0, 1], π/2), 1/2)",
+     "(√(2+√2)/2, (0, 0, √(2-√2)/2))", pow_fn},
     {"slerp(q0: rotation, q1: rotation, t: scalar)", "spherical interpolation on the shorter arc", "q0 (q0⁻¹ q1)ᵗ",
-     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn},
+     "slerp(1, rot([0, 0, 1], π/2), 1/2)", "(√(2+√2)/2, (0, 0, √(2-√2)/2))", slerp_fn, SpecialForm::none, steps::slerp},
     {"nlerp(q0: rotation, q1: rotation, t: scalar)", "normalised linear interpolation on the shorter arc",
      "unit((1 − t) q0 + t q1)", "nlerp(1, k, 1/2)", "(1/√2, (0, 0, 1/√2))", nlerp_fn},
     {"squad(q0: rotation, q1: rotation, s0: rotation, s1: rotation, t: scalar)",
@@ -355,18 +503,15 @@ const BuiltinRow k_interpolation[] = {
 };
 
 const BuiltinRow k_scalars[] = {
-    {"sqrt(x: scalar)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2",
-     QC_SCALAR(sqrt)},
+    {"sqrt(x: scalar)", "square root of a scalar x ≥ 0 (also written √x)", "√x", "sqrt(8)", "2√2", QC_SCALAR(sqrt)},
     {"sin(x: scalar)", "sine; exact at rational multiples of π", "sin x", "sin(π/6)", "1/2", QC_SCALAR(sin)},
-    {"cos(x: scalar)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2",
-     QC_SCALAR(cos)},
-    {"tan(x: scalar)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3",
-     QC_SCALAR(tan)},
+    {"cos(x: scalar)", "cosine; exact at rational multiples of π", "cos x", "cos(π/4)", "1/√2", QC_SCALAR(cos)},
+    {"tan(x: scalar)", "tangent; exact at rational multiples of π", "tan x", "tan(π/3)", "√3", QC_SCALAR(tan)},
     {"asin(x: scalar)", "inverse sine, in [−π/2, π/2]", "asin x", "asin(1/2)", "π/6", QC_SCALAR(asin)},
     {"acos(x: scalar)", "inverse cosine, in [0, π]", "acos x", "acos(-1/2)", "2π/3", QC_SCALAR(acos)},
     {"atan(x: scalar)", "inverse tangent, in (−π/2, π/2)", "atan x", "atan(1)", "π/4", QC_SCALAR(atan)},
-    {"atan2(y: scalar, x: scalar)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)",
-     "3π/4", atan2_fn},
+    {"atan2(y: scalar, x: scalar)", "the angle of the point (x, y), in (−π, π]", "atan2(y, x)", "atan2(1, -1)", "3π/4",
+     atan2_fn},
     {"approx(x: algebraic|matrix|record)", "x with every component as a decimal approximation", "x ≈ …", "approx(1/3)",
      "≈0.333333333333333", approx_fn},
 };
@@ -395,16 +540,16 @@ const Constant k_constants[] = {
 };
 
 const BuiltinLibrary k_libraries[] = {
-    {"Parts and conjugates", k_parts},
-    {"Norms, inverse and products", k_products},
-    {"Rotations", k_rotations},
-    {"Rigid motions and robot links", k_motions},
-    {"Matrices", k_matrices},
-    {"Exponential and interpolation", k_interpolation},
-    {"Scalar functions", k_scalars},
-    {"Symbols", symbol_builtins()},
-    {"Teaching", teaching_builtins()},
-    {"Pictures", picture_builtins()},
+    {Library::parts, "Parts and conjugates", k_parts},
+    {Library::products, "Norms, inverse and products", k_products},
+    {Library::rotations, "Rotations", k_rotations},
+    {Library::motions, "Rigid motions and robot links", k_motions},
+    {Library::matrices, "Matrices", k_matrices},
+    {Library::interpolation, "Exponential and interpolation", k_interpolation},
+    {Library::scalars, "Scalar functions", k_scalars},
+    {Library::symbols, "Symbols", symbol_builtins()},
+    {Library::teaching, "Teaching", teaching_builtins()},
+    {Library::pictures, "Pictures", picture_builtins()},
 };
 
 constexpr std::string_view k_euler_sequences[] = {
@@ -474,6 +619,7 @@ Builtin declare(const BuiltinRow& row, std::string_view library) {
   b.result = row.result;
   b.call = row.call;
   b.form = row.form;
+  b.steps = row.steps;
   std::string_view list = d.substr(open + 1, d.size() - open - 2);
   b.signature = b.name + "(";
   while (!trim(list).empty()) {
@@ -525,6 +671,7 @@ std::span<const Builtin> builtins() {
     for (const BuiltinLibrary& library : k_libraries)
       for (const BuiltinRow& row : library.rows) {
         Builtin b = declare(row, library.title);
+        b.topic = library.id;
         for (const Builtin& other : all)
           if (other.name == b.name) throw std::invalid_argument("built-in '" + b.name + "' is declared twice");
         all.push_back(std::move(b));

@@ -99,6 +99,10 @@ void cmd_format(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.format = chosen(k_formats, args[0]);
 }
 
+void cmd_order(Session& s, const std::vector<std::string>& args, Output&) {
+  s.settings.order = chosen(k_orders, args[0]);
+}
+
 void cmd_angles(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.degrees = chosen(k_angle_units, args[0]);
 }
@@ -115,14 +119,46 @@ void cmd_cost(Session& s, const std::vector<std::string>& args, Output&) {
   s.settings.cost = chosen(k_switch, args[0]);
 }
 
+// The text of FILE for :load and :lesson FILE, within the nesting limit.
+std::string file_text(Session& s, const std::string& path) {
+  if (s.loading >= max_loading_depth)
+    throw CommandError("files nest at most " + std::to_string(max_loading_depth) + " deep (does '" + path +
+                           "' load itself?)",
+                       0);
+  std::string text;
+  if (std::optional<std::string> why = read_source_file(path, text))
+    throw CommandError("cannot read '" + path + "': " + *why, 0);
+  return text;
+}
+
+// A built-in lesson by name, or a teacher's own FILE.qc.
 void cmd_lesson(Session& s, const std::vector<std::string>& args, Output& out) {
   const Lesson* lesson = find_lesson(args[0]);
-  if (lesson == nullptr) throw CommandError(unknown_lesson(args[0]), 0);
+  std::string text;
+  Lesson own{args[0], {}};
+  if (lesson == nullptr) {
+    if (!args[0].ends_with(".qc")) throw CommandError(unknown_lesson(args[0]) + ", or a FILE.qc of your own", 0);
+    text = file_text(s, args[0]);
+    own.text = text;
+    lesson = &own;
+  }
+  ++s.loading;
   RunResult r = run_lesson(s, *lesson, out);
+  --s.loading;
   if (r.errors > 0)
     throw CommandError("the lesson '" + args[0] + "' had " + std::to_string(r.errors) + " error" +
                            (r.errors == 1 ? "" : "s"),
                        0);
+}
+
+// FILE run in the session as a script: its definitions stay.
+void cmd_load(Session& s, const std::vector<std::string>& args, Output& out) {
+  auto source = std::make_shared<const diag::Source>(args[0], file_text(s, args[0]));
+  ++s.loading;
+  RunResult r = run(s, source, out);
+  --s.loading;
+  if (r.errors > 0)
+    throw CommandError("'" + args[0] + "' had " + std::to_string(r.errors) + " error" + (r.errors == 1 ? "" : "s"), 0);
 }
 
 constexpr auto k_mode_values = names_of(k_modes);
@@ -130,6 +166,7 @@ constexpr auto k_exact_values = names_of(k_exactness);
 constexpr auto k_notation_values = names_of(k_notations);
 constexpr auto k_format_values = names_of(k_formats);
 constexpr auto k_on_off = names_of(k_switch);
+constexpr auto k_order_values = names_of(k_orders);
 constexpr auto k_angle_values = names_of(k_angle_units);
 constexpr std::string_view k_assume_values[] = {"unit"};
 
@@ -148,6 +185,8 @@ const CommandSpec k_commands[] = {
     {"notation", "", "print quaternions as (a, (x, y, z)) or as a + x i + y j + z k", k_notation_values, 1, 1,
      cmd_notation},
     {"format", "", "the output format", k_format_values, 1, 1, cmd_format},
+    {"order", "", "quaternions in tuples, CSV and JSON as (w, x, y, z), the lecture's, or scalar-last (x, y, z, w)",
+     k_order_values, 1, 1, cmd_order},
     {"rationalize", "", "print √2/2 rather than the document's 1/√2", k_on_off, 1, 1, cmd_rationalize},
     {"angles", "", "print the angles of euler, angle, rotvec and screw in radians or degrees", k_angle_values, 1, 1,
      cmd_angles},
@@ -155,14 +194,19 @@ const CommandSpec k_commands[] = {
      cmd_steps},
     {"cost", "", "show after each value the real operations its formulas used (mul, add, div, sqrt, trig)", k_on_off,
      1, 1, cmd_cost},
-    {"lesson", "NAME", "run a lesson statement by statement, Enter between them (:help lessons)", lesson_names(), 1, 1,
-     cmd_lesson},
-    {"draw", "[force] FILE.svg EXPR",
-     "write the picture of EXPR's value to FILE.svg, as draw(EXPR, \"FILE.svg\"); force: over a read-only file", {},
-     2, 1 << 20, draw_command},
-    {"export", "[force] FILE.html",
-     "write the session so far (inputs, results, pictures) as one HTML page; force: over a read-only file", {}, 1, 2,
-     export_command},
+    {"lesson", "NAME|FILE.qc",
+     "run a lesson (:help lessons) or your own FILE.qc statement by statement, Enter between them", lesson_names(), 1,
+     1, cmd_lesson},
+    {"load", "FILE", "run FILE in this session as a script: its variables and functions stay", {}, 1, 1, cmd_load},
+    {"draw", "[force] [FILE.svg] EXPR, ...",
+     "write the picture of the values to FILE.svg, as draw(EXPR, ..., \"FILE.svg\"); force: over a read-only file",
+     {}, 1, 1 << 20, draw_command},
+    {"show", "", "hand the last picture to the desktop's viewer (xdg-open), or print its file", {}, 0, 0,
+     show_command},
+    {"export", "[force] FILE.html [\"TITLE\"]",
+     "write the session so far (comments, inputs, steps, results, pictures) as one HTML page; force: over a "
+     "read-only file",
+     {}, 1, 1 << 20, export_command},
 };
 
 const char* k_syntax =
@@ -219,10 +263,14 @@ const char* k_exact =
     "guarantees (≈0 when the ball holds 0); a function of an exact argument gets full precision\n"
     "however large the argument (sin(10^100)). approx(x), --approx and :mode approx make balls.\n"
     "An approximate operand gives an approximate result. Decisions on a ball (division, a zero\n"
-    "vector, gimbal lock, frommatrix's checks) take a ball that holds 0 as 0: the tolerance is\n"
-    "its radius, about 10^-digits relative to the operands.\n"
-    "An exact value prints as an integer, fraction, radical, cos(pπ/q) or sin(pπ/q), or a multiple\n"
-    "of π; with no such form it prints as a ≈ decimal, and JSON says \"exact\": false for it.\n";
+    "vector, gimbal lock, atan2, frommatrix's checks) take a ball that holds 0 as 0: the tolerance\n"
+    "is its radius, about 10^-digits relative to the operands. A ball that lost its digits (one\n"
+    "around 0 wider than 10^-digits, or one with no correct digit) is an error where it is made.\n"
+    "Exact work in fields with π stops at 1024 for the product of the operands' term counts.\n"
+    "An exact value prints as an integer, fraction, radical (1 + ∛2, (4+√2+√6)/8), cos(pπ/q) or\n"
+    "sin(pπ/q), a sum of cosines (1/2 + cos(2π/7)/2), or a multiple of π; a form longer than 80\n"
+    "characters (or none) prints as a ≈ decimal, and JSON says \"exact\": false for it;\n"
+    ":exact strict prints the long forms too.\n";
 
 const char* k_symbols_help =
     "Symbols: the lecture's formulas in letters.\n"
@@ -288,7 +336,7 @@ std::string ascii_text(std::string_view text) {
   // longest spellings first: "⁻¹" before "⁻", "ℝ³" before "ℝ"
   static const std::pair<std::string_view, std::string_view> spellings[] = {
       {"⁻¹", "^-1"}, {"ℝ³", "R^3"}, {"°", "deg"},   {"±", "+-"},     {"²", "^2"},  {"³", "^3"},  {"·", "*"},
-      {"¹", "1"},    {"×", "x"},    {"\u0302", "^"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
+      {"¹", "1"},    {"×", "x"},    {"\u0302", "hat"}, {"\u0304", "'"}, {"\u030C", ""},  {"α", "alpha"},
       {"ε", "eps"},  {"θ", "theta"}, {"π", "pi"},   {"ᵀ", "^T"},     {"ᵃ", "^a"},  {"ᵗ", "^t"},  {"–", "-"},
       {"—", "-"},    {"‖", "|"},    {"…", "..."},   {"⁻", "^-"},     {"ℝ", "R"},   {"↦", "->"},  {"−", "-"},
       {"≈", "~"},    {"≥", ">="},   {"⟨", "<"},     {"⟩", ">"},     {"φ", "phi"},

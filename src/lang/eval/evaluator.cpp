@@ -266,7 +266,9 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // one Value in this frame beside a and b: its depth is the depth of the expression
     Value result = apply_binary(binary.op, a, b);
     carry_approximation(result, {&a, &b});
-    if (session_.recording_steps > 0) record_binary(session_, call_depth_, binary.op, a, b, result);
+    if (session_.recording_steps > 0)
+      record_binary(session_, call_depth_, binary.op, a, b, result,
+                    Written{{written(*binary.lhs), written(*binary.rhs)}, written(expr)});
     return result;
   } catch (const number::SymbolicError& e) {
     fail(expr.span, std::string(name(binary.op)) + " " + e.detail());
@@ -274,6 +276,19 @@ Value Evaluator::eval_binary(const Expr& expr, const Binary& binary) {
     // a failed division or inverse is the divisor's fault
     fail(binary.op == BinaryOp::div ? binary.rhs->span : expr.span, e.what());
   }
+}
+
+// An expression as written, on one line, to name its value in the steps (q, q x, T/2); empty when
+// it is longer than a name in a formula should be.
+std::string Evaluator::written(const Expr& expr) const {
+  std::string_view text = std::string_view(source_->text()).substr(expr.span.begin, expr.span.end - expr.span.begin);
+  std::string out;
+  for (char c : text) {
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank) out += c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  }
+  return diag::display_width(out) <= 24 ? out : std::string();
 }
 
 // The call as it is written, f(1, 0), on one line; a long one as f(…).
@@ -340,7 +355,22 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
   const Builtin* b = find_builtin(call.callee);
   if (b == nullptr) {
     if (session_.variables.count(call.callee) != 0 || find_constant(call.callee) != nullptr)
-      fail(call.callee_span, "'" + call.callee + "' is not a function");
+      fail(call.callee_span, "'" + call.callee + "' is not a function; a name before '(' is a call, so write " +
+                                 call.callee + "*(…) for a product");
+    // the lecture's subscripted names of a function: R_q(x) is R(q, x), F_q̌(x̌) is F(q̌, x̌)
+    const std::size_t bar = call.callee.find('_');
+    const Builtin* named = bar != std::string::npos && bar > 0 && bar + 1 < call.callee.size()
+                               ? find_builtin(call.callee.substr(0, bar))
+                               : nullptr;
+    if (named != nullptr && named->params.size() >= 2) {
+      std::string rest = "…";
+      if (call.args.size() == 1) {
+        const diag::Span at = call.args[0]->span;
+        rest = std::string(std::string_view(source_->text()).substr(at.begin, at.end - at.begin));
+      }
+      fail(call.callee_span, "unknown function '" + call.callee + "'; the subscript is the first argument: write " +
+                                 named->name + "(" + call.callee.substr(bar + 1) + ", " + rest + ")");
+    }
     if (is_command_word(call.callee))
       fail(call.callee_span, "unknown function '" + call.callee + "'" + k_command_hint);
     std::string hint = suggest(session_, call.callee, true);
@@ -374,7 +404,11 @@ Value Evaluator::eval_call(const Expr& expr, const Call& call) {
     fail(expr.span, b->name + " " + e.detail());  // "euler needs numbers: q₀ is a symbol"
   }
   for (const Value& a : args) carry_approximation(result, {&a});
-  if (session_.recording_steps > 0) record_call(session_, call_depth_, *b, args, result);
+  if (session_.recording_steps > 0) {
+    Written names{{}, written(expr)};
+    for (const ExprPtr& arg : call.args) names.operands.push_back(written(*arg));
+    record_call(session_, call_depth_, *b, args, result, names);
+  }
   return result;
 }
 
@@ -458,6 +492,14 @@ Value Evaluator::eval_member_of(Value object, const Member& member) {
   fail(member.name_span, "'." + n + "' takes a vector, a quaternion or a record, got " + a_kind(object));
 }
 
+// Four scalars of a tuple from `at` as a quaternion, in the session's order (:order xyzw: the
+// scalar last).
+Quaternion Evaluator::quaternion_of(const std::vector<Value>& items, std::size_t at) const {
+  auto n = [&](std::size_t i) -> const Number& { return std::get<Number>(items[at + i]); };
+  if (session_.settings.order == Order::xyzw) return Quaternion::from_components(n(3), n(0), n(1), n(2));
+  return Quaternion::from_components(n(0), n(1), n(2), n(3));
+}
+
 Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
   std::vector<Value> items;
   for (const auto& item : tuple.items) items.push_back(eval(*item));
@@ -497,7 +539,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
       if (all(Kind::scalar)) return algebra::make_vector(scalar(0), scalar(1), scalar(2));
       break;
     case 4: {
-      if (all(Kind::scalar)) return Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3));
+      if (all(Kind::scalar)) return quaternion_of(items, 0);
       Vector3 v, v_eps;
       if (kind_of(items[0]) == Kind::scalar && kind_of(items[2]) == Kind::scalar && vector_slot(1, v) &&
           vector_slot(3, v_eps))
@@ -506,8 +548,7 @@ Value Evaluator::eval_tuple(const Expr& expr, const Tuple& tuple) {
     }
     case 8:
       if (all(Kind::scalar))
-        return DualQuaternion(Quaternion::from_components(scalar(0), scalar(1), scalar(2), scalar(3)),
-                              Quaternion::from_components(scalar(4), scalar(5), scalar(6), scalar(7)));
+        return DualQuaternion(quaternion_of(items, 0), quaternion_of(items, 4));
       break;
     default: break;
   }
@@ -523,6 +564,13 @@ Value Evaluator::eval_bracket(const Expr& expr, const Bracket& bracket) {
   if (items.size() == 3 &&
       std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; }))
     return algebra::make_vector(std::get<Number>(items[0]), std::get<Number>(items[1]), std::get<Number>(items[2]));
+  // [x, y, z, 1]: a homogeneous point, the column a 4×4 matrix multiplies
+  if (items.size() == 4 &&
+      std::all_of(items.begin(), items.end(), [](const Value& v) { return kind_of(v) == Kind::scalar; })) {
+    Matrix column(4, 1);
+    for (Eigen::Index i = 0; i < 4; ++i) column(i, 0) = std::get<Number>(items[static_cast<std::size_t>(i)]);
+    return column;
+  }
   fail(expr.span, "a vector [x, y, z] takes three scalars, got " + std::to_string(items.size()) + " item" +
                       (items.size() == 1 ? "" : "s") +
                       (items.size() == 3 ? " that are not all scalars" : ""));

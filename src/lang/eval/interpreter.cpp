@@ -34,7 +34,9 @@ class Runner {
       return;
     }
     session_.trace = StatementTrace{};
+    ++session_.index;
     session_.pictures.clear();
+    ++session_.statement_number;
     record_input(stmt);
     try {
       std::visit([&](auto& node) { run(stmt, node); }, stmt.node);
@@ -69,10 +71,13 @@ class Runner {
     }
   }
 
-  // The statement's entry in the transcript (for :export).
+  // The statement's entry in the transcript (for :export), with the comments before it.
   void record_input(const Stmt& stmt) {
     recording_ = true;
-    session_.transcript.start(source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin));
+    std::vector<std::string> prose = take_comments(session_, source_, stmt.span.begin);
+    session_.transcript.start(source_->text().substr(stmt.span.begin, stmt.span.end - stmt.span.begin),
+                              std::move(prose));
+    session_.comments_from = std::max(session_.comments_from, std::size_t{stmt.span.end});
   }
   void record(TranscriptItem item) {
     if (recording_) session_.transcript.add(std::move(item));
@@ -88,8 +93,9 @@ class Runner {
     if (d.severity == diag::Severity::error) {
       diag::Location at = source.locate(d.span.begin);
       record(TranscriptItem{TranscriptItem::Kind::error, std::nullopt,
-                            std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: " + d.message, {},
-                            session_.settings});
+                            source.name() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                                ": error: " + d.message,
+                            {}, session_.settings, {}});
     }
     if (std::optional<diag::Diagnostic> shown = per_line_.shown(source, d)) out_.diagnostic(source, *shown);
   }
@@ -99,7 +105,8 @@ class Runner {
     committing(stmt);
     session_.ans = v;
     report_warnings(stmt.span);
-    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings});
+    record_trace();
+    record(TranscriptItem{TranscriptItem::Kind::value, v, {}, {}, session_.settings, {}});
     out_.value(v);
   }
 
@@ -109,12 +116,23 @@ class Runner {
     if (interrupted(session_)) throw EvalError{source_, stmt.span, "interrupted", true, true};
   }
 
-  // A name the language owns cannot be rebound: constants, ans, built-in functions.
-  void check_bindable(const std::string& name, diag::Span span, const char* what) {
+  // The statement's worked steps and counts, if it has some, for the page.
+  void record_trace() {
+    if (!session_.trace.empty())
+      record(TranscriptItem{TranscriptItem::Kind::trace, std::nullopt, {}, {}, session_.settings, session_.trace});
+  }
+
+  // A name the language owns cannot be rebound: constants and ans. A built-in function's name may
+  // name a variable, a parameter or a symbol (the lecture's F = (1, 0, 0, T/2)(1, 0, 0, x)…): the
+  // name alone is the variable, the name before '(' still calls the built-in, F(q̌, x). It cannot
+  // name a function of the user's, which would hide the built-in.
+  void check_bindable(const std::string& name, diag::Span span, const char* what, bool function = false) {
     if (find_constant(name) != nullptr || name == "ans")
       throw EvalError{source_, span, "cannot use the constant '" + name + "' as " + what};
-    if (find_builtin(name) != nullptr)
-      throw EvalError{source_, span, "cannot use the built-in function '" + name + "' as " + what};
+    if (function && find_builtin(name) != nullptr)
+      throw EvalError{source_, span,
+                      "cannot define the built-in function '" + name + "' again; name the function otherwise (my" +
+                          name + ")"};
   }
 
   void run(Stmt& stmt, Assign& s) {
@@ -123,12 +141,15 @@ class Runner {
     committing(stmt);
     session_.functions.erase(s.name);
     forget_symbol(session_, s.name);
+    // the steps end with the assignment's own name: p = rot(…) ends "p = …", not "q = …"
+    if (!session_.trace.steps.empty()) session_.trace.add(Step{0, formula_name(s.name), v});
     session_.variables.insert_or_assign(s.name, std::move(v));
+    record_trace();
     if (!session_.trace.empty()) out_.assignment_trace(s.name);
   }
 
   void run(Stmt& stmt, FunctionDef& s) {
-    check_bindable(s.name, s.name_span, "a function name");
+    check_bindable(s.name, s.name_span, "a function name", true);
     for (std::size_t i = 0; i < s.params.size(); ++i) {
       check_bindable(s.params[i], s.param_spans[i], "a parameter");
       for (std::size_t j = 0; j < i; ++j)
@@ -155,7 +176,7 @@ class Runner {
       diag::Span at = n > c->max_args ? s.arg_spans[static_cast<std::size_t>(c->max_args)] : s.name_span;
       throw EvalError{source_, at, "usage: " + c->usage()};
     }
-    if (!c->values.empty() && n > 0 &&
+    if (!c->values.empty() && n > 0 && !c->takes_file() &&
         std::find(c->values.begin(), c->values.end(), s.args[0]) == c->values.end())
     {
       std::string choices;
@@ -197,9 +218,9 @@ class Runner {
 
 }  // namespace
 
-void Transcript::start(std::string input) {
-  bytes_ += input.size();
-  entries_.push_back(TranscriptEntry{std::move(input), {}});
+void Transcript::start(std::string input, std::vector<std::string> prose) {
+  entries_.push_back(TranscriptEntry{std::move(input), {}, std::move(prose), {}});
+  bytes_ += size_of(entries_.back());
   trim();
 }
 
@@ -210,21 +231,42 @@ void Transcript::add(TranscriptItem item) {
   trim();
 }
 
+void Transcript::set_remark(std::string remark) {
+  if (entries_.empty()) return;
+  bytes_ += remark.size();
+  bytes_ -= entries_.back().remark.size();
+  entries_.back().remark = std::move(remark);
+  trim();
+}
+
 void Transcript::drop_last() {
   if (entries_.empty()) return;
-  bytes_ -= entries_.back().input.size();
-  for (const TranscriptItem& i : entries_.back().items) bytes_ -= size_of(i);
-  entries_.pop_back();
+  TranscriptEntry& e = entries_.back();
+  bytes_ -= size_of(e);
+  if (e.prose.empty()) {
+    entries_.pop_back();
+    return;
+  }
+  e = TranscriptEntry{{}, {}, std::move(e.prose), {}};
+  bytes_ += size_of(e);
 }
 
 std::size_t Transcript::size_of(const TranscriptItem& item) {
-  return item.text.size() + item.path.size() + (item.value ? k_value_bytes : 0);
+  std::size_t n = item.text.size() + item.path.size() + (item.value ? k_value_bytes : 0) + item.trace.bytes;
+  for (const Step& s : item.trace.steps) n += s.value ? k_value_bytes : 0;
+  return n;
+}
+
+std::size_t Transcript::size_of(const TranscriptEntry& entry) {
+  std::size_t n = entry.input.size() + entry.remark.size();
+  for (const std::string& line : entry.prose) n += line.size();
+  for (const TranscriptItem& i : entry.items) n += size_of(i);
+  return n;
 }
 
 void Transcript::trim() {
   while (entries_.size() > max_entries || (bytes_ > max_bytes && entries_.size() > 1)) {
-    bytes_ -= entries_.front().input.size();
-    for (const TranscriptItem& i : entries_.front().items) bytes_ -= size_of(i);
+    bytes_ -= size_of(entries_.front());
     entries_.pop_front();
     ++dropped_entries_;
   }
@@ -252,6 +294,46 @@ std::optional<diag::Diagnostic> ErrorsPerLine::shown(const diag::Source& source,
   return d;
 }
 
+std::vector<std::string> take_comments(Session& session, const std::shared_ptr<const diag::Source>& source,
+                                       std::size_t upto) {
+  if (session.comments_source != source) {
+    session.comments_source = source;
+    session.comments_from = 0;
+  }
+  std::string_view text = source->text();
+  upto = std::min(upto, text.size());
+  std::size_t from = std::min(session.comments_from, upto);
+  session.comments_from = std::max(session.comments_from, upto);
+  std::vector<std::string> prose;
+  bool first_line = from > 0;  // the rest of the last statement's line: its remark
+  while (from < upto) {
+    std::size_t end = std::min(text.find('\n', from), upto);
+    std::string_view line = text.substr(from, end - from);
+    from = end + 1;
+    const bool same_line = first_line;
+    first_line = false;
+    std::size_t hash = line.find('#');
+    if (hash == std::string_view::npos) continue;
+    std::string_view comment = line.substr(hash + 1);
+    while (!comment.empty() && (comment.back() == '\r' || comment.back() == ' ' || comment.back() == '\t'))
+      comment.remove_suffix(1);
+    // the example runner's notes, which repeat what the statement prints
+    std::string_view words = comment.substr(std::min(comment.find_first_not_of(' '), comment.size()));
+    if (words.starts_with("expect") || words.starts_with("step:")) continue;
+    if (same_line && !session.transcript.empty()) {
+      session.transcript.set_remark(std::string(words));
+      continue;
+    }
+    prose.emplace_back(comment);
+  }
+  return prose;
+}
+
+void record_trailing_comments(Session& session, const std::shared_ptr<const diag::Source>& source) {
+  std::vector<std::string> prose = take_comments(session, source, source->text().size());
+  if (!prose.empty()) session.transcript.start({}, std::move(prose));
+}
+
 namespace {
 
 // Runs one statement; false when the run is to stop (:quit, output that cannot be written). After
@@ -267,6 +349,7 @@ bool step(Session& session, Runner& runner, Stmt& stmt, const Output& out) {
 RunResult run(Session& session, std::shared_ptr<const diag::Source> source, Output& out) {
   Runner runner(session, source, out);
   parse_each(*source, [&](Stmt& stmt) { return step(session, runner, stmt, out); });
+  record_trailing_comments(session, source);
   return RunResult{runner.errors};
 }
 

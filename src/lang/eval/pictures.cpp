@@ -1,6 +1,8 @@
 // The Pictures library (draw, drawpath) and the :draw and :export commands, with what
 // they share (figure_of, paint). The drawing itself is the session's Painter's (picture.hpp).
+#include <algorithm>
 #include <charconv>
+#include <filesystem>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
@@ -49,11 +51,14 @@ std::vector<Value> read_strings(std::span<const Value> args, Figure& f) {
     const std::string& s = std::get<Text>(v).text;
     if (s.size() > 4 && (s.ends_with(".svg") || s.ends_with(".SVG"))) {
       f.path = s;
+    } else if (s == "screw") {
+      f.screw = true;
     } else if (s == k_force_word) {
       f.force = true;
     } else if (!option(s, "azimuth", f.azimuth) && !option(s, "elevation", f.elevation)) {
       throw NumberError("draw: \"" + s +
-                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, force)");
+                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, screw, "
+                        "force)");
     }
   }
   return rest;
@@ -87,8 +92,8 @@ const BuiltinRow k_pictures[] = {
     {"draw(x: any, more...: any)",
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
      "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
-     "(quatcalc.svg if none), \"azimuth=N\" and \"elevation=N\" (degrees) the view, \"force\" lets it replace a "
-     "read-only file",
+     "(draw-N.svg if none, N the statement's number), \"azimuth=N\" and \"elevation=N\" (degrees) the view, "
+     "\"screw\" a pose's screw axis, \"force\" lets it replace a read-only file",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
      "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
@@ -133,14 +138,24 @@ Figure figure_of(std::span<const Value> args) {
 Value paint(Session& session, const Figure& figure) {
   if (session.painter == nullptr) throw NumberError("pictures cannot be drawn here");
   std::string svg = session.painter->svg(figure, session);
+  std::string path = figure.path;
+  if (path.empty()) {
+    path = "draw-";
+    path.append(std::to_string(session.statement_number));
+    if (!session.pictures.empty()) path.append("-").append(std::to_string(session.pictures.size() + 1));
+    path.append(".svg");
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec))
+      session.context.events.warn("draw: replacing the file " + path +
+                                  " that was there before (a file name ending in .svg chooses another)");
+  }
   try {
-    write_file(figure.path, svg, figure.force);
+    write_file(path, svg, figure.force);
   } catch (const FileError& e) {
     throw NumberError(e.what());
   }
-  session.transcript.add(
-      TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, figure.path, session.settings});
-  session.pictures.push_back(Picture{figure.path, std::move(svg)});
+  session.transcript.add(TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, path, session.settings, {}});
+  session.pictures.push_back(Picture{path, std::move(svg)});
   // the statement's pictures for --format json: the newest within max_statement_picture_bytes
   std::size_t bytes = 0;
   for (const Picture& p : session.pictures) bytes += p.svg.size();
@@ -154,60 +169,110 @@ Value paint(Session& session, const Figure& figure) {
     session.context.events.note("the statement's pictures pass " +
                                 std::to_string(max_statement_picture_bytes >> 20) +
                                 " MiB: the oldest is left out of its output (its file is written)");
-  return Text{figure.path};
+  session.last_picture = path;
+  if (session.open_pictures && session.open_file) session.open_file(path);
+  return Text{path};
 }
 
-// The interpreter has checked the arity its row declares (commands.cpp).
-void draw_command(Session& session, const std::vector<std::string>& given, Output& out) {
-  // :draw force FILE.svg EXPR may replace a read-only file (files.hpp)
-  const bool force = !given.empty() && given[0] == k_force_word;
-  const std::vector<std::string> args(given.begin() + (force ? 1 : 0), given.end());
-  const int shift = force ? 1 : 0;  // the words' indexes in the command, for the caret
-  if (args.size() < 2) throw CommandError("usage: " + find_command("draw")->usage(), -1);
-  // the expression is the rest of the line, its words joined again
-  std::string text;
-  for (std::size_t i = 1; i < args.size(); ++i) text += (i > 1 ? " " : "") + args[i];
-  auto source = std::make_shared<const diag::Source>(":draw", text);
-  ParseResult parsed = parse(*source);
-  if (parsed.statements.size() != 1 || !std::holds_alternative<ExprStmt>(parsed.statements[0].node)) {
-    std::string why = "an expression to draw";
-    if (parsed.statements.size() == 1)
-      if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
-    throw CommandError(":draw wants one expression after the file: " + why, 1 + shift);
+namespace {
+
+// The expressions of a :draw line, split at its top-level commas (outside brackets and strings).
+std::vector<std::string> split_arguments(const std::string& text) {
+  std::vector<std::string> out;
+  int depth = 0;
+  bool quoted = false;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ',';
+    if (quoted) {
+      if (c == '\\' && i + 1 < text.size()) ++i;
+      else if (c == '"') quoted = false;
+      continue;
+    }
+    if (c == '"') quoted = true;
+    else if (c == '(' || c == '[') ++depth;
+    else if ((c == ')' || c == ']') && depth > 0) --depth;
+    else if (c == ',' && (depth == 0 || i == text.size())) {
+      out.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
   }
+  return out;
+}
+
+}  // namespace
+
+// The interpreter has checked the arity its row declares (commands.cpp). The first word is the
+// file when it ends in .svg; the rest of the line, its words joined again, is what draw(…) takes.
+// A first word "force" lets the file replace a read-only one (files.hpp).
+void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
+  const bool force = args.size() > 1 && args[0] == k_force_word;
+  const std::size_t shift = force ? 1 : 0;
+  const std::string& file = args[shift];
+  const bool named = file.size() > 4 && (file.ends_with(".svg") || file.ends_with(".SVG"));
+  const int first = static_cast<int>(shift + (named ? 1 : 0));  // the first expression's word, for the caret
+  std::string text;
+  for (std::size_t i = static_cast<std::size_t>(first); i < args.size(); ++i)
+    text += (text.empty() ? "" : " ") + args[i];
+  if (text.empty()) throw CommandError("usage: " + find_command("draw")->usage() + " (what draw(...) takes)", 0);
   try {
-    Value v = Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr);
-    Value figure_args[] = {std::move(v), Text{args[0]}};
-    Figure figure = figure_of(figure_args);
-    figure.force = force;
-    out.value(paint(session, figure));
+    std::vector<Value> values;
+    for (const std::string& piece : split_arguments(text)) {
+      auto source = std::make_shared<const diag::Source>(":draw", piece);
+      ParseResult parsed = parse(*source);
+      if (parsed.statements.size() != 1 || !std::holds_alternative<ExprStmt>(parsed.statements[0].node)) {
+        std::string why = "an expression to draw";
+        if (parsed.statements.size() == 1)
+          if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
+        throw CommandError(":draw wants expressions separated by commas: '" + piece + "': " + why, first);
+      }
+      values.push_back(Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr));
+    }
+    if (named) values.push_back(Text{args[shift]});
+    if (force) values.push_back(Text{std::string(k_force_word)});
+    out.value(paint(session, figure_of(values)));
   } catch (const EvalError& e) {
     if (e.interrupted) throw;  // the statement's, not the expression's
-    throw CommandError(e.message, 1 + shift);
+    throw CommandError(e.message, first);
   } catch (const number::NumberError& e) {
-    throw CommandError(e.what(), 1 + shift);
+    throw CommandError(e.what(), first);
   }
+}
+
+void show_command(Session& session, const std::vector<std::string>&, Output& out) {
+  if (session.last_picture.empty()) throw CommandError("no picture drawn yet: draw(…) or :draw first", 0);
+  if (session.open_file && session.open_file(session.last_picture)) {
+    out.text("opened " + session.last_picture + "\n");
+    return;
+  }
+  out.text(session.last_picture + " (no viewer here: xdg-open is not installed)\n");
 }
 
 void export_command(Session& session, const std::vector<std::string>& args, Output& out) {
   // :export force FILE.html may replace a read-only file (files.hpp)
-  const bool force = args.size() == 2 && args[0] == k_force_word;
-  if (args.size() == 2 && !force) throw CommandError("usage: " + find_command("export")->usage(), 0);
-  const int at = force ? 1 : 0;
-  const std::string& path = args[static_cast<std::size_t>(at)];
+  const bool force = args.size() > 1 && args[0] == k_force_word;
+  const std::size_t at = force ? 1 : 0;
+  const std::string& path = args[at];
   if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
-    throw CommandError("the page's file name must end in .html", at);
+    throw CommandError("the page's file name must end in .html", static_cast<int>(at));
   if (session.painter == nullptr) throw CommandError("pages cannot be written here", -1);
-  // the :export statement itself is no part of the page
+  // the :export statement itself is no part of the page (the comments before it are)
   if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export"))
     session.transcript.drop_last();
-  std::string page = session.painter->page(session);
+  // the title is the rest of the line, its words joined again, without its quotes
+  std::string title;
+  for (std::size_t i = at + 1; i < args.size(); ++i) title += (i > at + 1 ? " " : "") + args[i];
+  if (title.size() >= 2 && title.front() == '"' && title.back() == '"') title = title.substr(1, title.size() - 2);
+  std::string page = session.painter->page(session, title);
   try {
     write_file(path, page, force);
   } catch (const FileError& e) {
-    throw CommandError(e.what(), at);
+    throw CommandError(e.what(), static_cast<int>(at));
   }
-  out.text("wrote " + path + " (" + std::to_string(session.transcript.size()) + " statements)\n");
+  const auto statements = static_cast<std::size_t>(std::count_if(
+      session.transcript.begin(), session.transcript.end(), [](const TranscriptEntry& e) { return !e.input.empty(); }));
+  out.text("wrote " + path + " (" + std::to_string(statements) + (statements == 1 ? " statement" : " statements") +
+           ")\n");
 }
 
 }  // namespace qc::lang
