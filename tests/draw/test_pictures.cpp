@@ -242,9 +242,10 @@ TEST_CASE("the page keeps the lesson: headings, comments as prose, worked steps,
   // user's expression, numbered, then the value
   CHECK(html.find("<li><span class=\"number\">6.</span> <span class=\"formula\">‖(3i + 4j)‖²</span> = "
                   "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"25\"><mn>25</mn>"
-                  "</math></li>\n<li><span class=\"number\">7.</span> <span class=\"formula\">‖(3i + 4j)‖ = √(a² + ⟨v, v⟩)"
-                  "</span> = <math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"5\">"
-                  "<mn>5</mn></math></li>\n</ol>\n<div class=\"result\"><math xmlns=\"http://www.w3.org/1998/Math/"
+                  "</math></li>\n<li><span class=\"number\">7.</span> <span class=\"formula\">"
+                  "‖(3i + 4j)‖ = √(a² + ⟨v, v⟩)</span> = "
+                  "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\" alttext=\"5\"><mn>5</mn>"
+                  "</math></li>\n</ol>\n<div class=\"result\"><math xmlns=\"http://www.w3.org/1998/Math/"
                   "MathML\" display=\"block\" alttext=\"5\"><mn>5</mn></math></div>") != std::string::npos);
   // i j = k, then its count after the value: a product of quaternions is 16 mul, 12 add
   CHECK(html.find("<span class=\"formula\">i j (multiplication table)</span>") != std::string::npos);

@@ -266,16 +266,18 @@ def interrupt_one_operation(km, kc):
     """An interrupt while a statement is inside one long operation lands too: the statement fails
     with "interrupted" at its line, its assignment does not happen, the rest of the cell is reported
     as not run. The interrupt goes once the cell has used 2 clock ticks (20 ms) of CPU after its
-    first value showed, 40 times less than the power takes: inside it, however fast the machine."""
+    first value showed, 35 times less than the power takes: inside it, however fast the machine.
+    The kernel holds a value back until the next reply (the last is Out[n]), so the 1 shows when
+    the 2 after it has been computed, right before the power."""
     kc.execute_interactive(LONG_BASE, timeout=60)
     pid = quatcalc_pid(km)
-    msg_id = kc.execute("1\nx = b^79\nafter2 = 1")
+    msg_id = kc.execute("1\n2\nx = b^79\nafter2 = 1")
     errors, values, interrupted = [], [], False
     while True:
         msg = kc.get_iopub_msg(timeout=300)
         if msg["parent_header"].get("msg_id") != msg_id:
             continue
-        if msg["msg_type"] == "display_data":
+        if msg["msg_type"] in ("display_data", "execute_result"):
             values.append(msg["content"]["data"]["text/plain"])
             if not interrupted:
                 since = cpu_ticks(pid)
@@ -288,7 +290,7 @@ def interrupt_one_operation(km, kc):
             errors.append((msg["content"]["evalue"], msg["content"]["traceback"][0].split(": ", 1)[-1]))
         if msg["msg_type"] == "status" and msg["content"]["execution_state"] == "idle":
             break
-    check("the value before the long operation", values, ["1"])
+    check("the values before the long operation", values, ["1", "2"])
     check("an interrupt inside one operation", errors[:2],
           [("interrupted", "error: interrupted"),
            ("not run: the entry was interrupted before this statement",
