@@ -348,8 +348,14 @@ std::string page_of(const lang::Session& session, const std::string& asked_title
   if (title.empty()) title = "quatcalc session";
   std::string_view repeated = asked_title.empty() ? heading : std::string_view{};
   std::string body;
-  int number = 0;
-  for (const lang::TranscriptEntry& e : session.transcript) {
+  const lang::Transcript& transcript = session.transcript;
+  if (transcript.dropped_entries() > 0 || transcript.dropped_items() > 0)
+    body += "<p>(The session's first " + std::to_string(transcript.dropped_entries()) + " statements" +
+            (transcript.dropped_items() > 0 ? " and " + std::to_string(transcript.dropped_items()) + " results" : "") +
+            " are not on this page: it keeps the last " + std::to_string(lang::Transcript::max_entries) +
+            " statements and " + std::to_string(lang::Transcript::max_bytes >> 20) + " MiB of them.)</p>\n";
+  std::size_t number = transcript.dropped_entries();  // the statements numbered as in the session
+  for (const lang::TranscriptEntry& e : transcript) {
     body += prose_of(e.prose, repeated);
     if (e.input.empty()) continue;  // comments alone, after the last statement
     const std::string n = std::to_string(++number);
@@ -387,9 +393,6 @@ std::string page_of(const lang::Session& session, const std::string& asked_title
     if (!cost.empty()) body += "<p class=\"cost\">" + escaped(cost) + "</p>\n";
     body += "</section>\n";
   }
-  if (session.transcript.size() >= lang::max_transcript_entries)
-    body += "<p>(The session went on; only its first " + std::to_string(lang::max_transcript_entries) +
-            " statements are kept.)</p>\n";
   return "<!DOCTYPE html>\n"
          "<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n"
          "<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width\"/>\n<title>" +

@@ -14,7 +14,7 @@ namespace {
 bool near(P3 a, P3 b) { return norm(a - b) < 1e-12; }
 }  // namespace
 
-TEST_CASE("the view: azimuth 0, elevation 0 looks down the x axis; y is right, z is up", "[draw][geometry]") {
+TEST_CASE("the view: azimuth 0, elevation 0 looks down the x axis, y is right, z is up", "[draw][geometry]") {
   Projection p;
   p.view = {0, 0};
   P2 y = p.page({0, 1, 0}), z = p.page({0, 0, 1}), x = p.page({1, 0, 0});
@@ -53,7 +53,7 @@ TEST_CASE("the default view, azimuth 30°, elevation 20°, by hand", "[draw][geo
   CHECK(norm(v.up()) == Approx(1));
 }
 
-TEST_CASE("a quarter turn about z takes x to y; arcs start at v and end at R(v)", "[draw][geometry]") {
+TEST_CASE("a quarter turn about z takes x to y, arcs start at v and end at R(v)", "[draw][geometry]") {
   Q4 q = axis_angle({0, 0, 1}, M_PI / 2);
   CHECK(near(rotate(q, {1, 0, 0}), {0, 1, 0}));
   CHECK(near(rotate(q, {0, 0, 1}), {0, 0, 1}));
@@ -91,7 +91,7 @@ TEST_CASE("the SVG writer: fixed number format, escaped text, title and desc fir
   CHECK(s.find("font-family=\"sans-serif\"") != std::string::npos);
 }
 
-TEST_CASE("the same figure gives the same bytes; frames_svg fits its key points", "[draw][svg]") {
+TEST_CASE("the same figure gives the same bytes, frames_svg fits its key points", "[draw][svg]") {
   RotationFigure f;
   f.q = axis_angle({1, 0, 1}, M_PI / 2);
   f.axis = normalized({1, 0, 1});

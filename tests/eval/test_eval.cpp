@@ -243,7 +243,7 @@ TEST_CASE("an error in a user function's body names the call, and a note points 
   CHECK(errors[2] == "3:1: note: called here");
 }
 
-TEST_CASE("° takes a vector of angles; (a, 0) is a quaternion; × and dot take pure quaternions", "[eval]") {
+TEST_CASE("° takes a vector of angles, (a, 0) is a quaternion, × and dot take pure quaternions", "[eval]") {
   CHECK(eval1("[180, -90, 30]°") == "(π, -π/2, π/6)");
   CHECK(eval1("i°") == "error: ° takes a scalar angle or a vector of angles, got a quaternion");
   CHECK(eval1("(0, 0)") == "(0, (0, 0, 0))");
@@ -274,7 +274,7 @@ TEST_CASE(":help functions lists every built-in once, under its library's title"
   CHECK(text.find("  mdh(α, a, θ, d)") != std::string::npos);
 }
 
-TEST_CASE("a built-in's declaration states its parameters once; the evaluator checks them", "[eval][signature]") {
+TEST_CASE("a built-in's declaration states its parameters once, the evaluator checks them", "[eval][signature]") {
   using qc::lang::BuiltinRow;
   auto declared = [](std::string_view d) { return qc::lang::declare(BuiltinRow{d, "", "", "", "", nullptr}, "T"); };
   qc::lang::Builtin rot = declared("rot(axis: vector, θ: scalar)");
@@ -314,7 +314,7 @@ TEST_CASE("a built-in's declaration states its parameters once; the evaluator ch
   CHECK(errors[3] == "4:1: error: squad takes 5 arguments: squad(q0, q1, s0, s1, t); got 3");
 }
 
-TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians", "[eval][angles]") {
+TEST_CASE(":angles deg marks angles to print in degrees, the values stay radians", "[eval][angles]") {
   qc::lang::Session s;
   std::vector<std::string> errors;
   auto values = eval_in(s,
@@ -328,7 +328,7 @@ TEST_CASE(":angles deg marks angles to print in degrees; the values stay radians
                                            "e = (10°, -20°, 30°)", "(10°, -20°, 30°)", "π/60"});
 }
 
-TEST_CASE(":help NAME keeps a matrix example's rows aligned; :help constants is aligned with spaces", "[eval][help]") {
+TEST_CASE(":help NAME keeps a matrix example's rows aligned, :help constants is aligned with spaces", "[eval][help]") {
   CHECK(qc::lang::help_text("matrix").find("  example:    matrix(rot([0, 0, 1], π/2))\n"
                                            "              [[0, -1, 0],\n"
                                            "               [1, 0, 0],\n"

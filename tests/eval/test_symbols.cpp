@@ -24,7 +24,7 @@ TEST_CASE("symbols: sym declares scalars, vectors, quaternions and dual quaterni
   CHECK(eval1("sym = 3; sym + 1") == "4");
 }
 
-TEST_CASE("symbols: assignment ends a symbol; :vars and :clear", "[eval][symbols]") {
+TEST_CASE("symbols: assignment ends a symbol, :vars and :clear", "[eval][symbols]") {
   qc::lang::Session s;
   qc::test::Capture c(s);
   qc::lang::run(s,

@@ -99,7 +99,7 @@ TEST_CASE("steps: Example 2 with dual quaternions, and the conjugate F uses", "[
         std::vector<std::string>{"(q, -q_ε) (the dual conjugate) = (1, (2, 3, 4), -5, (-6, -7, -8))"});
 }
 
-TEST_CASE("steps: sums, scalar multiples, norm, unit; nested calls in order; user functions indented",
+TEST_CASE("steps: sums, scalar multiples, norm, unit, nested calls in order, user functions indented",
           "[eval][steps]") {
   CHECK(steps_of("(1, 2, 3, 4) + (5, 6, 7, 8)").back() == "(a, v) + (b, u) = (a + b, v + u) = (6, (8, 10, 12))");
   CHECK(steps_of("2 * (1, 2, 3, 4)") == std::vector<std::string>{"2 * (1, 2, 3, 4) = (2, (4, 6, 8))"});
@@ -189,7 +189,7 @@ TEST_CASE("cost: counts of the algebra's formulas, by hand", "[eval][cost]") {
   CHECK(eval1("cost(steps(i * j))") == "(mul: 16, add: 12, div: 0, sqrt: 0, trig: 0)");
 }
 
-TEST_CASE("cost: :cost on puts the statement's counts on the trace; sessions do not share them", "[eval][cost]") {
+TEST_CASE("cost: :cost on puts the statement's counts on the trace, sessions do not share them", "[eval][cost]") {
   qc::lang::Session a, b;
   eval_in(a, ":cost on\ni * j");
   REQUIRE(a.trace.cost);

@@ -177,7 +177,7 @@ TEST_CASE("parser: no implicit multiplication across a line break", "[parser][im
   CHECK(dump_all("2 # two\ni") == "2 i");
 }
 
-TEST_CASE("parser: statements are separated by ';' and newlines", "[parser][statement]") {
+TEST_CASE("parser: statements are separated by semicolons and newlines", "[parser][statement]") {
   CHECK(dump_all("1; 2\n3") == "1 2 3");
   CHECK(dump_all("") == "");
   CHECK(dump_all("\n\n;;\n") == "");

@@ -198,13 +198,15 @@ const CommandSpec k_commands[] = {
      "run a lesson (:help lessons) or your own FILE.qc statement by statement, Enter between them", lesson_names(), 1,
      1, cmd_lesson},
     {"load", "FILE", "run FILE in this session as a script: its variables and functions stay", {}, 1, 1, cmd_load},
-    {"draw", "[FILE.svg] EXPR, ...", "write the picture of the values to FILE.svg, as draw(EXPR, ..., \"FILE.svg\")",
+    {"draw", "[force] [FILE.svg] EXPR, ...",
+     "write the picture of the values to FILE.svg, as draw(EXPR, ..., \"FILE.svg\"); force: over a read-only file",
      {}, 1, 1 << 20, draw_command},
     {"show", "", "hand the last picture to the desktop's viewer (xdg-open), or print its file", {}, 0, 0,
      show_command},
-    {"export", "FILE.html [\"TITLE\"]",
-     "write the session so far (comments, inputs, steps, results, pictures) as one HTML page", {}, 1,
-     1 << 20, export_command},
+    {"export", "[force] FILE.html [\"TITLE\"]",
+     "write the session so far (comments, inputs, steps, results, pictures) as one HTML page; force: over a "
+     "read-only file",
+     {}, 1, 1 << 20, export_command},
 };
 
 const char* k_syntax =

@@ -30,6 +30,7 @@ struct Figure {
   int steps = 4;
   double azimuth = 30, elevation = 20;  // degrees
   bool screw = false;                   // "screw": a pose's screw axis and parameters drawn too
+  bool force = false;                   // "force": the file may replace a read-only one (files.hpp)
   std::string path;  // empty: draw-N.svg, N the statement's number (paint)
 };
 

@@ -1,15 +1,13 @@
 // The Pictures library (draw, drawpath) and the :draw and :export commands, with what
 // they share (figure_of, paint). The drawing itself is the session's Painter's (picture.hpp).
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "lang/eval/builtins.hpp"
 #include "lang/eval/commands.hpp"
 #include "lang/eval/evaluator.hpp"
+#include "lang/eval/files.hpp"
 #include "lang/eval/interpreter.hpp"
 #include "lang/eval/picture.hpp"
 #include "lang/eval/session.hpp"
@@ -55,9 +53,12 @@ std::vector<Value> read_strings(std::span<const Value> args, Figure& f) {
       f.path = s;
     } else if (s == "screw") {
       f.screw = true;
+    } else if (s == k_force_word) {
+      f.force = true;
     } else if (!option(s, "azimuth", f.azimuth) && !option(s, "elevation", f.elevation)) {
       throw NumberError("draw: \"" + s +
-                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, screw)");
+                        "\" is neither a file name ending in .svg nor an option (azimuth=30, elevation=20, screw, "
+                        "force)");
     }
   }
   return rest;
@@ -92,7 +93,7 @@ const BuiltinRow k_pictures[] = {
      "write a picture of x as SVG: a rotation (with a point), a pose, or a chain of links",
      "draw(q), draw(q, x), draw(q̌), draw(q̌, x), draw(link1, link2, …); a string ending in .svg is the file "
      "(draw-N.svg if none, N the statement's number), \"azimuth=N\" and \"elevation=N\" (degrees) the view, "
-     "\"screw\" a pose's screw axis",
+     "\"screw\" a pose's screw axis, \"force\" lets it replace a read-only file",
      "draw(rot([0, 0, 1], π/2), [1, 0, 0], \"rotation.svg\")", "\"rotation.svg\"", draw_fn},
     {"drawpath(q0: transform, q1: transform, more...: scalar|string)",
      "write the frames of slerp(q0, q1, t) (sclerp for dual quaternions) at several t as SVG",
@@ -148,17 +149,26 @@ Value paint(Session& session, const Figure& figure) {
       session.context.events.warn("draw: replacing the file " + path +
                                   " that was there before (a file name ending in .svg chooses another)");
   }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file) file.write(svg.data(), static_cast<std::streamsize>(svg.size()));
-  if (file) file.close();
-  if (!file) {
-    const int error = errno;
-    throw NumberError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"));
+  try {
+    write_file(path, svg, figure.force);
+  } catch (const FileError& e) {
+    throw NumberError(e.what());
   }
-  if (!session.transcript.empty())
-    session.transcript.back().items.push_back(
-        TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, path, session.settings, {}});
+  session.transcript.add(TranscriptItem{TranscriptItem::Kind::picture, std::nullopt, svg, path, session.settings, {}});
   session.pictures.push_back(Picture{path, std::move(svg)});
+  // the statement's pictures for --format json: the newest within max_statement_picture_bytes
+  std::size_t bytes = 0;
+  for (const Picture& p : session.pictures) bytes += p.svg.size();
+  std::size_t dropped = 0;
+  while (bytes > max_statement_picture_bytes && session.pictures.size() > 1) {
+    bytes -= session.pictures.front().svg.size();
+    session.pictures.erase(session.pictures.begin());
+    ++dropped;
+  }
+  if (dropped > 0)
+    session.context.events.note("the statement's pictures pass " +
+                                std::to_string(max_statement_picture_bytes >> 20) +
+                                " MiB: the oldest is left out of its output (its file is written)");
   session.last_picture = path;
   if (session.open_pictures && session.open_file) session.open_file(path);
   return Text{path};
@@ -194,11 +204,17 @@ std::vector<std::string> split_arguments(const std::string& text) {
 
 // The interpreter has checked the arity its row declares (commands.cpp). The first word is the
 // file when it ends in .svg; the rest of the line, its words joined again, is what draw(…) takes.
+// A first word "force" lets the file replace a read-only one (files.hpp).
 void draw_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  const bool named = args[0].size() > 4 && (args[0].ends_with(".svg") || args[0].ends_with(".SVG"));
+  const bool force = args.size() > 1 && args[0] == k_force_word;
+  const std::size_t shift = force ? 1 : 0;
+  const std::string& file = args[shift];
+  const bool named = file.size() > 4 && (file.ends_with(".svg") || file.ends_with(".SVG"));
+  const int first = static_cast<int>(shift + (named ? 1 : 0));  // the first expression's word, for the caret
   std::string text;
-  for (std::size_t i = named ? 1 : 0; i < args.size(); ++i) text += (text.empty() ? "" : " ") + args[i];
-  if (text.empty()) throw CommandError("usage: :draw [FILE.svg] EXPR, ... (what draw(...) takes)", 0);
+  for (std::size_t i = static_cast<std::size_t>(first); i < args.size(); ++i)
+    text += (text.empty() ? "" : " ") + args[i];
+  if (text.empty()) throw CommandError("usage: " + find_command("draw")->usage() + " (what draw(...) takes)", 0);
   try {
     std::vector<Value> values;
     for (const std::string& piece : split_arguments(text)) {
@@ -208,16 +224,18 @@ void draw_command(Session& session, const std::vector<std::string>& args, Output
         std::string why = "an expression to draw";
         if (parsed.statements.size() == 1)
           if (const auto* bad = std::get_if<Invalid>(&parsed.statements[0].node)) why = bad->diagnostic.message;
-        throw CommandError(":draw wants expressions separated by commas: '" + piece + "': " + why, 1);
+        throw CommandError(":draw wants expressions separated by commas: '" + piece + "': " + why, first);
       }
       values.push_back(Evaluator(session, source).evaluate(*std::get<ExprStmt>(parsed.statements[0].node).expr));
     }
-    if (named) values.push_back(Text{args[0]});
+    if (named) values.push_back(Text{args[shift]});
+    if (force) values.push_back(Text{std::string(k_force_word)});
     out.value(paint(session, figure_of(values)));
   } catch (const EvalError& e) {
-    throw CommandError(e.message, 1);
+    if (e.interrupted) throw;  // the statement's, not the expression's
+    throw CommandError(e.message, first);
   } catch (const number::NumberError& e) {
-    throw CommandError(e.what(), 1);
+    throw CommandError(e.what(), first);
   }
 }
 
@@ -231,27 +249,25 @@ void show_command(Session& session, const std::vector<std::string>&, Output& out
 }
 
 void export_command(Session& session, const std::vector<std::string>& args, Output& out) {
-  const std::string& path = args[0];
+  // :export force FILE.html may replace a read-only file (files.hpp)
+  const bool force = args.size() > 1 && args[0] == k_force_word;
+  const std::size_t at = force ? 1 : 0;
+  const std::string& path = args[at];
   if (!(path.size() > 5 && path.ends_with(".html")) && !(path.size() > 4 && path.ends_with(".htm")))
-    throw CommandError("the page's file name must end in .html", 0);
+    throw CommandError("the page's file name must end in .html", static_cast<int>(at));
   if (session.painter == nullptr) throw CommandError("pages cannot be written here", -1);
   // the :export statement itself is no part of the page (the comments before it are)
-  if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export")) {
-    TranscriptEntry& e = session.transcript.back();
-    if (e.prose.empty()) session.transcript.pop_back();
-    else e = TranscriptEntry{{}, {}, std::move(e.prose), {}};
-  }
+  if (!session.transcript.empty() && session.transcript.back().input.starts_with(":export"))
+    session.transcript.drop_last();
   // the title is the rest of the line, its words joined again, without its quotes
   std::string title;
-  for (std::size_t i = 1; i < args.size(); ++i) title += (i > 1 ? " " : "") + args[i];
+  for (std::size_t i = at + 1; i < args.size(); ++i) title += (i > at + 1 ? " " : "") + args[i];
   if (title.size() >= 2 && title.front() == '"' && title.back() == '"') title = title.substr(1, title.size() - 2);
   std::string page = session.painter->page(session, title);
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file) file.write(page.data(), static_cast<std::streamsize>(page.size()));
-  if (file) file.close();
-  if (!file) {
-    const int error = errno;
-    throw CommandError("cannot write '" + path + "': " + (error != 0 ? std::strerror(error) : "write error"), 0);
+  try {
+    write_file(path, page, force);
+  } catch (const FileError& e) {
+    throw CommandError(e.what(), static_cast<int>(at));
   }
   const auto statements = static_cast<std::size_t>(std::count_if(
       session.transcript.begin(), session.transcript.end(), [](const TranscriptEntry& e) { return !e.input.empty(); }));
