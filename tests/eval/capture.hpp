@@ -54,4 +54,25 @@ inline std::string eval1(const std::string& text) {
   return values.empty() ? std::string("<nothing>") : values.back();
 }
 
+// One statement's printed value on one line (a long tuple or matrix wraps, with an indent, at 80
+// columns: the newline and indent become one space), or "error: MESSAGE"; warnings (gimbal lock)
+// and notes are not errors. A fresh session that does not draw.
+inline std::string eval_line(const std::string& text) {
+  lang::Session session;
+  std::vector<std::string> diagnostics;
+  auto values = eval_in(session, text, &diagnostics);
+  for (const std::string& d : diagnostics)
+    if (auto at = d.find("error: "); at != std::string::npos) return d.substr(at);
+  std::string out, printed = values.empty() ? std::string("<nothing>") : values.back();
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    if (printed[i] != '\n') {
+      out += printed[i];
+      continue;
+    }
+    out += ' ';
+    while (i + 1 < printed.size() && printed[i + 1] == ' ') ++i;
+  }
+  return out;
+}
+
 }  // namespace qc::test

@@ -62,27 +62,6 @@ struct Generator {
   }
 };
 
-// The value printed by a fresh session, on one line (a wrapped tuple's newlines and indents are
-// spaces), or "error: …".
-std::string print(const std::string& program) {
-  qc::lang::Session session;
-  std::vector<std::string> diagnostics;
-  auto values = qc::test::eval_in(session, program, &diagnostics);
-  for (const std::string& d : diagnostics)
-    if (auto at = d.find("error: "); at != std::string::npos) return d.substr(at);
-  std::string out;
-  const std::string printed = values.empty() ? std::string() : values.back();
-  for (std::size_t i = 0; i < printed.size(); ++i) {
-    if (printed[i] != '\n') {
-      out += printed[i];
-      continue;
-    }
-    out += ' ';
-    while (i + 1 < printed.size() && printed[i + 1] == ' ') ++i;
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("printed rotations, products, Euler triples and matrices read back exactly", "[eval][read-back]") {
@@ -93,12 +72,12 @@ TEST_CASE("printed rotations, products, Euler triples and matrices read back exa
   for (int i = 0; i < cases; ++i) {
     const std::string expr = g.value();
     for (const char* format : {"unicode", "ascii"}) {
-      const std::string printed = print(cat({":format ", format, "\n", expr}));
+      const std::string printed = qc::test::eval_line(cat({":format ", format, "\n", expr}));
       INFO(expr << " printed in " << format << " as " << printed);
       REQUIRE_FALSE(printed.starts_with("error"));
       if (printed.find("≈") != std::string::npos || printed.find('~') != std::string::npos) continue;
       // exactly the same value, under :exact strict so that no ball decides the comparison
-      CHECK(print(cat({":exact strict\n(", printed, ") == (", expr, ")"})) == "true");
+      CHECK(qc::test::eval_line(cat({":exact strict\n(", printed, ") == (", expr, ")"})) == "true");
       if (std::string_view(format) == "unicode") ++exact;
     }
   }
