@@ -27,10 +27,13 @@ class Runner {
   int errors = 0;
 
   void statement(Stmt& stmt) {
-    // After an interrupt, each statement left of the entry is said not to have run, and counted.
+    // After an interrupt, each statement left of the entry is said not to have run, and counted;
+    // one that Ctrl-C reached before it began (the user pressed it while it was handed over) is
+    // the interrupted one.
     if (interrupted(session_)) {
       recording_ = false;
-      report(*source_, diag::Severity::error, stmt.span, k_not_run);
+      report(*source_, diag::Severity::error, stmt.span, said_interrupted_ ? k_not_run : "interrupted");
+      said_interrupted_ = true;
       return;
     }
     session_.trace = StatementTrace{};
@@ -44,6 +47,7 @@ class Runner {
       if (e.interrupted) {
         // at the statement, wherever (in whichever function body) the evaluation stopped
         report(*source_, diag::Severity::error, stmt.span, "interrupted");
+        said_interrupted_ = true;
       } else {
         report(e.source ? *e.source : *source_, diag::Severity::error, e.span, e.message);
         for (const EvalNote& n : e.notes)
@@ -214,6 +218,7 @@ class Runner {
   Output& out_;
   ErrorsPerLine per_line_;
   bool recording_ = false;  // the current statement has its transcript entry
+  bool said_interrupted_ = false;  // this entry has said "interrupted" (at most once)
 };
 
 }  // namespace
