@@ -873,9 +873,7 @@ std::optional<Form> radicalized_form(const ca_struct* x, ca_ctx_struct* ctx, boo
     value_of(num, fmpz_mpoly_q_numref(f));
     value_of(den, fmpz_mpoly_q_denref(f));
     ca_div(num, num, den, ctx);
-    if (!ca_is_generic_elem(num, ctx) || !ca_equal_repr(num, x, ctx)) {
-      if (ca_check_equal(num, x, ctx) == T_TRUE) out = exact_form(num, ctx, rationalize);
-    }
+    if (ca_check_equal(num, x, ctx) == T_TRUE) out = exact_form(num, ctx, rationalize);
     ca_clear(num, ctx);
     ca_clear(den, ctx);
   }
